@@ -1,0 +1,75 @@
+Info<< "Reading transportProperties\n" << endl;
+
+IOdictionary transportProperties
+(
+    IOobject
+    (
+        "transportProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    )
+);
+
+const dimensionedScalar nu("nu", dimViscosity, transportProperties);
+checkedInput::checkRange(transportProperties, "nu", nu.value(), 0.0, GREAT, true);
+
+Info<< "Reading field p\n" << endl;
+volScalarField p
+(
+    IOobject
+    (
+        "p",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+Info<< "Reading field U\n" << endl;
+volVectorField U
+(
+    IOobject
+    (
+        "U",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+#include "createPhi.H"
+
+// Pressure increment of a stage's projection
+volScalarField psi
+(
+    IOobject("psi", runTime.timeName(), mesh),
+    mesh,
+    dimensionedScalar(p.dimensions(), Zero),
+    p.boundaryField().types()
+);
+mesh.setFluxRequired(psi.name());
+
+label pRefCell = 0;
+scalar pRefValue = 0;
+setRefCell(p, mesh.solutionDict().subDict("RK3"), pRefCell, pRefValue);
+
+// Convection of the stage before, N(u^{k-2})
+volVectorField Nold
+(
+    IOobject("Nold", runTime.timeName(), mesh),
+    mesh,
+    dimensionedVector(dimAcceleration, Zero)
+);
+
+autoPtr<drivingForce> driving(drivingForce::New(mesh));
+
+// Wall-clock bookkeeping of the progress line
+scalar progressClock = runTime.elapsedClockTime();
+scalar progressSimTime = runTime.value();
+label progressStep = 0;

@@ -1,0 +1,30 @@
+// Settings fixed for the run: the RK3 dictionary of fvSolution
+
+const dictionary& rk3Dict = mesh.solutionDict().subDict("RK3");
+
+enum class viscousSchemeType { explicitEuler, crankNicolson };
+
+const Enum<viscousSchemeType> viscousSchemeNames
+({
+    { viscousSchemeType::explicitEuler, "explicit" },
+    { viscousSchemeType::crankNicolson, "crankNicolson" },
+});
+
+const bool crankNicolson =
+    viscousSchemeNames.get("viscousScheme", rk3Dict)
+ == viscousSchemeType::crankNicolson;
+
+Info<< "Viscous terms: " << (crankNicolson ? "Crank-Nicolson" : "explicit")
+    << endl;
+
+const cartesianGrid& grid = cartesianGrid::New(mesh);
+grid.writeInfo(Info);
+
+// Inverse spacing, zero across an empty (2D) direction
+vector rSpacing(Zero);
+for (direction d = 0; d < 3; ++d)
+{
+    rSpacing[d] = grid.empty(d) ? 0 : 1/grid.spacing()[d];
+}
+
+#include "readRK3Controls.H"

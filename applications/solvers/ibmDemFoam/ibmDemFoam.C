@@ -1,0 +1,108 @@
+/*---------------------------------------------------------------------------*\
+Application
+    ibmDemFoam
+
+Description
+    Particle-resolved DNS of sediment transport on a uniform Cartesian grid:
+    incompressible Navier-Stokes with the low-storage three-stage
+    Runge-Kutta fractional-step scheme of Uhlmann (2005): explicit central
+    convection, viscous terms Crank-Nicolson or explicit, and a pressure
+    projection at every stage (constant-coefficient Poisson equation solved
+    by the fvSolution 'p' solver).  Periodic in x and z, walls or free slip
+    in y, driven by a drivingForce (constant flow rate or pressure gradient).
+
+    Immersed-boundary forcing enters each stage between the explicit
+    predictor and the momentum step (forcing.H).
+
+Usage
+    \verbatim
+    blockMesh
+    ibmDemFoam
+    decomposePar && mpirun -np 2 ibmDemFoam -parallel && reconstructPar
+    \endverbatim
+
+    system/fvSolution:
+    \verbatim
+    solvers
+    {
+        p  { solver GAMG; smoother GaussSeidel; tolerance 1e-8; relTol 0; }
+        U  { solver PCG; preconditioner DIC; tolerance 1e-10; relTol 0; }
+    }
+    RK3
+    {
+        viscousScheme   crankNicolson;  // or explicit
+        pRefCell        0;
+        pRefValue       0;
+    }
+    \endverbatim
+
+    system/controlDict, besides the usual entries:
+    \verbatim
+    adjustTimeStep   yes;
+    maxCo            1;       // convective CFL, (0, 1.7]
+    maxDi            0.5;     // viscous number dt nu sum(1/h^2); explicit only
+    maxDeltaT        1;
+    progressInterval 10;      // steps between progress lines
+    \endverbatim
+
+    constant/transportProperties: nu; constant/drivingForceProperties: see
+    drivingForce.H.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "cartesianGrid.H"
+#include "drivingForce.H"
+#include "lowStorageRK3.H"
+#include "checkedInput.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Particle-resolved DNS of sediment transport: Runge-Kutta"
+        " fractional-step channel flow on a uniform Cartesian grid."
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createRK3Controls.H"
+    #include "createFields.H"
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readRK3Controls.H"
+        #include "setRK3DeltaT.H"
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        for (label stage = 0; stage < lowStorageRK3::nStages; ++stage)
+        {
+            #include "UEqn.H"
+            #include "pEqn.H"
+        }
+
+        driving->write(U);
+
+        runTime.write();
+
+        #include "reportProgress.H"
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

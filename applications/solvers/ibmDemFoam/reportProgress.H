@@ -1,0 +1,18 @@
+// Progress line: simulated time, steps per second and time remaining
+
+if (++progressStep % progressInterval == 0 || !runTime.run())
+{
+    const scalar clock = runTime.elapsedClockTime();
+    const scalar wall = max(clock - progressClock, SMALL);
+    const scalar simRate = (runTime.value() - progressSimTime)/wall;
+    const label steps = progressStep % progressInterval
+      ? progressStep % progressInterval : progressInterval;
+
+    Info<< "Progress: t = " << runTime.timeName()
+        << "  " << steps/wall << " steps/s  remaining "
+        << (runTime.endTime().value() - runTime.value())/max(simRate, VSMALL)
+        << " s" << nl << endl;
+
+    progressClock = clock;
+    progressSimTime = runTime.value();
+}

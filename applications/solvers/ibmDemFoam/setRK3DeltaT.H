@@ -1,0 +1,26 @@
+// Time step from the convective CFL number and the viscous stability limit
+{
+    const scalar dt = runTime.deltaTValue();
+    const scalar CoPerDt = gMax(cmptMag(U.primitiveField()) & rSpacing);
+    const scalar DiPerDt = nu.value()*magSqr(rSpacing);
+
+    Info<< "Courant number max: " << CoPerDt*dt
+        << "  viscous number: " << DiPerDt*dt << endl;
+
+    if (adjustTimeStep)
+    {
+        const scalar dtMax = min
+        (
+            maxCo/max(CoPerDt, VSMALL),
+            maxDi/max(DiPerDt, VSMALL)
+        );
+        runTime.setDeltaT(min(min(dtMax, 1.2*dt), maxDeltaT));
+        Info<< "deltaT = " << runTime.deltaTValue() << endl;
+    }
+    else if (CoPerDt*dt > maxCo || DiPerDt*dt > maxDi)
+    {
+        WarningInFunction
+            << "deltaT " << dt << " exceeds the stability limits maxCo "
+            << maxCo << " / maxDi " << maxDi << endl;
+    }
+}

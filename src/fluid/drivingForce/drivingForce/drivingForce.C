@@ -1,0 +1,119 @@
+/*---------------------------------------------------------------------------*\
+    drivingForce: uniform body force driving a periodic channel
+\*---------------------------------------------------------------------------*/
+
+#include "drivingForce.H"
+#include "Time.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(drivingForce, 0);
+    defineRunTimeSelectionTable(drivingForce, dictionary);
+}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+Foam::vector Foam::drivingForce::bulkVelocity(const volVectorField& U) const
+{
+    return gSum(mesh_.V()*U.primitiveField())/gSum(mesh_.V());
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::drivingForce::drivingForce(const fvMesh& mesh, const dictionary& dict)
+:
+    mesh_(mesh),
+    coeffs_(dict.subDict(dict.get<word>("type") + "Coeffs")),
+    gradP_(Zero),
+    stepImpulse_(Zero),
+    stepTime_(0)
+{
+    // State saved at the start time by an earlier run
+    IOdictionary state
+    (
+        IOobject
+        (
+            "drivingForceProperties",
+            mesh.time().timeName(),
+            "uniform",
+            mesh,
+            IOobject::READ_IF_PRESENT,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    if (state.found("gradP"))
+    {
+        gradP_ = state.get<vector>("gradP");
+        Info<< "drivingForce: restarting with gradP " << gradP_ << endl;
+    }
+
+    if (Pstream::master())
+    {
+        const fileName dir
+        (
+            mesh.time().globalPath()/"postProcessing"/"drivingForce"
+           /mesh.time().timeName()
+        );
+        mkDir(dir);
+        file_.reset(new OFstream(dir/"drivingForce.dat"));
+        file_().precision(12);
+        file_()
+            << "# Time  gradPx gradPy gradPz (step average, m/s^2)"
+            << "  Ubulkx Ubulky Ubulkz (m/s)" << endl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::drivingForce::correct(volVectorField& U, const scalar stageDt)
+{
+    stepImpulse_ += stageDt*gradP_;
+    stepTime_ += stageDt;
+}
+
+
+void Foam::drivingForce::write(const volVectorField& U)
+{
+    const vector mean(stepTime_ > 0 ? stepImpulse_/stepTime_ : gradP_);
+    const vector Ub(bulkVelocity(U));
+    stepImpulse_ = Zero;
+    stepTime_ = 0;
+
+    Info<< "drivingForce: gradP " << mean << " Ubulk " << Ub << endl;
+
+    if (file_.valid())
+    {
+        file_()
+            << mesh_.time().timeName() << tab
+            << mean.x() << tab << mean.y() << tab << mean.z() << tab
+            << Ub.x() << tab << Ub.y() << tab << Ub.z() << endl;
+    }
+
+    if (mesh_.time().writeTime())
+    {
+        IOdictionary state
+        (
+            IOobject
+            (
+                "drivingForceProperties",
+                mesh_.time().timeName(),
+                "uniform",
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            )
+        );
+        state.add("gradP", gradP_);
+        state.regIOobject::write();
+    }
+}
+
+
+// ************************************************************************* //

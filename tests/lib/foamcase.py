@@ -1,0 +1,210 @@
+"""Helpers of the test suite: write small OpenFOAM cases, run tools, read fields.
+
+Pure standard-library Python, so that the suite runs wherever the build does.
+"""
+import math
+import os
+import re
+import shutil
+import subprocess
+import time
+
+PROJECT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+WORK = os.path.join(PROJECT, "tests", "work")
+
+HEADER = """FoamFile
+{{
+    version 2.0;
+    format ascii;
+    class {cls};
+    object {obj};
+}}
+"""
+
+
+def write(case, rel, body, cls="dictionary"):
+    path = os.path.join(case, rel)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(HEADER.format(cls=cls, obj=os.path.basename(rel)) + body)
+
+
+def new_case(name):
+    case = os.path.join(WORK, name)
+    shutil.rmtree(case, ignore_errors=True)
+    os.makedirs(case)
+    return case
+
+
+class RunError(Exception):
+    pass
+
+
+def run(case, cmd, log, np=1, check=True):
+    """Run an OpenFOAM command in case (in parallel when np > 1); return its output."""
+    if np > 1:
+        cmd = ["mpirun", "-np", str(np)] + cmd + ["-parallel"]
+    start = time.time()
+    env = dict(os.environ, PWD=os.path.abspath(case))
+    proc = subprocess.run(cmd, cwd=case, env=env, stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, text=True)
+    with open(os.path.join(case, "log." + log), "w") as f:
+        f.write(proc.stdout)
+    if check and proc.returncode != 0:
+        raise RunError("%s failed (exit %d) in %s:\n%s" % (
+            " ".join(cmd), proc.returncode, case, proc.stdout[-3000:]))
+    proc.wall = time.time() - start
+    return proc
+
+
+def block_mesh_dict(n, L, patches, grading=(1, 1, 1)):
+    """One box block [0,L]; patches maps side ('xmin', ...) to (name, type)."""
+    Lx, Ly, Lz = L
+    verts = [(0, 0, 0), (Lx, 0, 0), (Lx, Ly, 0), (0, Ly, 0),
+             (0, 0, Lz), (Lx, 0, Lz), (Lx, Ly, Lz), (0, Ly, Lz)]
+    sides = {"xmin": "(0 4 7 3)", "xmax": "(1 2 6 5)", "ymin": "(0 1 5 4)",
+             "ymax": "(3 7 6 2)", "zmin": "(0 3 2 1)", "zmax": "(4 5 6 7)"}
+    partner = {"xmin": "xmax", "xmax": "xmin", "ymin": "ymax", "ymax": "ymin",
+               "zmin": "zmax", "zmax": "zmin"}
+    bnd = []
+    for side, (name, typ) in patches.items():
+        extra = ""
+        if typ == "cyclic":
+            extra = " neighbourPatch %s;" % patches[partner[side]][0]
+        bnd.append("    %s { type %s;%s faces (%s); }" % (name, typ, extra, sides[side]))
+    return ("vertices (%s);\n" % " ".join("(%r %r %r)" % v for v in verts)
+            + "blocks ( hex (0 1 2 3 4 5 6 7) (%d %d %d) simpleGrading (%r %r %r) );\n"
+            % (tuple(n) + tuple(grading))
+            + "boundary (\n%s\n);\n" % "\n".join(bnd))
+
+
+def channel_patches(top="wall", z="cyclic"):
+    """Periodic x, wall bottom, wall or slip top, cyclic or empty z."""
+    return {"xmin": ("xmin", "cyclic"), "xmax": ("xmax", "cyclic"),
+            "ymin": ("bottom", "wall"), "ymax": ("top", "wall" if top == "wall" else "patch"),
+            "zmin": ("zmin", z), "zmax": ("zmax", z)}
+
+
+def control_dict(endTime, deltaT, writeInterval=None, extra="", application="ibmDemFoam"):
+    w = writeInterval if writeInterval is not None else endTime
+    return """application {app};
+startFrom latestTime; startTime 0; stopAt endTime; endTime {end!r};
+deltaT {dt!r}; writeControl adjustableRunTime; writeInterval {w!r};
+purgeWrite 0; writeFormat ascii; writePrecision 17; writeCompression off;
+timeFormat general; timePrecision 12; runTimeModifiable false;
+{extra}
+""".format(app=application, end=endTime, dt=deltaT, w=w, extra=extra)
+
+
+FV_SCHEMES = """ddtSchemes { default Euler; }
+gradSchemes { default Gauss linear; }
+divSchemes { default none; div(phi,U) Gauss linear; }
+laplacianSchemes { default Gauss linear corrected; }
+interpolationSchemes { default linear; }
+snGradSchemes { default corrected; }
+"""
+
+
+def fv_solution(viscous="crankNicolson", p_tol=1e-12, p_solver="PCG"):
+    psolver = {
+        "PCG": "solver PCG; preconditioner DIC;",
+        "GAMG": "solver GAMG; smoother GaussSeidel;",
+    }[p_solver]
+    return """solvers
+{
+    p { %s tolerance %r; relTol 0; maxIter 5000; }
+    U { solver PCG; preconditioner DIC; tolerance 1e-14; relTol 0; }
+}
+RK3 { viscousScheme %s; pRefCell 0; pRefValue 0; }
+""" % (psolver, p_tol, viscous)
+
+
+def field_file(dims, value, patches, kind="vector"):
+    """A uniform volField with the boundary types for each patch type."""
+    cls = "volVectorField" if kind == "vector" else "volScalarField"
+    bf = []
+    for name, typ in patches.values():
+        if typ in ("cyclic", "empty"):
+            bf.append("    %s { type %s; }" % (name, typ))
+        elif kind == "vector" and typ == "wall":
+            bf.append("    %s { type noSlip; }" % name)
+        elif kind == "vector":
+            bf.append("    %s { type slip; }" % name)
+        else:
+            bf.append("    %s { type zeroGradient; }" % name)
+    body = "dimensions %s;\ninternalField %s;\nboundaryField\n{\n%s\n}\n" % (
+        dims, value, "\n".join(bf))
+    return cls, body
+
+
+def write_fields(case, patches, U="uniform (0 0 0)"):
+    cls, body = field_file("[0 1 -1 0 0 0 0]", U, patches, "vector")
+    write(case, "0/U", body, cls)
+    cls, body = field_file("[0 2 -2 0 0 0 0]", "uniform 0", patches, "scalar")
+    write(case, "0/p", body, cls)
+
+
+def vector_list(values):
+    return "nonuniform List<vector>\n%d\n(\n%s\n)" % (
+        len(values), "\n".join("(%.17g %.17g %.17g)" % tuple(v) for v in values))
+
+
+def read_internal(case, time_name, field):
+    """internalField of a volField as a list of floats or of 3-tuples."""
+    with open(os.path.join(case, time_name, field)) as f:
+        text = f.read()
+    m = re.search(r"internalField\s+(uniform|nonuniform)", text)
+    rest = text[m.end():]
+    if m.group(1) == "uniform":
+        raise ValueError("uniform internalField in %s/%s" % (time_name, field))
+    rest = rest[rest.index("\n", rest.index(">") if ">" in rest[:40] else 0):]
+    start = rest.index("(")
+    n = int(rest[:start].split()[-1])
+    body = rest[start + 1:]
+    if body.lstrip().startswith("("):
+        vals = re.findall(r"\(([^()]*)\)", body)[:n]
+        return [tuple(float(x) for x in v.split()) for v in vals]
+    return [float(x) for x in body[:body.index(")")].split()[:n]]
+
+
+def latest_time(case):
+    times = []
+    for d in os.listdir(case):
+        try:
+            times.append((float(d), d))
+        except ValueError:
+            pass
+    return max(times)[1]
+
+
+def cell_centres(n, L):
+    """Cell centres of a single-block mesh in blockMesh order (x fastest)."""
+    h = [L[d] / n[d] for d in range(3)]
+    return [((i + 0.5) * h[0], (j + 0.5) * h[1], (k + 0.5) * h[2])
+            for k in range(n[2]) for j in range(n[1]) for i in range(n[0])]
+
+
+def l2_relative(values, exact):
+    num = sum((a - b) ** 2 for a, b in zip(values, exact))
+    den = sum(b ** 2 for b in exact)
+    return math.sqrt(num / den)
+
+
+def order(errors, ratio=2.0):
+    return [math.log(errors[i] / errors[i + 1]) / math.log(ratio)
+            for i in range(len(errors) - 1)]
+
+
+class Check:
+    """Collects named assertions; a test passes when all of them hold."""
+
+    def __init__(self, name):
+        self.name = name
+        self.failed = 0
+
+    def that(self, ok, what):
+        print("  %s %s" % ("ok  " if ok else "FAIL", what), flush=True)
+        self.failed += 0 if ok else 1
+
+    def done(self):
+        raise SystemExit(1 if self.failed else 0)
