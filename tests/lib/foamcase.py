@@ -208,3 +208,28 @@ class Check:
 
     def done(self):
         raise SystemExit(1 if self.failed else 0)
+
+
+def scalar_list(values):
+    return "nonuniform List<scalar>\n%d\n(\n%s\n)" % (
+        len(values), "\n".join("%.17g" % v for v in values))
+
+
+def periodic_box_patches(z="empty"):
+    return {"xmin": ("xmin", "cyclic"), "xmax": ("xmax", "cyclic"),
+            "ymin": ("ymin", "cyclic"), "ymax": ("ymax", "cyclic"),
+            "zmin": ("zmin", z), "zmax": ("zmax", z)}
+
+
+def constant_dicts(case, nu, driving):
+    """transportProperties and drivingForceProperties; driving is
+    ('flowRate', Ubar) or ('gradP', (gx, gy, gz))."""
+    write(case, "constant/transportProperties", "nu [0 2 -1 0 0 0 0] %r;\n" % nu)
+    kind, value = driving
+    if kind == "flowRate":
+        body = ("type constantFlowRate;\n"
+                "constantFlowRateCoeffs { direction (1 0 0); Ubar %r; }\n" % value)
+    else:
+        body = ("type constantPressureGradient;\n"
+                "constantPressureGradientCoeffs { gradP (%r %r %r); }\n" % tuple(value))
+    write(case, "constant/drivingForceProperties", body)

@@ -4,21 +4,27 @@ const scalar alphak = lowStorageRK3::alpha[stage];
 const dimensionedScalar dt(runTime.deltaT());
 const dimensionedScalar dtk(2*alphak*dt);
 
-const volVectorField gradp(fvc::grad(p));
-const volVectorField N(fvc::div(phi, U));
+// Explicit right-hand side R(u^{k-1}): convection, and with explicit viscous
+// terms also diffusion, both with the Runge-Kutta weights gamma and zeta
+// (third order; stable for dt nu sum(1/h^2) up to about 0.6)
+const volVectorField R
+(
+    crankNicolson
+  ? volVectorField(-fvc::div(phi, U))
+  : volVectorField(nu*fvc::laplacian(U) - fvc::div(phi, U))
+);
 
 // Explicit terms but the pressure gradient, which is applied after the
-// viscous solve: the Helmholtz operator then never acts on grad(p), the
-// projection sees the same flux in either viscous scheme, and p needs no
+// viscous solve: the Helmholtz operator never acts on grad(p) (that
+// feedback made the wall-normal mean velocity unstable), and p needs no
 // -alpha dt nu lap(psi) correction (Brown, Cortez & Minion 2001).
 const volVectorField explicitTerms
 (
-    (crankNicolson ? alphak : 2*alphak)*nu*fvc::laplacian(U)
-  - lowStorageRK3::gamma[stage]*N
-  - lowStorageRK3::zeta[stage]*Nold
+    lowStorageRK3::gamma[stage]*R
+  + lowStorageRK3::zeta[stage]*Rold
   + 2*alphak*dimensionedVector("gradP", dimAcceleration, driving->value())
 );
-Nold = N;
+Rold = R;
 
 #include "forcing.H"
 
@@ -28,7 +34,7 @@ if (crankNicolson)
     (
         fvm::Sp(1/dt, U) - fvm::laplacian(alphak*nu, U)
      ==
-        U/dt + explicitTerms + fIbm
+        U/dt + alphak*nu*fvc::laplacian(U) + explicitTerms + fIbm
     );
     UEqn.solve();
 }
@@ -36,7 +42,7 @@ else
 {
     U += dt*(explicitTerms + fIbm);
 }
-U -= dtk*gradp;
+U -= dtk*fvc::grad(p);
 U.correctBoundaryConditions();
 
 driving->correct(U, dtk.value());

@@ -59,10 +59,10 @@ label pRefCell = 0;
 scalar pRefValue = 0;
 setRefCell(p, mesh.solutionDict().subDict("RK3"), pRefCell, pRefValue);
 
-// Convection of the stage before, N(u^{k-2})
-volVectorField Nold
+// Explicit right-hand side of the stage before, R(u^{k-2})
+volVectorField Rold
 (
-    IOobject("Nold", runTime.timeName(), mesh),
+    IOobject("Rold", runTime.timeName(), mesh),
     mesh,
     dimensionedVector(dimAcceleration, Zero)
 );

@@ -1,12 +1,11 @@
-// Stage projection: flux of u* with the old pressure gradient exchanged for
-// its face form (no checkerboard), a constant-coefficient Poisson equation
-// for the increment psi, then flux, velocity and pressure corrections.
+// Stage projection: the flux interpolated from u*, a constant-coefficient
+// Poisson equation for the increment psi, the flux made divergence-free with
+// the face gradient of psi, and the cell velocity corrected with the cell
+// gradient (on a uniform grid the reconstruction of the face corrections).
+// A Rhie-Chow-like exchange of the old pressure gradient would add an error
+// of order deltaT h^2 and make the scheme first order in time.
 {
-    surfaceScalarField phiStar
-    (
-        "phiStar",
-        fvc::flux(U + dtk*gradp) - dtk*fvc::snGrad(p)*mesh.magSf()
-    );
+    surfaceScalarField phiStar("phiStar", fvc::flux(U));
 
     fvScalarMatrix psiEqn(fvm::laplacian(psi) == fvc::div(phiStar)/dtk);
     psiEqn.setReference(pRefCell, 0);
@@ -20,6 +19,8 @@
     p += psi;
     p.correctBoundaryConditions();
 
-    Info<< "continuity: stage " << stage + 1 << " max|div(phi)|*deltaT = "
+    Info<< "continuity: stage " << stage + 1 << " max|div(phi)|*deltaT before "
+        << gMax(mag(fvc::div(phiStar))().primitiveField())*dt.value()
+        << " after "
         << gMax(mag(fvc::div(phi))().primitiveField())*dt.value() << endl;
 }
