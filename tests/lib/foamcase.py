@@ -233,3 +233,44 @@ def constant_dicts(case, nu, driving):
         body = ("type constantPressureGradient;\n"
                 "constantPressureGradientCoeffs { gradP (%r %r %r); }\n" % tuple(value))
     write(case, "constant/drivingForceProperties", body)
+
+
+def channel_case(name, n, L, top="wall", nu=1.0, Ubar=1.0, endTime=1.0, deltaT=0.01,
+                 viscous="crankNicolson", U0=None, control="", writeInterval=None,
+                 p_tol=1e-12, p_solver="PCG", decomposition=None):
+    """A periodic channel ibmDemFoam case, meshed; U0(x, y, z) -> initial velocity."""
+    patches = channel_patches(top=top)
+    case = new_case(name)
+    write(case, "system/blockMeshDict", block_mesh_dict(n, L, patches))
+    write(case, "system/controlDict", control_dict(endTime, deltaT, writeInterval, control))
+    write(case, "system/fvSchemes", FV_SCHEMES)
+    write(case, "system/fvSolution", fv_solution(viscous, p_tol, p_solver))
+    constant_dicts(case, nu, ("flowRate", Ubar))
+    U = "uniform (0 0 0)"
+    if U0 is not None:
+        U = vector_list([U0(*c) for c in cell_centres(n, L)])
+    write_fields(case, patches, U=U)
+    if decomposition:
+        method, parts = decomposition
+        nproc = parts[0] * parts[1] * parts[2]
+        write(case, "system/decomposeParDict",
+              "numberOfSubdomains %d;\nmethod %s;\ncoeffs { n (%d %d %d); }\n"
+              % ((nproc, method) + tuple(parts)))
+    run(case, ["blockMesh"], "blockMesh")
+    return case
+
+
+def perturbed_channel_flow(Ly, Lx, Lz, amp=0.2):
+    """Parabolic profile plus a smooth 3D perturbation; not divergence-free."""
+    def U0(x, y, z):
+        s = math.sin(math.pi * y / Ly)
+        return (1.5 * 4 * y * (Ly - y) / Ly ** 2 + amp * s * math.cos(2 * math.pi * z / Lz),
+                amp * s * math.sin(2 * math.pi * x / Lx),
+                amp * s * math.cos(2 * math.pi * x / Lx))
+    return U0
+
+
+def log_values(case, log, pattern):
+    """All floats captured by the regex's first group in log.<log>."""
+    with open(os.path.join(case, "log." + log)) as f:
+        return [float(m) for m in re.findall(pattern, f.read())]

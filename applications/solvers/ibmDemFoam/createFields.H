@@ -43,6 +43,10 @@ volVectorField U
     mesh
 );
 
+// Coupled patch values as written by decomposePar need not be current
+U.correctBoundaryConditions();
+p.correctBoundaryConditions();
+
 #include "createPhi.H"
 
 // Pressure increment of a stage's projection

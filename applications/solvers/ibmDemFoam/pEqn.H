@@ -7,6 +7,9 @@
 {
     surfaceScalarField phiStar("phiStar", fvc::flux(U));
 
+    // A zero initial guess keeps a restarted run identical to a continued one
+    psi = dimensionedScalar(psi.dimensions(), Zero);
+
     fvScalarMatrix psiEqn(fvm::laplacian(psi) == fvc::div(phiStar)/dtk);
     psiEqn.setReference(pRefCell, 0);
     psiEqn.solve(mesh.solver(p.name()));
