@@ -21,7 +21,7 @@ import gridcase as gc  # noqa: E402
 import foamcase as fc  # noqa: E402
 
 N3, L3 = (12, 6, 4), (3.0, 1.0, 2.0)
-N2, L2 = (12, 6, 1), (3.0, 1.0, 0.25)
+N2, L2 = (12, 6, 1), (3.0, 1.0, 0.1)
 ORIGIN = (-1.25, 0.5, 3.0)
 
 PATCHES3 = {"xmin": ("xmin", "cyclic"), "xmax": ("xmax", "cyclic"),

@@ -52,11 +52,15 @@ void Foam::cartesianGrid::check(const bool ok, const std::string& what)
     {
         if (!reasons[proci].empty())
         {
+            const std::string where
+            (
+                Pstream::parRun()
+              ? " (processor " + std::to_string(proci) + ")" : ""
+            );
             FatalErrorInFunction
                 << "The mesh is not one the cartesianGrid layer can handle"
-                << (Pstream::parRun() ? " (processor " : "")
-                << (Pstream::parRun() ? Foam::name(proci) + ")" : "")
-                << ":" << nl << "    " << reasons[proci].c_str() << nl
+                << where.c_str() << ":" << nl
+                << "    " << reasons[proci].c_str() << nl
                 << exit(FatalError);
         }
     }
@@ -213,8 +217,9 @@ void Foam::cartesianGrid::indexCells(const fvMesh& mesh)
         "its " + std::to_string(C.size()) + " cells do not fill their"
         " bounding box of " + std::to_string(cmptProduct(local.size))
       + " cells: the decomposition is not a box decomposition. Use method"
-        " simple or hierarchical in system/decomposeParDict"
-        " (scotch, metis and manual give irregular pieces)."
+        " simple or hierarchical in system/decomposeParDict, with processor"
+        " counts n that divide the cell count of each direction (scotch and"
+        " metis give irregular pieces)."
     );
 
     cellAt_.setSize(C.size(), -1);

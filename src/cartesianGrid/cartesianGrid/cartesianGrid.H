@@ -68,7 +68,8 @@ public:
     //- Marks a missing neighbour (a wall or an empty direction)
     static const label noNeighbour = -1;
 
-    //- Marks a face shared with several processors (boxes not aligned)
+    //- Marks a face not shared with exactly one box of the same extent
+    //  (several processors, or one whose box is not aligned with this one)
     static const label severalNeighbours = -2;
 
 

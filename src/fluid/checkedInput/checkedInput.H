@@ -16,6 +16,7 @@ Usage
 #define checkedInput_H
 
 #include "dictionary.H"
+#include <sstream>
 
 namespace Foam
 {
@@ -36,11 +37,14 @@ void checkRange
 {
     if (value > hi || value < lo || (openLo && value == lo))
     {
+        // Plain precision: the case may have raised the global one
+        std::ostringstream range;
+        range << "is " << value << "; allowed range is "
+            << (openLo ? "(" : "[") << lo << ", " << hi << "]";
+
         FatalIOErrorInFunction(dict)
             << "Keyword '" << key << "' in dictionary " << dict.name()
-            << " is " << value << "; allowed range is "
-            << (openLo ? "(" : "[") << lo << ", " << hi << "]"
-            << exit(FatalIOError);
+            << " " << range.str().c_str() << exit(FatalIOError);
     }
 }
 
