@@ -59,8 +59,8 @@ SOLVERS = ("ibmDemFoam", "pimpleFoam")
 BASELINE = "pimpleFoam"
 
 FULL = {"n": (128, 64, 64), "steps": 20, "short_steps": 2, "reps": 3, "ranks": (1, 2)}
-QUICK = {"n": (32, 16, 16), "steps": 12, "short_steps": 2, "reps": 3, "ranks": (1, 2)}
-SETUP_CHECK = {"n": (128, 64, 64), "steps": 2, "short_steps": 1, "reps": 1, "ranks": (1,)}
+QUICK = {"n": (32, 16, 16), "steps": 20, "short_steps": 2, "reps": 3, "ranks": (1, 2)}
+SETUP_CHECK = {"n": (128, 64, 64), "steps": 2, "short_steps": 0, "reps": 1, "ranks": (1,)}
 
 # ---------------------------------------------------------------------------
 # Case files
@@ -333,9 +333,9 @@ def main():
     if not 0 <= cfg["short_steps"] < cfg["steps"]:
         ap.error("need 0 <= --short-steps < --steps")
     full = cfg == FULL
-    tag = "fluid-baseline" if full else ("fluid-baseline-quick" if args.quick else
-                                         "fluid-baseline-setup-check" if args.setup_check
-                                         else "fluid-baseline-custom")
+    tag = ("fluid-baseline" if full else "fluid-baseline-quick" if cfg == QUICK
+           else "fluid-baseline-setup-check" if cfg == SETUP_CHECK
+           else "fluid-baseline-custom")
     output = args.output or (os.path.join(RESULTS, tag + ".json") if full
                              else os.path.join(BENCH_WORK, tag + ".json"))
     for tool in SOLVERS + ("blockMesh", "decomposePar", "mpirun"):
@@ -406,6 +406,9 @@ def main():
         "machine": {"cpu_count": os.cpu_count(), "cpu model": cpu_model(),
                     "platform": platform.platform()},
         "project commit": git_commit(),
+        "solver binaries": {s: shutil.which(s) for s in SOLVERS},
+        "OpenFOAM": "Debian's OpenFOAM v1912 packages (pimpleFoam, blockMesh, "
+                    "decomposePar); ibmDemFoam built against them with wmake",
         "case": {
             "mesh": {"cells": list(n), "total cells": cells,
                      "domain": fig(list(DOMAIN), "m (Lx Ly Lz), 4h x 2h x 2h, h = 1"),
@@ -415,7 +418,7 @@ def main():
             "nu": fig(NU, "m^2/s"), "bulk velocity": fig(UB, "m/s"),
             "bulk Reynolds number Ub h / nu": fig(UB * H / NU, "1"),
             "deltaT": fig(DT, "s"), "adjustTimeStep": False,
-            "initial field": initial_velocity.__doc__.strip().replace("\n    ", " "),
+            "initial field": " ".join(initial_velocity.__doc__.split()),
             "steps of long runs": steps, "steps of short runs": short,
             "simulated time of long runs": fig(steps * DT, "s"),
             "decomposition": "decomposePar simple (n 1 1) for n ranks; 1 rank: serial "

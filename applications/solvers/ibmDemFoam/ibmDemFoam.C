@@ -96,6 +96,8 @@ int main(int argc, char *argv[])
 
         runTime.write();
 
+        runTime.printExecutionTime(Info);
+
         #include "reportProgress.H"
     }
 
