@@ -74,6 +74,6 @@ volVectorField Rold
 autoPtr<drivingForce> driving(drivingForce::New(mesh));
 
 // Wall-clock bookkeeping of the progress line
-scalar progressClock = runTime.elapsedClockTime();
+clockTime progressClock;
 scalar progressSimTime = runTime.value();
 label progressStep = 0;

@@ -55,6 +55,7 @@ Usage
 #include "drivingForce.H"
 #include "lowStorageRK3.H"
 #include "checkedInput.H"
+#include "clockTime.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -2,8 +2,7 @@
 
 if (++progressStep % progressInterval == 0 || !runTime.run())
 {
-    const scalar clock = runTime.elapsedClockTime();
-    const scalar wall = max(clock - progressClock, SMALL);
+    const scalar wall = max(progressClock.timeIncrement(), SMALL);
     const scalar simRate = (runTime.value() - progressSimTime)/wall;
     const label steps = progressStep % progressInterval
       ? progressStep % progressInterval : progressInterval;
@@ -13,6 +12,5 @@ if (++progressStep % progressInterval == 0 || !runTime.run())
         << (runTime.endTime().value() - runTime.value())/max(simRate, VSMALL)
         << " s" << nl << endl;
 
-    progressClock = clock;
     progressSimTime = runTime.value();
 }
