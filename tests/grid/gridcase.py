@@ -9,34 +9,10 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
 import foamcase as fc  # noqa: E402
 
-SIDES = {"xmin": "(0 4 7 3)", "xmax": "(1 2 6 5)", "ymin": "(0 1 5 4)",
-         "ymax": "(3 7 6 2)", "zmin": "(0 3 2 1)", "zmax": "(4 5 6 7)"}
-PARTNER = {"xmin": "xmax", "xmax": "xmin", "ymin": "ymax", "ymax": "ymin",
-           "zmin": "zmax", "zmax": "zmin"}
-
-
-def block_mesh_dict(n, L, origin, patches, grading=(1, 1, 1)):
-    """One box block [origin, origin + L] with n cells."""
-    x0, y0, z0 = origin
-    x1, y1, z1 = (origin[d] + L[d] for d in range(3))
-    verts = [(x0, y0, z0), (x1, y0, z0), (x1, y1, z0), (x0, y1, z0),
-             (x0, y0, z1), (x1, y0, z1), (x1, y1, z1), (x0, y1, z1)]
-    bnd = []
-    for side, (name, typ) in patches.items():
-        extra = ""
-        if typ == "cyclic":
-            extra = " neighbourPatch %s;" % patches[PARTNER[side]][0]
-        bnd.append("    %s { type %s;%s faces (%s); }" % (name, typ, extra, SIDES[side]))
-    return ("vertices (%s);\n" % " ".join("(%r %r %r)" % v for v in verts)
-            + "blocks ( hex (0 1 2 3 4 5 6 7) (%d %d %d) simpleGrading (%r %r %r) );\n"
-            % (tuple(n) + tuple(grading))
-            + "boundary (\n%s\n);\n" % "\n".join(bnd))
-
-
 def make_case(name, n, L, origin, patches, grading=(1, 1, 1)):
     """A case in tests/work/grid-<name> with its mesh built."""
     case = fc.new_case("grid-" + name)
-    fc.write(case, "system/blockMeshDict", block_mesh_dict(n, L, origin, patches, grading))
+    fc.write(case, "system/blockMeshDict", fc.block_mesh_dict(n, L, patches, grading, origin))
     fc.write(case, "system/controlDict", fc.control_dict(1, 1, application="checkCartesianGrid"))
     fc.write(case, "system/fvSchemes", fc.FV_SCHEMES)
     fc.write(case, "system/fvSolution", fc.fv_solution())

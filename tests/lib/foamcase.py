@@ -57,11 +57,13 @@ def run(case, cmd, log, np=1, check=True):
     return proc
 
 
-def block_mesh_dict(n, L, patches, grading=(1, 1, 1)):
-    """One box block [0,L]; patches maps side ('xmin', ...) to (name, type)."""
-    Lx, Ly, Lz = L
-    verts = [(0, 0, 0), (Lx, 0, 0), (Lx, Ly, 0), (0, Ly, 0),
-             (0, 0, Lz), (Lx, 0, Lz), (Lx, Ly, Lz), (0, Ly, Lz)]
+def block_mesh_dict(n, L, patches, grading=(1, 1, 1), origin=(0, 0, 0)):
+    """One box block [origin, origin + L]; patches maps side ('xmin', ...)
+    to (name, type)."""
+    x0, y0, z0 = origin
+    x1, y1, z1 = (origin[d] + L[d] for d in range(3))
+    verts = [(x0, y0, z0), (x1, y0, z0), (x1, y1, z0), (x0, y1, z0),
+             (x0, y0, z1), (x1, y0, z1), (x1, y1, z1), (x0, y1, z1)]
     sides = {"xmin": "(0 4 7 3)", "xmax": "(1 2 6 5)", "ymin": "(0 1 5 4)",
              "ymax": "(3 7 6 2)", "zmin": "(0 3 2 1)", "zmax": "(4 5 6 7)"}
     partner = {"xmin": "xmax", "xmax": "xmin", "ymin": "ymax", "ymax": "ymin",

@@ -27,4 +27,3 @@ for (direction d = 0; d < 3; ++d)
     rSpacing[d] = grid.empty(d) ? 0 : 1/grid.spacing()[d];
 }
 
-#include "readRK3Controls.H"

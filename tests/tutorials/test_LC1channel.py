@@ -1,0 +1,35 @@
+"""The LC1 channel tutorial (no particles) runs serial and on 2 ranks, and its
+regression script passes: plane-averaged profile and driving gradient against
+laminar Poiseuille flow (the bounds live in the tutorial's validate)."""
+import os
+import shutil
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
+import foamcase as fc
+
+SOURCE = os.path.join(fc.PROJECT, "tutorials", "ibmDemFoam", "LC1channel")
+
+
+def main():
+    check = fc.Check("LC1channel")
+    for mode in ([], ["-parallel"]):
+        case = os.path.join(fc.WORK, "tutorial-LC1channel" + "".join(mode))
+        shutil.rmtree(case, ignore_errors=True)
+        shutil.copytree(SOURCE, case)
+        proc = subprocess.run(["./Allrun"] + mode, cwd=case, stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT, text=True)
+        print("  ./Allrun %s:\n    %s" % (" ".join(mode), proc.stdout.strip().replace("\n", "\n    ")))
+        check.that(proc.returncode == 0 and "PASS" in proc.stdout,
+                   "Allrun %s: runs and validates" % " ".join(mode))
+        check.that(os.path.isfile(os.path.join(case, "validation.json")),
+                   "Allrun %s: validation.json written" % " ".join(mode))
+        subprocess.run(["./Allclean"], cwd=case)
+        left = sorted(os.listdir(case))
+        check.that(left == sorted(os.listdir(SOURCE)), "Allclean restores the case (%s)" % left)
+    check.done()
+
+
+if __name__ == "__main__":
+    main()
