@@ -101,9 +101,9 @@ divSchemes
     div(phi,U) Gauss linear;
     div((nuEff*dev2(T(grad(U))))) Gauss linear;
 }
-laplacianSchemes { default Gauss linear corrected; }
+laplacianSchemes { default Gauss linear orthogonal; }
 interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
+snGradSchemes { default orthogonal; }
 """
 
 SETTINGS = {
@@ -115,7 +115,7 @@ SETTINGS = {
         "U": "PCG, preconditioner DIC, tolerance %g, relTol 0 (3 Helmholtz solves "
              "per step)" % U_TOL,
         "flow rate": "constant/drivingForceProperties: constantFlowRate, Ubar %g" % UB,
-        "fvSchemes": "Gauss linear / linear / corrected (ddt unused)",
+        "fvSchemes": "Gauss linear / linear / orthogonal (ddt unused)",
     },
     "pimpleFoam": {
         "algorithm": "PIMPLE, nOuterCorrectors 1, nCorrectors 2, "
@@ -128,7 +128,7 @@ SETTINGS = {
         "flow rate": "constant/fvOptions: meanVelocityForce, selectionMode all, "
                      "Ubar (%g 0 0)" % UB,
         "fvSchemes": "ddt backward, div(phi,U) Gauss linear, laplacian Gauss linear "
-                     "corrected, interpolation linear",
+                     "orthogonal, interpolation linear",
     },
 }
 

@@ -101,9 +101,9 @@ timeFormat general; timePrecision 12; runTimeModifiable false;
 FV_SCHEMES = """ddtSchemes { default Euler; }
 gradSchemes { default Gauss linear; }
 divSchemes { default none; div(phi,U) Gauss linear; }
-laplacianSchemes { default Gauss linear corrected; }
+laplacianSchemes { default Gauss linear orthogonal; }
 interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
+snGradSchemes { default orthogonal; }
 """
 
 
