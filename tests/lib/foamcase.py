@@ -87,15 +87,17 @@ def channel_patches(top="wall", z="cyclic"):
             "zmin": ("zmin", z), "zmax": ("zmax", z)}
 
 
-def control_dict(endTime, deltaT, writeInterval=None, extra="", application="ibmDemFoam"):
+def control_dict(endTime, deltaT, writeInterval=None, extra="", application="ibmDemFoam",
+                 writeControl="adjustableRunTime"):
     w = writeInterval if writeInterval is not None else endTime
     return """application {app};
 startFrom latestTime; startTime 0; stopAt endTime; endTime {end!r};
-deltaT {dt!r}; writeControl adjustableRunTime; writeInterval {w!r};
+deltaT {dt!r}; writeControl {wc}; writeInterval {w!r};
 purgeWrite 0; writeFormat ascii; writePrecision 17; writeCompression off;
 timeFormat general; timePrecision 12; runTimeModifiable false;
+libs ("libfftPoisson.so");
 {extra}
-""".format(app=application, end=endTime, dt=deltaT, w=w, extra=extra)
+""".format(app=application, end=endTime, dt=deltaT, w=w, extra=extra, wc=writeControl)
 
 
 FV_SCHEMES = """ddtSchemes { default Euler; }
@@ -111,6 +113,7 @@ def fv_solution(viscous="crankNicolson", p_tol=1e-12, p_solver="PCG"):
     psolver = {
         "PCG": "solver PCG; preconditioner DIC;",
         "GAMG": "solver GAMG; smoother GaussSeidel;",
+        "FFT": "solver FFT;",
     }[p_solver]
     return """solvers
 {

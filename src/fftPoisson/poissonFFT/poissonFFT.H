@@ -1,0 +1,114 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::poissonFFT
+
+Description
+    Direct solver of the constant-coefficient 7-point Laplacian
+        cx (x_{i-1} - 2x + x_{i+1}) + cy (...)_j + cz (...)_k = b
+    on a cartesianGrid that is periodic in x and z (or one cell thick
+    there): real-to-complex FFTs in x and z, then one tridiagonal solve in y
+    per wavenumber pair (Neumann rows at walls, cyclic when y is periodic).
+
+    Parallel for every box decomposition the grid layer accepts: the field
+    is moved from the processor boxes to y-slabs (whole x-z planes), planes
+    are transformed, the spectrum is moved to columns (whole y lines of a
+    range of wavenumbers), and back.  Each move is one exchange through
+    Pstream.  FFTW plans are made once per mesh and reused.
+
+    Solutions are fixed up to a constant: the caller sets the level.
+
+Usage
+    \verbatim
+    const poissonFFT& fft = poissonFFT::New(mesh);
+    fft.solve(vector(cx, cy, cz), b, x);   // b, x: local cell fields
+    \endverbatim
+
+SourceFiles
+    poissonFFT.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef poissonFFT_H
+#define poissonFFT_H
+
+#include "cartesianGrid.H"
+#include <complex>
+#include <fftw3.h>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class poissonFFT
+:
+    public MeshObject<fvMesh, TopologicalMeshObject, poissonFFT>
+{
+    typedef std::complex<double> complex;
+
+    // Private data
+
+        const cartesianGrid& grid_;
+
+        //- Global counts; Nxh = Nx/2 + 1 complex values per x line
+        const label Nx_, Ny_, Nz_, Nxh_;
+
+        //- This processor's y-slab [J0, J1) and column range [C0, C1)
+        label J0_, J1_, C0_, C1_;
+
+        //- Slab data (planes of Nz x Nx reals) and their spectrum
+        mutable List<double> slab_;
+        mutable List<complex> spectrum_;
+
+        //- Columns: nCols x Ny complex values, y fastest
+        mutable List<complex> columns_;
+
+        fftw_plan forward_;
+        fftw_plan backward_;
+
+
+    // Private Member Functions
+
+        static label share(label n, label nProcs, label proci);
+
+        //- Processor boxes <-> y-slabs; toSlabs false: the reverse
+        void moveBoxesSlabs(scalarField& field, bool toSlabs) const;
+
+        //- Slabs' spectrum <-> columns; toColumns false: the reverse
+        void moveSlabsColumns(bool toColumns) const;
+
+        //- Tridiagonal solve of every local column
+        void solveColumns(const vector& coeffs) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("poissonFFT");
+
+
+    // Constructors
+
+        explicit poissonFFT(const fvMesh& mesh);
+
+
+    //- Destructor
+    virtual ~poissonFFT();
+
+
+    // Member Functions
+
+        //- Solve for x given b (both local cell fields); the mean of b is
+        //  removed first and the zero-mean solution returned
+        void solve(const vector& coeffs, const scalarField& b, scalarField& x)
+            const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
