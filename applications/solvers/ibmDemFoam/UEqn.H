@@ -1,5 +1,10 @@
 // Stage momentum step: explicit terms of u^{k-1}, forcing, viscous update
 
+if (stage == 0)
+{
+    sectionClock.timeIncrement();   // time outside the stages is not timed
+}
+
 const scalar alphak = lowStorageRK3::alpha[stage];
 const dimensionedScalar dt(runTime.deltaT());
 const dimensionedScalar dtk(2*alphak*dt);
@@ -25,6 +30,9 @@ const volVectorField explicitTerms
   + 2*alphak*dimensionedVector("gradP", dimAcceleration, driving->value())
 );
 Rold = R;
+section(0);
+
+section(5);
 
 #include "forcing.H"
 
@@ -46,3 +54,4 @@ U -= dtk*fvc::grad(p);
 U.correctBoundaryConditions();
 
 driving->correct(U, dtk.value());
+section(1);

@@ -73,6 +73,19 @@ volVectorField Rold
 
 autoPtr<drivingForce> driving(drivingForce::New(mesh));
 
+// Wall-clock time of the parts of a stage, reported at the end
+const wordList sectionNames
+({
+    "explicit terms", "momentum solve", "flux and divergence",
+    "Poisson solve", "corrections", "other"
+});
+scalarList sectionTime(sectionNames.size(), Zero);
+clockTime sectionClock;
+auto section = [&](const label i)
+{
+    sectionTime[i] += sectionClock.timeIncrement();
+};
+
 // Wall-clock bookkeeping of the progress line
 clockTime progressClock;
 scalar progressSimTime = runTime.value();

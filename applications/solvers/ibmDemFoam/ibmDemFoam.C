@@ -56,6 +56,7 @@ Usage
 #include "lowStorageRK3.H"
 #include "checkedInput.H"
 #include "clockTime.H"
+#include "platformTuning.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -66,6 +67,8 @@ int main(int argc, char *argv[])
         "Particle-resolved DNS of sediment transport: Runge-Kutta"
         " fractional-step channel flow on a uniform Cartesian grid."
     );
+
+    platformTuning::keepLargeAllocations();
 
     #include "postProcess.H"
 
@@ -101,6 +104,8 @@ int main(int argc, char *argv[])
 
         #include "reportProgress.H"
     }
+
+    #include "reportTiming.H"
 
     Info<< "End\n" << endl;
 

@@ -6,13 +6,16 @@
 // of order deltaT h^2 and make the scheme first order in time.
 {
     surfaceScalarField phiStar("phiStar", fvc::flux(U));
+    const volScalarField divPhiStar(fvc::div(phiStar));
 
     // A zero initial guess keeps a restarted run identical to a continued one
     psi = dimensionedScalar(psi.dimensions(), Zero);
 
-    fvScalarMatrix psiEqn(fvm::laplacian(psi) == fvc::div(phiStar)/dtk);
+    fvScalarMatrix psiEqn(fvm::laplacian(psi) == divPhiStar/dtk);
     psiEqn.setReference(pRefCell, 0);
+    section(2);
     psiEqn.solve(mesh.solver(p.name()));
+    section(3);
 
     phi = phiStar - dtk*psiEqn.flux();
 
@@ -23,7 +26,8 @@
     p.correctBoundaryConditions();
 
     Info<< "continuity: stage " << stage + 1 << " max|div(phi)|*deltaT before "
-        << gMax(mag(fvc::div(phiStar))().primitiveField())*dt.value()
+        << gMax(mag(divPhiStar)().primitiveField())*dt.value()
         << " after "
         << gMax(mag(fvc::div(phi))().primitiveField())*dt.value() << endl;
+    section(4);
 }

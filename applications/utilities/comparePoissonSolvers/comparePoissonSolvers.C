@@ -28,6 +28,7 @@ Usage
 #include "fvCFD.H"
 #include "cartesianGrid.H"
 #include "clockTime.H"
+#include "platformTuning.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -38,6 +39,8 @@ int main(int argc, char *argv[])
     argList::addOption("repeat", "N", "timed solves per solver (default 3)");
     argList::addOption("seed", "N", "seed of the right-hand side (default 1)");
     argList::noFunctionObjects();
+
+    platformTuning::keepLargeAllocations();
 
     #include "setRootCase.H"
     #include "createTime.H"

@@ -28,7 +28,7 @@ namespace
 
 Foam::vector Foam::FFTSolver::stencil
 (
-    const cartesianGrid& grid,
+    const poissonFFT& fft,
     label& refCell,
     scalar& refExcess
 ) const
@@ -38,29 +38,25 @@ Foam::vector Foam::FFTSolver::stencil
     const labelUList& u = A.lduAddr().upperAddr();
     const scalarField& upper = A.upper();
     const scalarField& diag = A.diag();
-    const polyBoundaryMesh& patches =
-        refCast<const fvMesh>(A.mesh().thisDb()).boundaryMesh();
+    const labelList& faceDir = fft.faceDirections();
+    const labelList& patchDir = fft.patchDirections();
 
-    // Off-diagonal coefficient of each connection, with its direction
+    // Off-diagonal coefficient of each connection, by direction
     scalarField rowSum(diag);
-    vector cMax(Zero), cMin(vector::uniform(GREAT));
-    auto add = [&](const label d, const scalar c)
-    {
-        cMax[d] = max(cMax[d], c);
-        cMin[d] = min(cMin[d], c);
-    };
+    vector cMax(vector::uniform(-GREAT)), cMin(vector::uniform(GREAT));
 
     forAll(upper, facei)
     {
-        const labelVector step(grid.ijk(u[facei]) - grid.ijk(l[facei]));
-        const label d = step.x() ? 0 : (step.y() ? 1 : 2);
-        add(d, upper[facei]);
-        if (!A.symmetric() && mag(A.lower()[facei] - upper[facei]) > stencilTol*mag(upper[facei]))
-        {
-            add(d, -GREAT);
-        }
-        rowSum[l[facei]] += upper[facei];
-        rowSum[u[facei]] += upper[facei];
+        const scalar c = upper[facei];
+        const label d = faceDir[facei];
+        cMax[d] = max(cMax[d], c);
+        cMin[d] = min(cMin[d], c);
+        rowSum[l[facei]] += c;
+        rowSum[u[facei]] += c;
+    }
+    if (!A.symmetric() && max(mag(A.lower() - upper)) > stencilTol*max(mag(upper)))
+    {
+        cMin = vector::uniform(-GREAT);
     }
     forAll(interfaces_, patchi)
     {
@@ -69,13 +65,14 @@ Foam::vector Foam::FFTSolver::stencil
             continue;
         }
         const labelUList& fc = interfaces_[patchi].interface().faceCells();
-        const vector& n = patches[patchi].faceAreas()[0];
-        const label d = findMax(cmptMag(n));
+        const scalarField& bou = interfaceBouCoeffs_[patchi];
+        const label d = patchDir[patchi];
         forAll(fc, facei)
         {
             // Amul subtracts the coupled coefficients
-            const scalar c = -interfaceBouCoeffs_[patchi][facei];
-            add(d, c);
+            const scalar c = -bou[facei];
+            cMax[d] = max(cMax[d], c);
+            cMin[d] = min(cMin[d], c);
             rowSum[fc[facei]] += c;
         }
     }
@@ -86,7 +83,11 @@ Foam::vector Foam::FFTSolver::stencil
     std::string bad;
     for (direction d = 0; d < 3; ++d)
     {
-        if (cMax[d] > 0 && cMax[d] - cMin[d] > stencilTol*cMax[d])
+        if (cMax[d] < cMin[d])
+        {
+            cMax[d] = 0;     // no connections in d: one cell across
+        }
+        else if (cMin[d] <= 0 || cMax[d] - cMin[d] > stencilTol*cMax[d])
         {
             bad = "its coefficients in direction " + std::to_string(d)
                 + " range from " + std::to_string(cMin[d]) + " to "
@@ -180,19 +181,31 @@ Foam::solverPerformance Foam::FFTSolver::solve
             << "The FFT solver solves finite-volume matrices only ("
             << fieldName_ << ")" << exit(FatalError);
     }
-    const cartesianGrid& grid = cartesianGrid::New(*meshPtr);
     const poissonFFT& fft = poissonFFT::New(*meshPtr);
 
     solverPerformance perf(typeName, fieldName_);
 
     label refCell;
     scalar refExcess;
-    const vector coeffs(stencil(grid, refCell, refExcess));
+    const vector coeffs(stencil(fft, refCell, refExcess));
 
-    scalarField Apsi(psi.size()), tmp(psi.size());
-    matrix_.Amul(Apsi, psi, interfaceBouCoeffs_, interfaces_, cmpt);
-    const scalar normFactor = this->normFactor(psi, source, Apsi, tmp);
-    perf.initialResidual() = gSumMag(scalarField(source - Apsi), matrix().mesh().comm())/normFactor;
+    // Initial residual as OpenFOAM's solvers normalise it; with the usual
+    // zero initial guess A psi = 0 and the norm is that of the source
+    scalarField Apsi(psi.size(), Zero);
+    scalar normFactor;
+    const label comm = matrix().mesh().comm();
+    if (gMax(mag(psi)()) > 0)
+    {
+        scalarField tmp(psi.size());
+        matrix_.Amul(Apsi, psi, interfaceBouCoeffs_, interfaces_, cmpt);
+        normFactor = this->normFactor(psi, source, Apsi, tmp);
+        perf.initialResidual() = gSumMag(scalarField(source - Apsi), comm)/normFactor;
+    }
+    else
+    {
+        normFactor = gSumMag(source, comm) + solverPerformance::small_;
+        perf.initialResidual() = (normFactor - solverPerformance::small_)/normFactor;
+    }
 
     // The reference row carries diag*value in the source: take it out
     // (the rest of the source sums to zero) and restore the level after
@@ -222,7 +235,7 @@ Foam::solverPerformance Foam::FFTSolver::solve
     psi += shift;
 
     matrix_.Amul(Apsi, psi, interfaceBouCoeffs_, interfaces_, cmpt);
-    perf.finalResidual() = gSumMag(scalarField(source - Apsi), matrix().mesh().comm())/normFactor;
+    perf.finalResidual() = gSumMag(scalarField(source - Apsi), comm)/normFactor;
     perf.nIterations() = 1;
     perf.checkConvergence(tolerance_, relTol_);
 

@@ -46,8 +46,7 @@ SourceFiles
 namespace Foam
 {
 
-class fvMesh;
-class cartesianGrid;
+class poissonFFT;
 
 class FFTSolver
 :
@@ -60,7 +59,7 @@ class FFTSolver
         //  uniform stencil
         vector stencil
         (
-            const cartesianGrid& grid,
+            const poissonFFT& fft,
             label& refCell,
             scalar& refExcess
         ) const;

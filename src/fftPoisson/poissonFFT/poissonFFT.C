@@ -373,6 +373,24 @@ Foam::poissonFFT::poissonFFT(const fvMesh& mesh)
     C0_ = share(Nz_*Nxh_, nProcs, me);
     C1_ = share(Nz_*Nxh_, nProcs, me + 1);
 
+    const labelUList& l = mesh.lduAddr().lowerAddr();
+    const labelUList& u = mesh.lduAddr().upperAddr();
+    faceDir_.setSize(l.size());
+    forAll(l, facei)
+    {
+        const labelVector step(grid_.ijk(u[facei]) - grid_.ijk(l[facei]));
+        faceDir_[facei] = step.x() ? 0 : (step.y() ? 1 : 2);
+    }
+    patchDir_.setSize(mesh.boundaryMesh().size(), -1);
+    forAll(mesh.boundaryMesh(), patchi)
+    {
+        const polyPatch& pp = mesh.boundaryMesh()[patchi];
+        if (pp.size())
+        {
+            patchDir_[patchi] = findMax(cmptMag(pp.faceAreas()[0]));
+        }
+    }
+
     const label nPlanes = J1_ - J0_;
     slab_.setSize(nPlanes*Nz_*Nx_);
     spectrum_.setSize(nPlanes*Nz_*Nxh_);

@@ -66,6 +66,10 @@ class poissonFFT
         fftw_plan forward_;
         fftw_plan backward_;
 
+        //- Direction (0, 1, 2) of each internal face and of each patch
+        labelList faceDir_;
+        labelList patchDir_;
+
 
     // Private Member Functions
 
@@ -97,6 +101,18 @@ public:
 
 
     // Member Functions
+
+        //- Direction (0, 1, 2) of each internal face
+        const labelList& faceDirections() const
+        {
+            return faceDir_;
+        }
+
+        //- Normal direction of each patch (-1 for an empty patch here)
+        const labelList& patchDirections() const
+        {
+            return patchDir_;
+        }
 
         //- Solve for x given b (both local cell fields); the mean of b is
         //  removed first and the zero-mean solution returned
