@@ -67,13 +67,19 @@ SETUP_CHECK = {"n": (128, 64, 64), "steps": 2, "short_steps": 0, "reps": 1, "ran
 
 GAMG = "solver GAMG; smoother GaussSeidel; tolerance %r; relTol 0; maxIter 1000;" % P_TOL
 
-IBM_FV_SOLUTION = """solvers
+FFT = "solver FFT; tolerance %r; relTol 0;" % P_TOL
+IBM_P_SOLVERS = {"GAMG": GAMG, "FFT": FFT}
+IBM_P_SOLVER = "GAMG"               # --p-solver FFT: the fluid-step benchmark
+
+
+def ibm_fv_solution():
+    return """solvers
 {
     p { %s }
     U { solver PCG; preconditioner DIC; tolerance %r; relTol 0; }
 }
 RK3 { viscousScheme crankNicolson; pRefCell 0; pRefValue 0; }
-""" % (GAMG, U_TOL)
+""" % (IBM_P_SOLVERS[IBM_P_SOLVER], U_TOL)
 
 PIMPLE_FV_SOLUTION = """solvers
 {
@@ -174,7 +180,9 @@ writeControl timeStep; writeInterval 100000000; purgeWrite 0;
 writeFormat binary; writePrecision 12; writeCompression off;
 timeFormat general; timePrecision 12; runTimeModifiable false;
 progressInterval 100000000;
-""" % (solver, round(steps * DT, 12), DT)
+%s
+""" % (solver, round(steps * DT, 12), DT,
+       'libs ("libfftPoisson.so");' if solver == "ibmDemFoam" else "")
 
 
 def decompose_dict(ranks):
@@ -209,7 +217,7 @@ def prepare(tag, n, ranks_list):
             fc.write(case, "system/decomposeParDict", decompose_dict(ranks))
             if solver == "ibmDemFoam":
                 fc.write(case, "system/fvSchemes", fc.FV_SCHEMES)
-                fc.write(case, "system/fvSolution", IBM_FV_SOLUTION)
+                fc.write(case, "system/fvSolution", ibm_fv_solution())
                 fc.write(case, "constant/transportProperties",
                          "nu [0 2 -1 0 0 0 0] %r;\n" % NU)
                 fc.write(case, "constant/drivingForceProperties",
@@ -324,7 +332,14 @@ def main():
     ap.add_argument("--reps", type=int, help="repetitions per configuration")
     ap.add_argument("--ranks", type=int, nargs="+", help="rank counts, e.g. 1 2")
     ap.add_argument("--output", help="JSON path (default: see module doc)")
+    ap.add_argument("--p-solver", choices=sorted(IBM_P_SOLVERS), default="GAMG",
+                    help="ibmDemFoam's Poisson solver; FFT writes fluid-step.json")
     args = ap.parse_args()
+    global IBM_P_SOLVER
+    IBM_P_SOLVER = args.p_solver
+    SETTINGS["ibmDemFoam"]["p"] = (
+        "FFT (direct), tolerance %g reported against" % P_TOL if IBM_P_SOLVER == "FFT"
+        else SETTINGS["ibmDemFoam"]["p"])
 
     cfg = dict(QUICK if args.quick else SETUP_CHECK if args.setup_check else FULL)
     for key in ("steps", "short_steps", "reps", "ranks"):
@@ -333,9 +348,10 @@ def main():
     if not 0 <= cfg["short_steps"] < cfg["steps"]:
         ap.error("need 0 <= --short-steps < --steps")
     full = cfg == FULL
-    tag = ("fluid-baseline" if full else "fluid-baseline-quick" if cfg == QUICK
-           else "fluid-baseline-setup-check" if cfg == SETUP_CHECK
-           else "fluid-baseline-custom")
+    name = "fluid-step" if IBM_P_SOLVER == "FFT" else "fluid-baseline"
+    tag = (name if full else name + "-quick" if cfg == QUICK
+           else name + "-setup-check" if cfg == SETUP_CHECK
+           else name + "-custom")
     output = args.output or (os.path.join(RESULTS, tag + ".json") if full
                              else os.path.join(BENCH_WORK, tag + ".json"))
     for tool in SOLVERS + ("blockMesh", "decomposePar", "mpirun"):
@@ -400,7 +416,7 @@ def main():
 
     hx, hy, hz = (DOMAIN[d] / n[d] for d in range(3))
     report = {
-        "benchmark": "fluid baseline: ibmDemFoam vs Debian's OpenFOAM v1912 pimpleFoam",
+        "benchmark": "%s: ibmDemFoam (Poisson solver %s) vs Debian's OpenFOAM v1912 pimpleFoam" % (name, IBM_P_SOLVER),
         "configuration": "full" if full else tag,
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "machine": {"cpu_count": os.cpu_count(), "cpu model": cpu_model(),
