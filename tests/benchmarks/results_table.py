@@ -1,0 +1,53 @@
+#!/usr/bin/env python3
+"""Print the README's results table (markdown) from tests/results/*.json."""
+import json
+import os
+
+RESULTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "results")
+
+
+def load(name):
+    path = os.path.join(RESULTS, name + ".json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
+def fluid_rows(name, label):
+    d = load(name)
+    if not d:
+        return []
+    rows = []
+    for ranks in ("1 ranks", "2 ranks"):
+        i = d["results"]["ibmDemFoam"][ranks]["time per cell-step (ns)"]["value"]
+        p = d["results"]["pimpleFoam"][ranks]["time per cell-step (ns)"]["value"]
+        rows.append("| %s | 128x64x64 laminar channel, %s | ibmDemFoam %.0f ns/cell-step, "
+                    "pimpleFoam %.0f | pimpleFoam/ibmDemFoam = %.2f | %s |"
+                    % (label, ranks.replace(" ranks", " rank(s)"), i, p, p / i, d["date"][:10]))
+    return rows
+
+
+def main():
+    print("| benchmark | configuration | figures | ratio | date |")
+    print("|---|---|---|---|---|")
+    for row in fluid_rows("fluid-baseline", "fluid step, GAMG (`fluid-baseline.json`)"):
+        print(row)
+    for row in fluid_rows("fluid-step", "fluid step, FFT (`fluid-step.json`)"):
+        print(row)
+    d = load("pressure-solver")
+    if d:
+        for ranks in ("1 ranks", "2 ranks"):
+            r = d["results"][ranks]
+            print("| Poisson solve (`pressure-solver.json`) | 128^3 channel, %s, tolerance 1e-6 | "
+                  "FFT %.0f ns/cell, GAMG %.0f, GAMG-PCG %.0f | GAMG/FFT = %.0f, GAMG-PCG/FFT = %.0f | %s |"
+                  % (ranks.replace(" ranks", " rank(s)"), r["FFT"]["time per cell"]["value"],
+                     r["GAMG"]["time per cell"]["value"], r["GAMGPCG"]["time per cell"]["value"],
+                     r["GAMG"]["ratio to FFT (time)"]["value"],
+                     r["GAMGPCG"]["ratio to FFT (time)"]["value"], d["date"][:10]))
+    print("\nMachine: %d cores. Regenerate with `python3 tests/benchmarks/results_table.py`."
+          % os.cpu_count())
+
+
+if __name__ == "__main__":
+    main()
