@@ -7,7 +7,7 @@ with an empty direction.  Checks: the FFT residual is at round-off; the FFT
 solution equals PCG and GAMG converged to 1e-12 (to 1e-8 relative, which
 their own convergence allows); decomposed runs (x, y, z splits and 4 ranks)
 give the serial FFT solution to 1e-10; matrices that are not the uniform
-Neumann/periodic Laplacian are refused with a clear message.
+constant-coefficient operators are refused with a clear message.
 """
 import os
 import re
@@ -90,14 +90,13 @@ def main():
             check.that(d < 1e-10, "%s %s: parallel FFT equals serial to 1e-10" % (name, tag))
             check.that(diff["PCG"] < 1e-8, "%s %s: parallel FFT equals parallel PCG" % (name, tag))
 
-    # Refusals: a Helmholtz matrix (U of the Crank-Nicolson step), and a
-    # mesh with walls in x
-    case = fc.channel_case("fft-refuseU", (8, 8, 4), (1.0, 1.0, 1.0), endTime=0.01, control=LIBS)
-    fc.write(case, "system/fvSolution", fc.fv_solution().replace(
-        "U { solver PCG; preconditioner DIC;", "U { solver FFT;"))
-    proc = fc.run(case, ["ibmDemFoam"], "ibmDemFoam", check=False)
-    check.that(proc.returncode != 0 and "not the uniform Neumann/periodic Laplacian" in proc.stdout
-               and "Use GAMG or PCG" in proc.stdout, "Helmholtz matrix refused with a clear message")
+    # Refusals: a spatially varying coefficient, and a mesh with walls in x
+    case = make("refuseVariable", (8, 8, 4), (1.0, 1.0, 1.0), fc.channel_patches())
+    proc = fc.run(case, ["comparePoissonSolvers", "-solvers", "(FFT)", "-variableCoefficient"],
+                  "compare", check=False)
+    check.that(proc.returncode != 0 and "not a constant-coefficient" in proc.stdout
+               and "Use GAMG or PCG" in proc.stdout,
+               "variable-coefficient Laplacian refused with a clear message")
     walls = dict(fc.channel_patches(), xmin=("xmin", "wall"), xmax=("xmax", "wall"))
     case = make("refuseWalls", (8, 8, 4), (1.0, 1.0, 1.0), walls)
     proc = fc.run(case, ["comparePoissonSolvers", "-solvers", "(FFT)"], "compare", check=False)

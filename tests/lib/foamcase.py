@@ -109,7 +109,7 @@ snGradSchemes { default orthogonal; }
 """
 
 
-def fv_solution(viscous="crankNicolson", p_tol=1e-12, p_solver="PCG"):
+def fv_solution(viscous="crankNicolson", p_tol=1e-12, p_solver="PCG", u_solver="PCG"):
     psolver = {
         "PCG": "solver PCG; preconditioner DIC;",
         "GAMG": "solver GAMG; smoother GaussSeidel;",
@@ -118,10 +118,11 @@ def fv_solution(viscous="crankNicolson", p_tol=1e-12, p_solver="PCG"):
     return """solvers
 {
     p { %s tolerance %r; relTol 0; maxIter 5000; }
-    U { solver PCG; preconditioner DIC; tolerance 1e-14; relTol 0; }
+    U { %s tolerance 1e-14; relTol 0; }
 }
 RK3 { viscousScheme %s; pRefCell 0; pRefValue 0; }
-""" % (psolver, p_tol, viscous)
+""" % (psolver, p_tol, {"PCG": "solver PCG; preconditioner DIC;", "FFT": "solver FFT;"}[u_solver],
+       viscous)
 
 
 def field_file(dims, value, patches, kind="vector"):

@@ -13,6 +13,7 @@ Description
 Usage
     \verbatim
     comparePoissonSolvers -solvers '(FFT GAMG)' [-repeat 5] [-seed 1]
+        [-variableCoefficient]
     \endverbatim
     with, in system/fvSolution,
     \verbatim
@@ -38,6 +39,11 @@ int main(int argc, char *argv[])
     argList::addOption("solvers", "list", "fvSolution solver entries to use");
     argList::addOption("repeat", "N", "timed solves per solver (default 3)");
     argList::addOption("seed", "N", "seed of the right-hand side (default 1)");
+    argList::addBoolOption
+    (
+        "variableCoefficient",
+        "laplacian(gamma, psi) with a spatially varying gamma"
+    );
     argList::noFunctionObjects();
 
     platformTuning::keepLargeAllocations();
@@ -73,6 +79,19 @@ int main(int argc, char *argv[])
     }
     b -= gAverage(b);
 
+    // Unit coefficient, or one that varies in x (not an FFT problem)
+    surfaceScalarField gamma
+    (
+        IOobject("gamma", runTime.timeName(), mesh),
+        mesh,
+        dimensionedScalar("one", dimless, 1.0)
+    );
+    if (args.found("variableCoefficient"))
+    {
+        gamma.primitiveFieldRef() =
+            1 + 0.5*sin(mesh.Cf().primitiveField().component(vector::X));
+    }
+
     PtrList<volScalarField> solutions(entries.size());
     forAll(entries, solveri)
     {
@@ -82,7 +101,7 @@ int main(int argc, char *argv[])
         for (label r = 0; r < nRepeat; ++r)
         {
             psi = dimensionedScalar(dimless, Zero);
-            fvScalarMatrix psiEqn(fvm::laplacian(psi));
+            fvScalarMatrix psiEqn(fvm::laplacian(gamma, psi));
             psiEqn.source() = -b*mesh.V();
             psiEqn.setReference(Pstream::master() ? 0 : -1, 0);
             clockTime timer;

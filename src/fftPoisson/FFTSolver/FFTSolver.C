@@ -29,6 +29,8 @@ namespace
 Foam::vector Foam::FFTSolver::stencil
 (
     const poissonFFT& fft,
+    scalarList& layerDiag,
+    bool& singular,
     label& refCell,
     scalar& refExcess
 ) const
@@ -41,7 +43,8 @@ Foam::vector Foam::FFTSolver::stencil
     const labelList& faceDir = fft.faceDirections();
     const labelList& patchDir = fft.patchDirections();
 
-    // Off-diagonal coefficient of each connection, by direction
+    // Off-diagonal coefficient of each connection, by direction (positive
+    // for laplacian(psi), negative for Sp - laplacian)
     scalarField rowSum(diag);
     vector cMax(vector::uniform(-GREAT)), cMin(vector::uniform(GREAT));
 
@@ -87,42 +90,73 @@ Foam::vector Foam::FFTSolver::stencil
         {
             cMax[d] = 0;     // no connections in d: one cell across
         }
-        else if (cMin[d] <= 0 || cMax[d] - cMin[d] > stencilTol*cMax[d])
+        else if
+        (
+            cMax[d]*cMin[d] <= 0
+         || cMax[d] - cMin[d] > stencilTol*max(mag(cMax[d]), mag(cMin[d]))
+        )
         {
-            bad = "its coefficients in direction " + std::to_string(d)
+            bad = "its coefficients in direction " + std::string("xyz", d, 1)
                 + " range from " + std::to_string(cMin[d]) + " to "
                 + std::to_string(cMax[d]) + " (not one constant)";
         }
     }
 
+    // A pure Laplacian has zero row sums but for at most one reference
+    // row (setReference raises the diagonal as it was before the coupled
+    // part was added); anything else is a Helmholtz-type operator
     refCell = -1;
     refExcess = 0;
-    label nRef = 0;
+    label nNonZero = 0;
     forAll(rowSum, celli)
     {
-        const scalar tol = stencilTol*mag(diag[celli]);
-        if (mag(rowSum[celli]) > tol)
+        if (mag(rowSum[celli]) > stencilTol*mag(diag[celli]))
         {
-            // setReference doubles the diagonal as it was before the
-            // coupled-boundary part was added: one row with excess diagonal
-            if (rowSum[celli]*diag[celli] > 0 && refCell < 0)
+            ++nNonZero;
+            if (rowSum[celli]*diag[celli] > 0)
             {
                 refCell = celli;
                 refExcess = rowSum[celli];
-                ++nRef;
-            }
-            else if (bad.empty())
-            {
-                bad = "the row of cell " + std::to_string(celli)
-                    + " sums to " + std::to_string(rowSum[celli])
-                    + ", not zero: a fixedValue boundary or a source term";
             }
         }
     }
+    reduce(nNonZero, sumOp<label>());
+    label nRef = refCell >= 0 ? 1 : 0;
     reduce(nRef, sumOp<label>());
-    if (nRef > 1 && bad.empty())
+    singular = nNonZero <= 1 && nRef == nNonZero;
+    if (!singular)
     {
-        bad = std::to_string(nRef) + " reference cells";
+        refCell = -1;
+        refExcess = 0;
+    }
+
+    // The diagonal must be uniform over each y-layer (the reference row
+    // aside): the FFTs in x and z then diagonalise the operator
+    const labelList& layer = fft.cellLayers();
+    scalarList dMin(fft.nLayers(), GREAT), dMax(fft.nLayers(), -GREAT);
+    forAll(diag, celli)
+    {
+        if (celli != refCell)
+        {
+            const label j = layer[celli];
+            dMin[j] = min(dMin[j], diag[celli]);
+            dMax[j] = max(dMax[j], diag[celli]);
+        }
+    }
+    Pstream::listCombineGather(dMin, minEqOp<scalar>());
+    Pstream::listCombineScatter(dMin);
+    Pstream::listCombineGather(dMax, maxEqOp<scalar>());
+    Pstream::listCombineScatter(dMax);
+    layerDiag = dMax;
+    forAll(dMin, j)
+    {
+        if (dMax[j] - dMin[j] > stencilTol*mag(dMax[j]) && bad.empty())
+        {
+            bad = "its diagonal varies within the y-layer " + std::to_string(j)
+                + " (from " + std::to_string(dMin[j]) + " to "
+                + std::to_string(dMax[j]) + "): a non-uniform source term or"
+                  " boundary condition";
+        }
     }
 
     bool ok = bad.empty();
@@ -130,8 +164,9 @@ Foam::vector Foam::FFTSolver::stencil
     if (!ok)
     {
         FatalErrorInFunction
-            << "The matrix of " << fieldName_ << " is not the uniform"
-            << " Neumann/periodic Laplacian the FFT solver inverts: "
+            << "The matrix of " << fieldName_ << " is not a constant-"
+            << "coefficient Laplacian or Helmholtz matrix the FFT solver"
+            << " inverts: "
             << (bad.empty() ? std::string("see another processor") : bad).c_str()
             << ". Use GAMG or PCG for " << fieldName_ << " in fvSolution."
             << exit(FatalError);
@@ -185,9 +220,11 @@ Foam::solverPerformance Foam::FFTSolver::solve
 
     solverPerformance perf(typeName, fieldName_);
 
+    scalarList layerDiag;
+    bool singular;
     label refCell;
     scalar refExcess;
-    const vector coeffs(stencil(fft, refCell, refExcess));
+    const vector coeffs(stencil(fft, layerDiag, singular, refCell, refExcess));
 
     // Initial residual as OpenFOAM's solvers normalise it; with the usual
     // zero initial guess A psi = 0 and the norm is that of the source
@@ -221,10 +258,11 @@ Foam::solverPerformance Foam::FFTSolver::solve
             b[refCell] -= dRef*value;
         }
     }
-    const scalar oldMean = gAverage(psi);
+    const scalar oldMean = singular ? gAverage(psi) : 0;
 
-    fft.solve(coeffs, b, psi);
+    fft.solve(coeffs, layerDiag, singular, b, psi);
 
+    // A singular system's level: the reference value, else the old mean
     scalar shift = oldMean;
     if (mag(dRef) > 0)
     {

@@ -3,15 +3,19 @@ Class
     Foam::FFTSolver
 
 Description
-    Direct lduMatrix solver for the constant-coefficient Poisson equation
-    that fvm::laplacian assembles on a uniform Cartesian grid periodic in x
-    and z, with Neumann (zeroGradient) or periodic boundaries in y: one pass
-    of poissonFFT, exact to round-off, in serial and in parallel.
+    Direct lduMatrix solver for constant-coefficient Poisson and Helmholtz
+    equations on a uniform Cartesian grid periodic in x and z: the
+    projection's laplacian(psi) with zeroGradient or periodic y boundaries,
+    and the Crank-Nicolson momentum matrix Sp(1/dt) - laplacian(nu, U) with
+    walls or slip.  One pass of poissonFFT, exact to round-off, in serial and
+    in parallel.
 
-    Each solve first checks that the matrix is that stencil: one positive
-    coefficient per direction on every internal and coupled face, rows that
-    sum to zero, and at most one reference cell (setReference raises its
-    diagonal).  Anything else stops with a FatalError; use GAMG or PCG there.
+    Each solve first checks that the matrix is such a stencil: one positive
+    coefficient per direction on every internal and coupled face, and a
+    diagonal that is uniform over each y-layer (wall rows and Sp terms
+    differ between layers, not within one), but for at most one reference
+    cell of a pure Laplacian (setReference raises its diagonal).  Anything
+    else stops with a FatalError; use GAMG or PCG there.
 
 Usage
     system/controlDict:
@@ -27,6 +31,10 @@ Usage
             solver      FFT;
             tolerance   1e-10;  // only reported against: the solve is direct
             relTol      0;
+        }
+        U
+        {
+            solver      FFT;    // the Crank-Nicolson step, direct as well
         }
     }
     \endverbatim
@@ -54,12 +62,15 @@ class FFTSolver
 {
     // Private Member Functions
 
-        //- The coefficient per direction, the reference cell (-1: none
-        //  here) and its diagonal excess; stops unless the matrix is the
-        //  uniform stencil
+        //- The coefficient per direction, the diagonal of each y-layer,
+        //  whether it is a pure (singular) Laplacian, its reference cell
+        //  (-1: none here) and that cell's diagonal excess; stops unless
+        //  the matrix is such a stencil
         vector stencil
         (
             const poissonFFT& fft,
+            scalarList& layerDiag,
+            bool& singular,
             label& refCell,
             scalar& refExcess
         ) const;

@@ -257,7 +257,12 @@ void Foam::poissonFFT::moveSlabsColumns(const bool toColumns) const
 }
 
 
-void Foam::poissonFFT::solveColumns(const vector& coeffs) const
+void Foam::poissonFFT::solveColumns
+(
+    const vector& coeffs,
+    const scalarList& layerDiag,
+    const bool singular
+) const
 {
     using constant::mathematical::twoPi;
 
@@ -271,26 +276,23 @@ void Foam::poissonFFT::solveColumns(const vector& coeffs) const
     {
         const label m = s % Nxh_;
         const label n = s / Nxh_;
+
+        // The x and z neighbours of a Fourier mode are the mode itself
         const scalar lambda =
-            coeffs.x()*(2*std::cos(twoPi*m/Nx_) - 2)
-          + coeffs.z()*(2*std::cos(twoPi*n/Nz_) - 2);
+            2*coeffs.x()*std::cos(twoPi*m/Nx_)
+          + 2*coeffs.z()*std::cos(twoPi*n/Nz_);
 
         complex* col = &columns_[(s - C0_)*Ny_];
         for (label j = 0; j < Ny_; ++j)
         {
             r[j] = col[j];
-            diag[j] = lambda - (Ny_ > 1 ? 2*cy : 0);
-        }
-        if (!yPeriodic && Ny_ > 1)
-        {
-            diag[0] += cy;
-            diag[Ny_ - 1] += cy;
+            diag[j] = layerDiag[j] + lambda;
         }
 
-        if (m == 0 && n == 0)
+        if (singular && m == 0 && n == 0)
         {
-            // Singular: remove the mean (compatibility), fix x_0 = 0, then
-            // return the zero-mean solution
+            // Pure Laplacian, mean mode: remove the mean (compatibility),
+            // fix x_0 = 0, then return the zero-mean solution
             complex mean(0);
             for (label j = 0; j < Ny_; ++j) mean += r[j];
             mean /= scalar(Ny_);
@@ -298,7 +300,6 @@ void Foam::poissonFFT::solveColumns(const vector& coeffs) const
 
             if (Ny_ > 1)
             {
-                if (yPeriodic) diag[Ny_ - 1] = lambda - 2*cy;
                 thomas(1, cy, diag, work, r);
             }
             r[0] = 0;
@@ -315,9 +316,8 @@ void Foam::poissonFFT::solveColumns(const vector& coeffs) const
         {
             // Cyclic tridiagonal, Sherman-Morrison (corners cy)
             const scalar gamma = -diag[0];
-            const scalar d0 = diag[0], dN = diag[Ny_ - 1];
-            diag[0] = d0 - gamma;
-            diag[Ny_ - 1] = dN - cy*cy/gamma;
+            diag[0] -= gamma;
+            diag[Ny_ - 1] -= cy*cy/gamma;
             thomas(0, cy, diag, work, r);
             for (label j = 0; j < Ny_; ++j) z[j] = 0;
             z[0] = gamma;
@@ -381,6 +381,11 @@ Foam::poissonFFT::poissonFFT(const fvMesh& mesh)
         const labelVector step(grid_.ijk(u[facei]) - grid_.ijk(l[facei]));
         faceDir_[facei] = step.x() ? 0 : (step.y() ? 1 : 2);
     }
+    cellLayer_.setSize(mesh.nCells());
+    forAll(cellLayer_, celli)
+    {
+        cellLayer_[celli] = grid_.ijk(celli).y();
+    }
     patchDir_.setSize(mesh.boundaryMesh().size(), -1);
     forAll(mesh.boundaryMesh(), patchi)
     {
@@ -429,6 +434,8 @@ Foam::poissonFFT::~poissonFFT()
 void Foam::poissonFFT::solve
 (
     const vector& coeffs,
+    const scalarList& layerDiag,
+    const bool singular,
     const scalarField& b,
     scalarField& x
 ) const
@@ -437,7 +444,7 @@ void Foam::poissonFFT::solve
     moveBoxesSlabs(x, true);
     if (forward_) fftw_execute(forward_);
     moveSlabsColumns(true);
-    solveColumns(coeffs);
+    solveColumns(coeffs, layerDiag, singular);
     moveSlabsColumns(false);
     if (backward_) fftw_execute(backward_);
     const scalar scale = 1.0/(Nx_*Nz_);

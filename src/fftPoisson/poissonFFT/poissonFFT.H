@@ -3,11 +3,14 @@ Class
     Foam::poissonFFT
 
 Description
-    Direct solver of the constant-coefficient 7-point Laplacian
-        cx (x_{i-1} - 2x + x_{i+1}) + cy (...)_j + cz (...)_k = b
-    on a cartesianGrid that is periodic in x and z (or one cell thick
-    there): real-to-complex FFTs in x and z, then one tridiagonal solve in y
-    per wavenumber pair (Neumann rows at walls, cyclic when y is periodic).
+    Direct solver of the constant-coefficient 7-point operator
+        cx (x_{i-1} + x_{i+1}) + cy (x_{j-1} + x_{j+1}) + cz (x_{k-1} + x_{k+1})
+      + D_j x = b
+    (a Laplacian, or a Helmholtz operator, with any diagonal D_j that is
+    uniform over each y-layer: wall rows, Sp terms) on a cartesianGrid
+    periodic in x and z (or one cell thick there): real-to-complex FFTs in x
+    and z, then one tridiagonal solve in y per wavenumber pair (cyclic when
+    y is periodic).
 
     Parallel for every box decomposition the grid layer accepts: the field
     is moved from the processor boxes to y-slabs (whole x-z planes), planes
@@ -20,7 +23,7 @@ Description
 Usage
     \verbatim
     const poissonFFT& fft = poissonFFT::New(mesh);
-    fft.solve(vector(cx, cy, cz), b, x);   // b, x: local cell fields
+    fft.solve(vector(cx, cy, cz), layerDiag, singular, b, x);
     \endverbatim
 
 SourceFiles
@@ -68,6 +71,7 @@ class poissonFFT
 
         //- Direction (0, 1, 2) of each internal face and of each patch
         labelList faceDir_;
+        labelList cellLayer_;
         labelList patchDir_;
 
 
@@ -82,7 +86,12 @@ class poissonFFT
         void moveSlabsColumns(bool toColumns) const;
 
         //- Tridiagonal solve of every local column
-        void solveColumns(const vector& coeffs) const;
+        void solveColumns
+        (
+            const vector& coeffs,
+            const scalarList& layerDiag,
+            const bool singular
+        ) const;
 
 
 public:
@@ -108,16 +117,36 @@ public:
             return faceDir_;
         }
 
+        //- Global y index of each local cell
+        const labelList& cellLayers() const
+        {
+            return cellLayer_;
+        }
+
+        //- Number of y-layers
+        label nLayers() const
+        {
+            return Ny_;
+        }
+
         //- Normal direction of each patch (-1 for an empty patch here)
         const labelList& patchDirections() const
         {
             return patchDir_;
         }
 
-        //- Solve for x given b (both local cell fields); the mean of b is
-        //  removed first and the zero-mean solution returned
-        void solve(const vector& coeffs, const scalarField& b, scalarField& x)
-            const;
+        //- Solve for x given b (both local cell fields), with the
+        //  off-diagonal coefficient per direction and the diagonal of each
+        //  y-layer.  singular: a pure Laplacian, whose mean mode is fixed
+        //  by removing the mean of b and returning a zero-mean solution
+        void solve
+        (
+            const vector& coeffs,
+            const scalarList& layerDiag,
+            const bool singular,
+            const scalarField& b,
+            scalarField& x
+        ) const;
 };
 
 
