@@ -1,0 +1,71 @@
+/*---------------------------------------------------------------------------*\
+Application
+    demFoam
+
+Description
+    DEM-only run of a soft-sphere cloud (no fluid is solved): bed
+    generation.  The mesh serves only as the domain and grid (walls in
+    non-periodic directions, periodic directions, processor boxes).  The
+    particles (demCloud) are read from the start time or created by
+    initialParticles; each time step advances them by deltaT in substeps.
+    The state is written at write times; the run ends at endTime or when
+    the settle criterion holds, and then writes the bed, at rest, as the
+    initial particle state of the case (settleControl.H).
+
+Usage
+    \verbatim
+    blockMesh
+    demFoam                         // cloud 'particles'
+    demFoam -cloud beads
+    decomposePar && mpirun -np 2 demFoam -parallel && reconstructPar
+    foamToVTK                       // VTK/lagrangian/<cloudName>
+    \endverbatim
+
+    constant/<cloudName>Properties: see demCloud.H, contactModel.H,
+    linearSpringDashpot.H, initialParticles.H and settleControl.H.
+    system/controlDict: the usual entries; deltaT is the step the
+    substeps divide (with nSubSteps auto it sets how many).
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "demCloud.H"
+#include "settleControl.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "DEM-only run of a soft-sphere cloud: settles a bed of particles."
+    );
+    argList::addOption("cloud", "name", "Cloud name (default: particles)");
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createCloud.H"
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        dem.evolve(runTime.deltaTValue());
+
+        #include "write.H"
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

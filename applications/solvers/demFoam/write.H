@@ -1,0 +1,11 @@
+// A settled bed ends the run with a write
+if (settle.settled(dem))
+{
+    runTime.writeAndEnd();
+}
+else
+{
+    runTime.write();
+}
+dem.write();
+settle.write(dem, runTime);

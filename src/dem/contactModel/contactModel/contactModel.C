@@ -1,0 +1,36 @@
+/*---------------------------------------------------------------------------*\
+    contactModel: base of the soft-sphere contact laws
+\*---------------------------------------------------------------------------*/
+
+#include "contactModel.H"
+#include "demInput.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(contactModel, 0);
+    defineRunTimeSelectionTable(contactModel, dictionary);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::contactModel::contactModel
+(
+    const dictionary& coeffs,
+    const reference& ref
+)
+:
+    coeffs_(coeffs),
+    range_
+    (
+        demInput::getOrDefault<scalar>
+        (
+            coeffs, "forceRange", ref.spacing, 0, demInput::inf, true
+        )
+    )
+{}
+
+
+// ************************************************************************* //

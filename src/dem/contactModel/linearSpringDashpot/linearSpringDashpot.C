@@ -1,0 +1,172 @@
+/*---------------------------------------------------------------------------*\
+    linearSpringDashpot: linear spring, dashpot and Coulomb-capped friction
+\*---------------------------------------------------------------------------*/
+
+#include "linearSpringDashpot.H"
+#include "demInput.H"
+#include "mathematicalConstants.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace contactModels
+{
+    defineTypeNameAndDebug(linearSpringDashpot, 0);
+    addToRunTimeSelectionTable(contactModel, linearSpringDashpot, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::contactModels::linearSpringDashpot::linearSpringDashpot
+(
+    const dictionary& coeffs,
+    const reference& ref
+)
+:
+    contactModel(coeffs, ref),
+    kn_(0),
+    epsD_(0),
+    xi_(0),
+    cn_(-1),
+    ct_(-1),
+    muC_(0)
+{
+    demInput::checkKeywords
+    (
+        coeffs,
+        {"forceRange", "kn", "knByWeight", "epsD", "cn", "ct", "muC"}
+    );
+    const scalar inf = demInput::inf;
+
+    if (demInput::oneOf(coeffs, {"kn", "knByWeight"}) == "kn")
+    {
+        kn_ = demInput::get<scalar>(coeffs, "kn", 0, inf, true);
+    }
+    else
+    {
+        const scalar r =
+            demInput::get<scalar>(coeffs, "knByWeight", 0, inf, true);
+        if (!(ref.weight > 0))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "Keyword 'knByWeight' in dictionary " << coeffs.name()
+                << " needs particles with a non-zero net weight (check g,"
+                << " rhoP, rhoF and buoyancy); give 'kn' [N/m] instead"
+                << exit(FatalIOError);
+        }
+        kn_ = r*ref.weight/ref.diameter;
+    }
+
+    if (demInput::oneOf(coeffs, {"epsD", "cn"}) == "epsD")
+    {
+        epsD_ = demInput::get<scalar>(coeffs, "epsD", 0, 1, true);
+        const scalar l = std::log(epsD_);
+        xi_ = -l/std::sqrt(sqr(constant::mathematical::pi) + sqr(l));
+    }
+    else
+    {
+        cn_ = demInput::get<scalar>(coeffs, "cn", 0, inf);
+    }
+
+    ct_ = demInput::getOrDefault<scalar>(coeffs, "ct", -1, 0, inf);
+    muC_ = demInput::get<scalar>(coeffs, "muC", 0, inf);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::vector Foam::contactModels::linearSpringDashpot::force
+(
+    const scalar overlap,
+    const vector& n,
+    const vector& uRel,
+    const scalar mEff,
+    const scalar sn,
+    const scalar st
+) const
+{
+    const scalar c = cn(mEff);
+    const scalar un = uRel & n;
+    const scalar fn = kn_*overlap + sn*c*un;
+
+    vector Ft(-st*(ct_ < 0 ? c : ct_)*(uRel - un*n));
+    const scalar cap = muC_*mag(fn);
+    const scalar ft2 = magSqr(Ft);
+    if (ft2 > sqr(cap))
+    {
+        Ft *= cap/std::sqrt(ft2);
+    }
+
+    return Ft - fn*n;
+}
+
+
+void Foam::contactModels::linearSpringDashpot::damping
+(
+    const scalar mEff,
+    scalar& cn,
+    scalar& ct
+) const
+{
+    cn = this->cn(mEff);
+    ct = ct_ < 0 ? cn : ct_;
+}
+
+
+Foam::scalar Foam::contactModels::linearSpringDashpot::energy
+(
+    const scalar overlap
+) const
+{
+    return 0.5*kn_*sqr(overlap);
+}
+
+
+Foam::scalar Foam::contactModels::linearSpringDashpot::duration
+(
+    const scalar mEff
+) const
+{
+    const scalar w2 = kn_/mEff - sqr(cn(mEff)/(2*mEff));
+    if (w2 <= 0)
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Keyword 'cn' in dictionary " << coeffs_.name() << " is "
+            << cn_ << ": the contact is overdamped for effective mass "
+            << mEff << "; allowed range is [0, " << 2*std::sqrt(mEff*kn_)
+            << ")" << exit(FatalIOError);
+    }
+    return constant::mathematical::pi/std::sqrt(w2);
+}
+
+
+void Foam::contactModels::linearSpringDashpot::writeInfo(Ostream& os) const
+{
+    os  << "    force range Delta_c " << range_ << " m, k_n " << kn_
+        << " N/m";
+    if (cn_ < 0)
+    {
+        os  << ", eps_d " << epsD_ << " (damping ratio " << xi_ << ")";
+    }
+    else
+    {
+        os  << ", c_n " << cn_ << " kg/s";
+    }
+    os  << ", c_t ";
+    if (ct_ < 0)
+    {
+        os  << "= c_n";
+    }
+    else
+    {
+        os  << ct_ << " kg/s";
+    }
+    os  << ", mu_c " << muC_ << nl;
+}
+
+
+// ************************************************************************* //

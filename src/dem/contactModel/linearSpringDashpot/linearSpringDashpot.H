@@ -1,0 +1,145 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::contactModels::linearSpringDashpot
+
+Description
+    The contact law of Kidanemariam & Uhlmann (2014): with penetration
+    delta = Delta_c - gap, relative normal velocity u_n = u.n (positive when
+    approaching) and tangential relative velocity u_t at the contact point,
+    the force on the first body is
+
+        F = -(k_n delta + c_n u_n) n + F_t,
+        F_t = -c_t u_t, capped at |F_t| <= mu_c |k_n delta + c_n u_n|.
+
+    The normal force is not clipped when the dashpot pulls at the end of a
+    contact, so that a binary collision has restitution eps_d exactly.
+    With eps_d given, c_n follows for each pair from its effective mass
+    m_eff (validation-data.md):
+
+        c_n = -2 ln(eps_d) sqrt(m_eff k_n) / sqrt(pi^2 + ln(eps_d)^2),
+
+    and the contact lasts T_c = pi / sqrt(k_n/m_eff - (c_n/(2 m_eff))^2).
+    c_t = c_n unless ct is given.
+
+Usage
+    \verbatim
+    contactModel    linearSpringDashpot;
+    linearSpringDashpotCoeffs
+    {
+        forceRange  1e-4;   // Delta_c [m], (0, inf); default one grid spacing
+
+        // stiffness: exactly one of
+        knByWeight  17000;  // k_n = knByWeight W/D of the largest particle
+                            // (W its net weight, submerged if buoyancy on)
+     // kn          100;    // k_n [N/m]
+
+        // normal damping: exactly one of
+        epsD        0.3;    // dry restitution, (0, 1]
+     // cn          0.01;   // c_n [kg/s], [0, inf)
+
+        ct          0.01;   // optional c_t [kg/s], [0, inf); default c_n
+        muC         0.4;    // Coulomb friction coefficient, [0, inf)
+    }
+    \endverbatim
+
+SourceFiles
+    linearSpringDashpot.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef linearSpringDashpot_H
+#define linearSpringDashpot_H
+
+#include "contactModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace contactModels
+{
+
+class linearSpringDashpot
+:
+    public contactModel
+{
+    // Private data
+
+        //- Normal stiffness k_n [N/m]
+        scalar kn_;
+
+        //- Dry restitution (0 when cn is given instead)
+        scalar epsD_;
+
+        //- Damping ratio c_n/(2 sqrt(m_eff k_n)) from epsD
+        scalar xi_;
+
+        //- Normal damping [kg/s] when given in SI; -1 otherwise
+        scalar cn_;
+
+        //- Tangential damping [kg/s]; -1: equal to c_n
+        scalar ct_;
+
+        //- Coulomb friction coefficient
+        scalar muC_;
+
+
+    // Private Member Functions
+
+        //- Normal damping of a pair of effective mass mEff
+        inline scalar cn(const scalar mEff) const
+        {
+            return cn_ < 0 ? 2*xi_*std::sqrt(mEff*kn_) : cn_;
+        }
+
+
+public:
+
+    //- Runtime type information
+    TypeName("linearSpringDashpot");
+
+
+    // Constructors
+
+        linearSpringDashpot(const dictionary& coeffs, const reference& ref);
+
+
+    //- Destructor
+    virtual ~linearSpringDashpot() = default;
+
+
+    // Member Functions
+
+        virtual vector force
+        (
+            const scalar overlap,
+            const vector& n,
+            const vector& uRel,
+            const scalar mEff,
+            const scalar sn,
+            const scalar st
+        ) const;
+
+        virtual void damping
+        (
+            const scalar mEff,
+            scalar& cn,
+            scalar& ct
+        ) const;
+
+        virtual scalar energy(const scalar overlap) const;
+
+        virtual scalar duration(const scalar mEff) const;
+
+        virtual void writeInfo(Ostream& os) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace contactModels
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,96 @@
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+inline const Foam::word& Foam::demCloud::name() const
+{
+    return name_;
+}
+
+
+inline const Foam::dictionary& Foam::demCloud::dict() const
+{
+    return dict_;
+}
+
+
+inline const Foam::contactModel& Foam::demCloud::contact() const
+{
+    return *contact_;
+}
+
+
+inline Foam::label Foam::demCloud::size() const
+{
+    return x_.size();
+}
+
+
+inline const Foam::labelList& Foam::demCloud::id() const
+{
+    return id_;
+}
+
+
+inline const Foam::scalarField& Foam::demCloud::d() const
+{
+    return d_;
+}
+
+
+inline const Foam::vectorField& Foam::demCloud::x() const
+{
+    return x_;
+}
+
+
+inline const Foam::vectorField& Foam::demCloud::U() const
+{
+    return U_;
+}
+
+
+inline const Foam::vectorField& Foam::demCloud::omega() const
+{
+    return omega_;
+}
+
+
+inline const Foam::boolList& Foam::demCloud::fixed() const
+{
+    return fixed_;
+}
+
+
+inline Foam::vectorField& Foam::demCloud::fExt()
+{
+    return fExt_;
+}
+
+
+inline Foam::vectorField& Foam::demCloud::tExt()
+{
+    return tExt_;
+}
+
+
+inline Foam::scalar Foam::demCloud::mass(const label i) const
+{
+    return rhoP_*constant::mathematical::pi/6*pow3(d_[i]);
+}
+
+
+inline Foam::scalar Foam::demCloud::inertia(const label i) const
+{
+    return 0.1*mass(i)*sqr(d_[i]);
+}
+
+
+inline Foam::vector Foam::demCloud::weight(const label i) const
+{
+    const scalar rho = buoyancy_ ? rhoP_ - rhoF_ : rhoP_;
+    return (rho*constant::mathematical::pi/6*pow3(d_[i]))*g_;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,239 @@
+/*---------------------------------------------------------------------------*\
+    demCloud: the state as a lagrangian cloud; global diagnostics and the
+    log line
+\*---------------------------------------------------------------------------*/
+
+#include "demCloud.H"
+#include "passiveParticleCloud.H"
+#include "IOField.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+    using namespace Foam;
+
+    //- Read field name of the cloud if any processor has it; check size
+    template<class T>
+    bool readField
+    (
+        const passiveParticleCloud& cloud,
+        const word& name,
+        List<T>& f,
+        const label n,
+        const bool required
+    )
+    {
+        IOobject io(cloud.fieldIOobject(name, IOobject::MUST_READ));
+        const bool here = io.typeHeaderOk<IOField<T>>(true);
+        if (!returnReduce(here, orOp<bool>()))
+        {
+            if (required)
+            {
+                FatalErrorInFunction
+                    << "The particle state in " << io.path() << " lacks the"
+                    << " field " << name << exit(FatalError);
+            }
+            return false;
+        }
+        IOField<T> field(io, here);
+        if (n >= 0 && field.size() != n)
+        {
+            FatalErrorInFunction
+                << "Field " << field.objectPath() << " has " << field.size()
+                << " values for " << n << " particles" << exit(FatalError);
+        }
+        f.transfer(field);
+        return true;
+    }
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+bool Foam::demCloud::readState()
+{
+    const passiveParticleCloud cloud
+    (
+        mesh_, name_, IDLList<passiveParticle>()
+    );
+
+    vectorField x;
+    if (!readField(cloud, "centre", x, -1, false))
+    {
+        return false;
+    }
+    const label n = x.size();
+    x_.transfer(x);
+    readField(cloud, "d", d_, n, true);
+    readField(cloud, "U", U_, n, true);
+    readField(cloud, "omega", omega_, n, true);
+    readField(cloud, "id", id_, n, true);
+    labelList fixed;
+    readField(cloud, "fixed", fixed, n, true);
+    fixed_.setSize(n);
+    forAll(fixed, i)
+    {
+        fixed_[i] = fixed[i] != 0;
+    }
+
+    contactForcesRead_ =
+        readField(cloud, "contactForce", fc_, n, false)
+     && readField(cloud, "contactTorque", tc_, n, false)
+     && readField(cloud, "normalDampingRate", dampN_, n, false)
+     && readField(cloud, "tangentialDampingRate", dampT_, n, false);
+    if (!contactForcesRead_)
+    {
+        fc_.setSize(n, Zero);
+        tc_.setSize(n, Zero);
+        dampN_.setSize(n, Zero);
+        dampT_.setSize(n, Zero);
+    }
+
+    forAll(d_, i)
+    {
+        if (!(d_[i] > 0))
+        {
+            FatalErrorInFunction
+                << "Particle " << id_[i] << " of the state at time "
+                << mesh_.time().timeName() << " has diameter " << d_[i]
+                << "; allowed range is (0, inf)" << exit(FatalError);
+        }
+    }
+    makeContactModel
+    (
+        returnReduce(d_.size() ? max(d_) : scalar(0), maxOp<scalar>())
+    );
+    return true;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::demCloud::nParticles() const
+{
+    return returnReduce(size(), sumOp<label>());
+}
+
+
+Foam::scalar Foam::demCloud::kineticEnergy() const
+{
+    scalar E = 0;
+    forAll(x_, i)
+    {
+        E += 0.5*(mass(i)*magSqr(U_[i]) + inertia(i)*magSqr(omega_[i]));
+    }
+    return returnReduce(E, sumOp<scalar>());
+}
+
+
+Foam::scalar Foam::demCloud::potentialEnergy() const
+{
+    scalar E = 0;
+    forAll(x_, i)
+    {
+        E -= weight(i) & x_[i];
+    }
+    return returnReduce(E, sumOp<scalar>());
+}
+
+
+Foam::scalar Foam::demCloud::elasticEnergy() const
+{
+    return returnReduce(elasticEnergy_, sumOp<scalar>());
+}
+
+
+Foam::scalar Foam::demCloud::maxOverlap() const
+{
+    return returnReduce(maxOverlap_, maxOp<scalar>());
+}
+
+
+Foam::scalar Foam::demCloud::weightTimesDiameter() const
+{
+    scalar s = 0;
+    forAll(x_, i)
+    {
+        if (!fixed_[i])
+        {
+            s += mag(weight(i))*d_[i];
+        }
+    }
+    return returnReduce(s, sumOp<scalar>());
+}
+
+
+void Foam::demCloud::writeState() const
+{
+    passiveParticleCloud cloud(mesh_, name_, IDLList<passiveParticle>());
+    forAll(x_, i)
+    {
+        // Owned centres lie in this processor's box
+        const label celli = grid_.cellLabel(cellIjk(x_[i]));
+        passiveParticle* p = new passiveParticle(mesh_, x_[i], celli);
+        p->origId() = id_[i];
+        p->origProc() = 0;
+        cloud.addParticle(p);
+    }
+    cloud.write();
+
+    // Full precision in ascii, so that a restart continues exactly
+    const unsigned prec = IOstream::defaultPrecision();
+    IOstream::defaultPrecision(max(prec, 17u));
+
+    auto io = [&](const word& name)
+    {
+        return cloud.fieldIOobject(name, IOobject::NO_READ);
+    };
+    labelList fixed(size());
+    forAll(fixed, i)
+    {
+        fixed[i] = fixed_[i];
+    }
+    IOField<vector>(io("centre"), x_).write();
+    IOField<scalar>(io("d"), d_).write();
+    IOField<vector>(io("U"), U_).write();
+    IOField<vector>(io("omega"), omega_).write();
+    IOField<label>(io("fixed"), fixed).write();
+    IOField<label>(io("id"), id_).write();
+    IOField<vector>(io("contactForce"), fc_).write();
+    IOField<vector>(io("contactTorque"), tc_).write();
+    IOField<scalar>(io("normalDampingRate"), dampN_).write();
+    IOField<scalar>(io("tangentialDampingRate"), dampT_).write();
+
+    IOstream::defaultPrecision(prec);
+}
+
+
+void Foam::demCloud::write() const
+{
+    if (mesh_.time().writeTime())
+    {
+        writeState();
+    }
+}
+
+
+void Foam::demCloud::report(const label nSub) const
+{
+    label nFixed = 0;
+    forAll(fixed_, i)
+    {
+        nFixed += fixed_[i];
+    }
+    const scalar K = kineticEnergy();
+    const scalar WD = weightTimesDiameter();
+
+    Info<< "DEM: " << nParticles() << " particles ("
+        << returnReduce(nFixed, sumOp<label>()) << " fixed), " << nSub
+        << " substeps, " << label(returnReduce(nContacts_, sumOp<scalar>()) + 0.5)
+        << " contacts, max overlap/Delta_c "
+        << maxOverlap()/contact_->range() << nl
+        << "DEM energy: kinetic " << K << " elastic " << elasticEnergy()
+        << " potential " << potentialEnergy() << " kinetic/(weight D) "
+        << (WD > 0 ? K/WD : 0) << endl;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,86 @@
+/*---------------------------------------------------------------------------*\
+    demInput: strict dictionary reading
+\*---------------------------------------------------------------------------*/
+
+#include "demInput.H"
+#include "FlatOutput.H"
+#include "Switch.H"
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+void Foam::demInput::checkKeywords
+(
+    const dictionary& dict,
+    const wordList& allowed
+)
+{
+    for (const entry& e : dict)
+    {
+        if (!allowed.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown keyword '" << e.keyword() << "' in dictionary "
+                << dict.name() << nl << "    allowed keywords: "
+                << flatOutput(allowed) << exit(FatalIOError);
+        }
+    }
+}
+
+
+Foam::word Foam::demInput::oneOf
+(
+    const dictionary& dict,
+    const wordList& choices
+)
+{
+    wordList present;
+    for (const word& key : choices)
+    {
+        if (dict.found(key, keyType::LITERAL))
+        {
+            present.append(key);
+        }
+    }
+    if (present.size() != 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Dictionary " << dict.name() << " needs exactly one of the"
+            << " keywords " << flatOutput(choices) << "; it has "
+            << flatOutput(present) << exit(FatalIOError);
+    }
+    return present[0];
+}
+
+
+bool Foam::demInput::getSwitch(const dictionary& dict, const word& key)
+{
+    if (!dict.found(key, keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword '" << key << "' is missing in dictionary "
+            << dict.name() << "; give yes or no" << exit(FatalIOError);
+    }
+    const token t(dict.lookup(key, keyType::LITERAL));
+    if (!(t.isWord() && Switch(t.wordToken(), true).valid()))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword '" << key << "' in dictionary " << dict.name()
+            << " is " << t.info() << "; allowed: yes or no"
+            << exit(FatalIOError);
+    }
+    return Switch(t.wordToken());
+}
+
+
+bool Foam::demInput::getSwitchOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const bool deflt
+)
+{
+    return dict.found(key, keyType::LITERAL) ? getSwitch(dict, key) : deflt;
+}
+
+
+// ************************************************************************* //

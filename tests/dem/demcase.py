@@ -1,0 +1,159 @@
+"""Helpers of the DEM tests: demFoam cases, particle states, cloud fields.
+
+Units are SI throughout; most tests use D = 1 m spheres so that the
+analytic references read simply.
+"""
+import math
+import os
+import re
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
+import foamcase as fc  # noqa: E402
+
+PI = math.pi
+FV_SOLUTION = "solvers {}\n"
+
+
+def patches(periodic=("x", "z")):
+    """Cyclic pairs in the periodic directions, walls elsewhere."""
+    out = {}
+    for d in "xyz":
+        for side in ("min", "max"):
+            typ = "cyclic" if d in periodic else "wall"
+            out[d + side] = (d + side, typ)
+    return out
+
+
+def case(name, n, L, cloud, endTime, deltaT, writeInterval=None, periodic=("x", "z"),
+         origin=(0, 0, 0), decompose=None, extra_files=None, cloud_name="particles"):
+    """A meshed demFoam case; cloud is the body of constant/<cloud>Properties."""
+    c = fc.new_case("dem-" + name)   # prefix: tests/work is shared with other groups
+    fc.write(c, "system/blockMeshDict",
+             fc.block_mesh_dict(n, L, patches(periodic), origin=origin))
+    fc.write(c, "system/controlDict",
+             fc.control_dict(endTime, deltaT, writeInterval, application="demFoam"))
+    fc.write(c, "system/fvSchemes", fc.FV_SCHEMES)
+    fc.write(c, "system/fvSolution", FV_SOLUTION)
+    fc.write(c, "constant/%sProperties" % cloud_name, cloud)
+    for rel, text in (extra_files or {}).items():
+        path = os.path.join(c, rel)
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, "w") as f:
+            f.write(text)
+    if decompose:
+        nproc = decompose[0] * decompose[1] * decompose[2]
+        fc.write(c, "system/decomposeParDict",
+                 "numberOfSubdomains %d;\nmethod simple;\ncoeffs { n (%d %d %d); }\n"
+                 % ((nproc,) + tuple(decompose)))
+    fc.run(c, ["blockMesh"], "blockMesh")
+    return c
+
+
+def properties(contact, initial="", rhoP=1.0, rhoF=0.0, g=(0, 0, 0), buoyancy="no",
+               nSubSteps="auto", extra=""):
+    """Body of constant/particlesProperties; contact: linearSpringDashpotCoeffs body."""
+    return """rhoP %r;
+rhoF %r;
+g (%r %r %r);
+buoyancy %s;
+nSubSteps %s;
+%s
+contactModel linearSpringDashpot;
+linearSpringDashpotCoeffs
+{
+%s
+}
+%s
+""" % (rhoP, rhoF, g[0], g[1], g[2], buoyancy, nSubSteps, extra, contact, initial)
+
+
+def field_text(cls, values):
+    """An IOField file body."""
+    if cls == "vectorField":
+        body = "\n".join("(%.17g %.17g %.17g)" % tuple(v) for v in values)
+    elif cls == "labelField":
+        body = "\n".join("%d" % v for v in values)
+    else:
+        body = "\n".join("%.17g" % v for v in values)
+    return "%d\n(\n%s\n)\n" % (len(values), body)
+
+
+def write_state(case_dir, particles, time="0", cloud="particles"):
+    """A particle state at time: particles is a list of dicts with x, d and
+    optionally U, omega, fixed."""
+    n = len(particles)
+    fields = {
+        "centre": ("vectorField", [p["x"] for p in particles]),
+        "d": ("scalarField", [p["d"] for p in particles]),
+        "U": ("vectorField", [p.get("U", (0, 0, 0)) for p in particles]),
+        "omega": ("vectorField", [p.get("omega", (0, 0, 0)) for p in particles]),
+        "fixed": ("labelField", [int(p.get("fixed", 0)) for p in particles]),
+        "id": ("labelField", list(range(n))),
+    }
+    for name, (cls, values) in fields.items():
+        fc.write(case_dir, "%s/lagrangian/%s/%s" % (time, cloud, name),
+                 field_text(cls, values), cls=cls)
+
+
+def read_field(case_dir, time, name, cloud="particles"):
+    """A cloud field: a list of floats, ints or 3-tuples (ascii)."""
+    with open(os.path.join(case_dir, time, "lagrangian", cloud, name)) as f:
+        text = f.read()
+    text = text[text.index("}") + 1:]
+    m = re.search(r"(\d+)\s*([({])", text)
+    n = int(m.group(1))
+    body = text[m.end():]
+    if n == 0:
+        return []
+    if m.group(2) == "{":   # uniform list: N{value}
+        v = body[:body.index("}")].strip()
+        one = (tuple(float(x) for x in v.strip("()").split()) if v.startswith("(")
+               else (float(v) if ("." in v or "e" in v) else int(v)))
+        return [one] * n
+    if body.lstrip().startswith("("):
+        vals = re.findall(r"\(([^()]*)\)", body)[:n]
+        return [tuple(float(x) for x in v.split()) for v in vals]
+    vals = body[:body.index(")")].split()[:n]
+    return [float(v) if ("." in v or "e" in v) else int(v) for v in vals]
+
+
+def state(case_dir, time, cloud="particles"):
+    """The particles at time, ordered by id: list of dicts."""
+    ids = read_field(case_dir, time, "id", cloud)
+    cols = {k: read_field(case_dir, time, k, cloud)
+            for k in ("centre", "d", "U", "omega", "fixed")}
+    parts = [dict(id=ids[i], x=cols["centre"][i], d=cols["d"][i], U=cols["U"][i],
+                  omega=cols["omega"][i], fixed=cols["fixed"][i]) for i in range(len(ids))]
+    return sorted(parts, key=lambda p: p["id"])
+
+
+def damping_ratio(eps):
+    le = math.log(eps)
+    return -le / math.sqrt(PI ** 2 + le ** 2)
+
+
+def contact_duration(kn, m_eff, eps):
+    """Analytic duration of a linear spring-dashpot contact (validation-data.md)."""
+    cn = 2 * damping_ratio(eps) * math.sqrt(m_eff * kn)
+    return PI / math.sqrt(kn / m_eff - (cn / (2 * m_eff)) ** 2)
+
+
+def sphere_mass(d, rho):
+    return rho * PI / 6 * d ** 3
+
+
+def log_values(case_dir, log, pattern):
+    return fc.log_values(case_dir, log, pattern)
+
+
+def sub(a, b):
+    return tuple(x - y for x, y in zip(a, b))
+
+
+def dot(a, b):
+    return sum(x * y for x, y in zip(a, b))
+
+
+def norm(a):
+    return math.sqrt(dot(a, a))
