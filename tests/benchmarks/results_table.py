@@ -45,6 +45,18 @@ def main():
                      r["GAMG"]["time per cell"]["value"], r["GAMGPCG"]["time per cell"]["value"],
                      r["GAMG"]["ratio to FFT (time)"]["value"],
                      r["GAMGPCG"]["ratio to FFT (time)"]["value"], d["date"][:10]))
+    d = load("dem-vs-liggghts")
+    if d:
+        ours = d["results"]["demFoam"]
+        theirs = d["results"]["LIGGGHTS"]
+        for key in ours:
+            print("| DEM settle (`dem-vs-liggghts.json`) | %s | demFoam %.2e particle-steps/s, "
+                  "LIGGGHTS %.2e | demFoam/LIGGGHTS = %.2f | %s |"
+                  % (key.replace(" ranks", " rank(s)"),
+                     ours[key]["particle-steps per second"]["value"],
+                     theirs[key]["particle-steps per second"]["value"],
+                     ours[key]["particle-steps per second"]["value"]
+                     / theirs[key]["particle-steps per second"]["value"], d["date"][:10]))
     print("\nMachine: %d cores. Regenerate with `python3 tests/benchmarks/results_table.py`."
           % os.cpu_count())
 
