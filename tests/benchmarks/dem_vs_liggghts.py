@@ -68,6 +68,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "lib"))
 import foamcase as fc  # noqa: E402
+from benchutil import fig, git_commit, cpu_model  # noqa: E402,F401
 
 BENCH_WORK = os.path.join(fc.WORK, "benchmarks")
 RESULTS = os.path.join(fc.PROJECT, "tests", "results")
@@ -339,27 +340,10 @@ def dem_final(text):
             "elastic energy at the end": fig(float(e[-1][1]), "J")}
 
 
-def fig(value, unit):
-    return {"value": value, "unit": unit}
 
 
-def git_commit():
-    try:
-        return subprocess.check_output(["git", "-C", fc.PROJECT, "rev-parse", "HEAD"],
-                                       text=True, stderr=subprocess.DEVNULL).strip()
-    except (OSError, subprocess.CalledProcessError):
-        return None
 
 
-def cpu_model():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or None
 
 
 def liggghts_version():

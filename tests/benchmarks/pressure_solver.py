@@ -26,6 +26,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "lib"))
 import foamcase as fc  # noqa: E402
+from benchutil import fig, git_commit, cpu_model  # noqa: E402,F401
 
 TOL = 1e-6
 ENTRIES = {
@@ -38,12 +39,6 @@ PATTERN = (r"solver (\S+) seconds/solve (\S+) ns/cell (\S+) iterations (\S+) "
            r"finalResidual (\S+)")
 
 
-def git_commit():
-    try:
-        return subprocess.check_output(["git", "-C", fc.PROJECT, "rev-parse", "HEAD"],
-                                       text=True).strip()
-    except (OSError, subprocess.CalledProcessError):
-        return None
 
 
 def main():
