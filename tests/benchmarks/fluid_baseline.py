@@ -79,7 +79,7 @@ def ibm_fv_solution():
     p { %s }
     U { solver PCG; preconditioner DIC; tolerance %r; relTol 0; }
 }
-RK3 { viscousScheme crankNicolson; pRefCell 0; pRefValue 0; }
+RK3 { viscousScheme crankNicolson; operators generic; pRefCell 0; pRefValue 0; }
 """ % (IBM_P_SOLVERS[IBM_P_SOLVER], U_TOL)
 
 PIMPLE_FV_SOLUTION = """solvers

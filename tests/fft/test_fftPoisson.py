@@ -23,7 +23,7 @@ SOLVERS = """solvers
     GAMG { solver GAMG; smoother GaussSeidel; tolerance 1e-12; relTol 0; maxIter 2000; }
     PCG  { solver PCG; preconditioner DIC; tolerance 1e-12; relTol 0; maxIter 10000; }
 }
-RK3 { viscousScheme crankNicolson; pRefCell 0; pRefValue 0; }
+RK3 { viscousScheme crankNicolson; operators generic; pRefCell 0; pRefValue 0; }
 """
 LIBS = 'libs ("libfftPoisson.so");'
 

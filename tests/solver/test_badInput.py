@@ -31,6 +31,9 @@ CASES = [
     ("direction", "constant/drivingForceProperties", "direction (1 0 0);",
      "direction (0 0 0);", ["direction", "zero vector"]),
     ("RK3", "system/fvSolution", "RK3 {", "rk3 {", ["RK3"]),
+    ("operators", "system/fvSolution", "operators generic;", "operators fast;",
+     ["fast", "generic", "cartesian"]),
+    ("operators missing", "system/fvSolution", "operators generic;", "", ["operators", "RK3"]),
 ]
 
 

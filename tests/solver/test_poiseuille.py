@@ -16,16 +16,18 @@ H, NU, UB = 1.0, 1.0, 1.0
 
 
 def solve(kind, m, viscous="crankNicolson", dt=0.02, endTime=8.0, p_solver="PCG",
-          u_solver="PCG"):
+          u_solver="PCG", operators="generic"):
     ny = 2 * m if kind == "closed" else m
     Ly = 2 * H if kind == "closed" else H
     n, L = (4, ny, 4), (1.0, Ly, 1.0)
     patches = fc.channel_patches(top="wall" if kind == "closed" else "slip")
-    case = fc.new_case("poiseuille-%s-%s-%s%s-%d" % (kind, viscous, p_solver, u_solver, m))
+    case = fc.new_case("poiseuille-%s-%s-%s%s-%s-%d" % (kind, viscous, p_solver, u_solver,
+                                                       operators, m))
     fc.write(case, "system/blockMeshDict", fc.block_mesh_dict(n, L, patches))
     fc.write(case, "system/controlDict", fc.control_dict(endTime, dt))
     fc.write(case, "system/fvSchemes", fc.FV_SCHEMES)
-    fc.write(case, "system/fvSolution", fc.fv_solution(viscous, p_solver=p_solver, u_solver=u_solver))
+    fc.write(case, "system/fvSolution", fc.fv_solution(viscous, p_solver=p_solver, u_solver=u_solver,
+                                                       operators=operators))
     fc.write(case, "constant/transportProperties", "nu [0 2 -1 0 0 0 0] %r;\n" % NU)
     fc.write(case, "constant/drivingForceProperties",
              "type constantFlowRate;\nconstantFlowRateCoeffs { direction (1 0 0); Ubar %r; }\n" % UB)

@@ -17,14 +17,15 @@ NU, T = 0.05, 1.0
 L = 2 * math.pi
 
 
-def solve(N, dt, viscous, tag, p_solver="PCG", u_solver="PCG"):
+def solve(N, dt, viscous, tag, p_solver="PCG", u_solver="PCG", operators="generic"):
     n, Ls = (N, N, 1), (L, L, L / N)
     patches = fc.periodic_box_patches()
-    case = fc.new_case("taylorGreen-%s-%s%s-%s" % (viscous, p_solver, u_solver, tag))
+    case = fc.new_case("taylorGreen-%s-%s%s-%s-%s" % (viscous, p_solver, u_solver, operators, tag))
     fc.write(case, "system/blockMeshDict", fc.block_mesh_dict(n, Ls, patches))
     fc.write(case, "system/controlDict", fc.control_dict(T, dt))
     fc.write(case, "system/fvSchemes", fc.FV_SCHEMES)
-    fc.write(case, "system/fvSolution", fc.fv_solution(viscous, p_solver=p_solver, u_solver=u_solver))
+    fc.write(case, "system/fvSolution", fc.fv_solution(viscous, p_solver=p_solver, u_solver=u_solver,
+                                                       operators=operators))
     fc.constant_dicts(case, NU, ("gradP", (0, 0, 0)))
     xc = fc.cell_centres(n, Ls)
     U0 = [(math.sin(x) * math.cos(y), -math.cos(x) * math.sin(y), 0) for x, y, _ in xc]

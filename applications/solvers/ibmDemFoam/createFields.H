@@ -73,6 +73,14 @@ volVectorField Rold
 
 autoPtr<drivingForce> driving(drivingForce::New(mesh));
 
+// Immersed-boundary forcing of a stage (forcing.H)
+volVectorField fIbm
+(
+    IOobject("fIbm", runTime.timeName(), mesh),
+    mesh,
+    dimensionedVector(dimAcceleration, Zero)
+);
+
 // Wall-clock time of the parts of a stage, reported at the end
 const wordList sectionNames
 ({

@@ -17,6 +17,26 @@ const bool crankNicolson =
 Info<< "Viscous terms: " << (crankNicolson ? "Crank-Nicolson" : "explicit")
     << endl;
 
+// The stage operations: OpenFOAM's fvm/fvc with the fvSolution solvers, or
+// (i,j,k) stencils with direct FFT solves (same results to round-off)
+enum class stageOperatorsType { generic, cartesian };
+
+const Enum<stageOperatorsType> stageOperatorsNames
+({
+    { stageOperatorsType::generic, "generic" },
+    { stageOperatorsType::cartesian, "cartesian" },
+});
+
+const bool cartesianOperators =
+    stageOperatorsNames.get("operators", rk3Dict)
+ == stageOperatorsType::cartesian;
+
+autoPtr<cartesianStage> cartesianOps;
+if (cartesianOperators)
+{
+    cartesianOps.reset(new cartesianStage(mesh));
+}
+
 const cartesianGrid& grid = cartesianGrid::New(mesh);
 grid.writeInfo(Info);
 

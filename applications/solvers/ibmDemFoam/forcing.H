@@ -1,4 +1,3 @@
 // Immersed-boundary forcing of the stage, computed from the explicit
 // predictor u~ = u^{k-1} + dt*explicitTerms.  No immersed bodies yet:
-// the forcing is zero and the predictor is not formed.
-const dimensionedVector fIbm("fIbm", dimAcceleration, Zero);
+// fIbm stays zero and the predictor is not formed.

@@ -11,6 +11,12 @@ Description
     by the fvSolution 'p' solver).  Periodic in x and z, walls or free slip
     in y, driven by a drivingForce (constant flow rate or pressure gradient).
 
+    The stage operations are OpenFOAM's generic fvm/fvc operators
+    (UEqn.H, pEqn.H), or, with 'operators cartesian', the same equations on
+    the grid's (i,j,k) structure with direct FFT Helmholtz and Poisson
+    solves (UEqnCartesian.H, pEqnCartesian.H; src/fluid/cartesianStage):
+    the same results to round-off, several times faster.
+
     Immersed-boundary forcing enters each stage between the explicit
     predictor and the momentum step (forcing.H).
 
@@ -31,6 +37,8 @@ Usage
     RK3
     {
         viscousScheme   crankNicolson;  // or explicit
+        operators       cartesian;      // or generic: fvm/fvc and the
+                                        // solvers above (any grid layer mesh)
         pRefCell        0;
         pRefValue       0;
     }
@@ -54,6 +62,7 @@ Usage
 #include "cartesianGrid.H"
 #include "drivingForce.H"
 #include "lowStorageRK3.H"
+#include "cartesianStage.H"
 #include "checkedInput.H"
 #include "clockTime.H"
 #include "platformTuning.H"
@@ -92,8 +101,16 @@ int main(int argc, char *argv[])
 
         for (label stage = 0; stage < lowStorageRK3::nStages; ++stage)
         {
-            #include "UEqn.H"
-            #include "pEqn.H"
+            if (cartesianOperators)
+            {
+                #include "UEqnCartesian.H"
+                #include "pEqnCartesian.H"
+            }
+            else
+            {
+                #include "UEqn.H"
+                #include "pEqn.H"
+            }
         }
 
         driving->write(U);

@@ -1,0 +1,24 @@
+// Stage momentum step of UEqn.H on the (i,j,k) structure (RK3 operators
+// cartesian): the same equations, the Helmholtz solve done directly
+
+if (stage == 0)
+{
+    sectionClock.timeIncrement();   // time outside the stages is not timed
+}
+
+const scalar dt = runTime.deltaTValue();
+const scalar dtk = 2*lowStorageRK3::alpha[stage]*dt;
+
+cartesianOps->explicitTerms
+(
+    U, phi, driving->value(), nu.value(), stage, dt, crankNicolson
+);
+section(0);
+
+#include "forcing.H"
+section(5);
+
+cartesianOps->solveMomentum(U, p, fIbm, nu.value(), stage, dt, crankNicolson);
+
+driving->correct(U, dtk);
+section(1);

@@ -1,0 +1,225 @@
+/*---------------------------------------------------------------------------*\
+    Construction, indexing, gathering and scattering of cartesianStage
+\*---------------------------------------------------------------------------*/
+
+#include "cartesianStage.H"
+#include "emptyFvPatch.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(cartesianStage, 0);
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::cartesianStage::indexCells()
+{
+    const cartesianGrid::box& b = grid_.localBox();
+    stride_[0] = 1;
+    stride_[1] = b.size.x() + 2;
+    stride_[2] = stride_[1]*(b.size.y() + 2);
+    nGhosted_ = stride_[2]*(b.size.z() + 2);
+
+    arrayIndex_.setSize(mesh_.nCells());
+    forAll(arrayIndex_, celli)
+    {
+        const labelVector ijk(grid_.ijk(celli) - b.start);
+        arrayIndex_[celli] =
+            (ijk.x() + 1) + (ijk.y() + 1)*stride_[1] + (ijk.z() + 1)*stride_[2];
+    }
+}
+
+
+void Foam::cartesianStage::indexFaces()
+{
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    const vectorField& Sf = mesh_.Sf().primitiveField();
+    const labelList& dirs = fft_.faceDirections();
+
+    faceDir_ = dirs;
+    faceArray_.setSize(own.size());
+    faceSign_.setSize(own.size());
+    forAll(own, facei)
+    {
+        const direction d = dirs[facei];
+        const bool ownerAbove = grid_.ijk(own[facei])[d] > grid_.ijk(nei[facei])[d];
+        faceArray_[facei] = arrayIndex_[ownerAbove ? own[facei] : nei[facei]];
+        faceSign_[facei] = Sf[facei][d] > 0 ? 1 : -1;
+    }
+
+    // Boundary patches: walls only across y (poissonFFT checks the rest)
+    DynamicList<patchMap> maps;
+    forAll(mesh_.boundary(), patchi)
+    {
+        const fvPatch& pp = mesh_.boundary()[patchi];
+        if (isA<emptyFvPatch>(pp) || pp.size() == 0)
+        {
+            continue;
+        }
+        patchMap m;
+        m.patchi = patchi;
+        m.dir = fft_.patchDirections()[patchi];
+        m.side = pp.Sf()[0][m.dir] > 0 ? 1 : 0;
+        m.coupled = pp.coupled();
+        if (!m.coupled && m.dir != vector::Y)
+        {
+            FatalErrorInFunction
+                << "Patch " << pp.name() << " (type " << pp.type()
+                << ") is a boundary normal to direction " << label(m.dir)
+                << ". fvSolution RK3 'operators cartesian' needs cyclic"
+                << " patches in x and z; walls or free slip only in y."
+                << " Use 'operators generic' for this mesh."
+                << exit(FatalError);
+        }
+        const label offset = m.side ? stride_[m.dir] : -stride_[m.dir];
+        m.ghost.setSize(pp.size());
+        forAll(pp, i)
+        {
+            m.ghost[i] = arrayIndex_[pp.faceCells()[i]] + offset;
+        }
+        maps.append(m);
+    }
+    patches_.transfer(maps);
+}
+
+
+void Foam::cartesianStage::gather(const volVectorField& vf)
+{
+    const vectorField& vi = vf.primitiveField();
+    forAll(vi, celli)
+    {
+        const label h = arrayIndex_[celli];
+        for (direction m = 0; m < 3; ++m)
+        {
+            U_[m][h] = vi[celli][m];
+        }
+    }
+    for (const patchMap& pm : patches_)
+    {
+        const fvPatchVectorField& pf = vf.boundaryField()[pm.patchi];
+        const vectorField g
+        (
+            pm.coupled
+          ? pf.patchNeighbourField()()
+          : vectorField(2*pf - pf.patchInternalField())
+        );
+        forAll(g, i)
+        {
+            for (direction m = 0; m < 3; ++m)
+            {
+                U_[m][pm.ghost[i]] = g[i][m];
+            }
+        }
+    }
+}
+
+
+void Foam::cartesianStage::gather(const volScalarField& sf)
+{
+    const scalarField& si = sf.primitiveField();
+    forAll(si, celli)
+    {
+        s_[arrayIndex_[celli]] = si[celli];
+    }
+    for (const patchMap& pm : patches_)
+    {
+        const fvPatchScalarField& pf = sf.boundaryField()[pm.patchi];
+        const scalarField g
+        (
+            pm.coupled
+          ? pf.patchNeighbourField()()
+          : scalarField(2*pf - pf.patchInternalField())
+        );
+        forAll(g, i)
+        {
+            s_[pm.ghost[i]] = g[i];
+        }
+    }
+}
+
+
+void Foam::cartesianStage::gatherFlux(const surfaceScalarField& phi)
+{
+    const scalarField& pi = phi.primitiveField();
+    forAll(pi, facei)
+    {
+        flux_[faceDir_[facei]][faceArray_[facei]] = faceSign_[facei]*pi[facei];
+    }
+    for (const patchMap& pm : patches_)
+    {
+        const scalarField& pb = phi.boundaryField()[pm.patchi];
+        const label shift = pm.side ? 0 : stride_[pm.dir];
+        const scalar sign = pm.side ? 1 : -1;
+        scalarField& f = flux_[pm.dir];
+        forAll(pb, i)
+        {
+            f[pm.ghost[i] + shift] = sign*pb[i];
+        }
+    }
+}
+
+
+void Foam::cartesianStage::scatterFlux(surfaceScalarField& phi) const
+{
+    scalarField& pi = phi.primitiveFieldRef();
+    forAll(pi, facei)
+    {
+        pi[facei] = faceSign_[facei]*flux_[faceDir_[facei]][faceArray_[facei]];
+    }
+    surfaceScalarField::Boundary& bf = phi.boundaryFieldRef();
+    for (const patchMap& pm : patches_)
+    {
+        scalarField& pb = bf[pm.patchi];
+        const label shift = pm.side ? 0 : stride_[pm.dir];
+        const scalar sign = pm.side ? 1 : -1;
+        const scalarField& f = flux_[pm.dir];
+        forAll(pb, i)
+        {
+            pb[i] = sign*f[pm.ghost[i] + shift];
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::cartesianStage::cartesianStage(const fvMesh& mesh)
+:
+    mesh_(mesh),
+    grid_(cartesianGrid::New(mesh)),
+    fft_(poissonFFT::New(mesh)),
+    maxDivBefore_(0)
+{
+    for (direction d = 0; d < 3; ++d)
+    {
+        const scalar h = grid_.spacing()[d];
+        rh_[d] = grid_.empty(d) ? 0 : 1/h;
+        rh2_[d] = sqr(rh_[d]);
+    }
+    const vector& h = grid_.spacing();
+    area_ = vector(h.y()*h.z(), h.z()*h.x(), h.x()*h.y());
+
+    indexCells();
+    indexFaces();
+
+    for (direction m = 0; m < 3; ++m)
+    {
+        U_[m].setSize(nGhosted_, Zero);
+        flux_[m].setSize(nGhosted_, Zero);
+        rhs_[m].setSize(mesh.nCells(), Zero);
+        Rold_[m].setSize(mesh.nCells(), Zero);
+    }
+    s_.setSize(nGhosted_, Zero);
+    div_.setSize(mesh.nCells(), Zero);
+
+    Info<< "Stage operators: cartesian ((i,j,k) stencils, direct FFT"
+        << " Helmholtz and Poisson solves; the fvSolution solvers p and U"
+        << " are not used)" << endl;
+}
+
+
+// ************************************************************************* //

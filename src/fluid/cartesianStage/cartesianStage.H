@@ -1,0 +1,247 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::cartesianStage
+
+Description
+    The operations of one Runge-Kutta stage of ibmDemFoam written on the
+    (i,j,k) structure of a cartesianGrid, with the Helmholtz and Poisson
+    equations solved directly by poissonFFT: the fast path of the solver
+    (fvSolution RK3 { operators cartesian; }).
+
+    It computes what OpenFOAM's generic operators compute on this grid
+    (Gauss linear convection, orthogonal laplacian, Gauss linear gradient,
+    linear face interpolation), identical to round-off, with one pass over
+    the cells per operation and no matrix assembly:
+      - explicit terms: convection -div(phi, U), with explicit viscous
+        terms also nu lap(U), the RK3 weights gamma and zeta, the driving
+        pressure gradient and the forcing;
+      - the momentum update: Crank-Nicolson (1/dt - alpha nu lap) u = rhs,
+        one direct solve per component, or explicit; then -2 alpha dt
+        grad(p);
+      - the projection: face fluxes of u*, lap(psi) = div(phi*)/(2 alpha dt)
+        solved directly, the flux and cell corrections, p += psi.
+
+    The fields stay OpenFOAM fields (U, p, phi, psi): they are gathered into
+    arrays with one ghost layer, filled from the boundary patches (coupled
+    patches: the neighbour cells; others: 2 u_b - u_c, so that the face
+    value is the boundary value and the face gradient the patch snGrad),
+    and written back.  Walls enter the implicit operators through the patch
+    fields' gradientInternalCoeffs, which must be uniform over each patch
+    (noSlip, slip, zeroGradient, fixedValue).
+
+    Needs the grid poissonFFT accepts: periodic in x and z (or one cell
+    thick there), walls, free slip or periodic in y.
+
+Usage
+    system/fvSolution:
+    \verbatim
+    RK3
+    {
+        viscousScheme   crankNicolson;  // or explicit
+        operators       cartesian;      // or generic (fvm/fvc and the
+                                        // fvSolution solvers p and U)
+        pRefCell        0;
+        pRefValue       0;
+    }
+    \endverbatim
+    In the solver (see UEqnCartesian.H, pEqnCartesian.H of ibmDemFoam)
+    \verbatim
+    cartesianStage ops(mesh);
+    ops.explicitTerms(U, phi, gradP, nu, stage, dt, crankNicolson);
+    ops.solveMomentum(U, p, fIbm, nu, stage, dt, crankNicolson);
+    ops.fluxAndDivergence(U, dtk);
+    ops.solvePressure(psi, refCell);
+    ops.correct(U, p, psi, phi, dtk);
+    \endverbatim
+
+SourceFiles
+    cartesianStage.C
+    cartesianStageOperators.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef cartesianStage_H
+#define cartesianStage_H
+
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "cartesianGrid.H"
+#include "poissonFFT.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class cartesianStage
+{
+    //- A boundary patch as seen from the arrays
+    struct patchMap
+    {
+        label patchi;
+        direction dir;
+        //- 0: the patch closes the box below, 1: above
+        label side;
+        bool coupled;
+        //- Ghost array index of each face
+        labelList ghost;
+    };
+
+    // Private data
+
+        const fvMesh& mesh_;
+        const cartesianGrid& grid_;
+        const poissonFFT& fft_;
+
+        //- Ghosted box: strides of i, j, k and the size
+        FixedList<label, 3> stride_;
+        label nGhosted_;
+
+        //- 1/h and 1/h^2 per direction, zero across an empty one
+        vector rh_, rh2_;
+
+        //- Face area normal to each direction
+        vector area_;
+
+        //- Array index of each local cell
+        labelList arrayIndex_;
+
+        //- Internal faces: direction, array index of the cell above the
+        //  face (fluxes are stored at the cell above) and orientation
+        labelList faceDir_;
+        labelList faceArray_;
+        scalarList faceSign_;
+
+        List<patchMap> patches_;
+
+        // Work arrays
+
+            //- Ghosted copies of U (per component) and of p or psi
+            FixedList<scalarField, 3> U_;
+            scalarField s_;
+
+            //- Face fluxes in +d through the lower d-face of each cell
+            FixedList<scalarField, 3> flux_;
+
+            //- Stage right-hand sides (cell order) and R of the stage before
+            FixedList<scalarField, 3> rhs_;
+            FixedList<scalarField, 3> Rold_;
+
+            //- Divergence of the face fluxes (cell order) and its max
+            scalarField div_;
+            scalar maxDivBefore_;
+
+
+    // Private Member Functions
+
+        void indexCells();
+        void indexFaces();
+
+        //- Ghosted copy of a field's components
+        void gather(const volVectorField& vf);
+        void gather(const volScalarField& sf);
+
+        //- Face fluxes <-> phi
+        void gatherFlux(const surfaceScalarField& phi);
+        void scatterFlux(surfaceScalarField& phi) const;
+
+        //- Face fluxes of U_ (all faces of the box)
+        void faceFluxes();
+
+        //- div_ of flux_; returns max |div|
+        scalar divergence();
+
+        //- Per y-layer diagonal and per-cell boundary source of
+        //  -c lap(f) for one component (gradientInternal/BoundaryCoeffs)
+        template<class Type>
+        bool wallCoeffs
+        (
+            const GeometricField<Type, fvPatchField, volMesh>& f,
+            const direction cmpt,
+            const scalar c,
+            scalarList& layerDiag,
+            scalarField& source
+        ) const;
+
+
+public:
+
+    //- Runtime type information
+    ClassName("cartesianStage");
+
+
+    // Constructors
+
+        //- Construct for a mesh the grid layer and poissonFFT accept
+        explicit cartesianStage(const fvMesh& mesh);
+
+        //- No copy construct
+        cartesianStage(const cartesianStage&) = delete;
+
+        //- No copy assignment
+        void operator=(const cartesianStage&) = delete;
+
+
+    // Member Functions
+
+        //- Right-hand side of the momentum step; explicit viscous scheme:
+        //  all of the stage's explicit update
+        void explicitTerms
+        (
+            const volVectorField& U,
+            const surfaceScalarField& phi,
+            const vector& gradP,
+            const scalar nu,
+            const label stage,
+            const scalar dt,
+            const bool crankNicolson
+        );
+
+        //- u* from the right-hand side and the forcing, minus
+        //  2 alpha dt grad(p)
+        void solveMomentum
+        (
+            volVectorField& U,
+            const volScalarField& p,
+            const volVectorField& fIbm,
+            const scalar nu,
+            const label stage,
+            const scalar dt,
+            const bool crankNicolson
+        );
+
+        //- Face fluxes of u* and their divergence / dtk (Poisson source)
+        void fluxAndDivergence(const volVectorField& U, const scalar dtk);
+
+        //- Solve lap(psi) = div/dtk; psi = 0 at refCell (-1: not here)
+        void solvePressure(volScalarField& psi, const label refCell);
+
+        //- Correct phi and U with psi, p += psi
+        void correct
+        (
+            volVectorField& U,
+            volScalarField& p,
+            volScalarField& psi,
+            surfaceScalarField& phi,
+            const scalar dtk
+        );
+
+        //- max |div(phi*)| of the last projection, and after it
+        scalar maxDivBefore() const
+        {
+            return maxDivBefore_;
+        }
+
+        scalar maxDivAfter();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

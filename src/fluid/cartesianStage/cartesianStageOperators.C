@@ -1,0 +1,338 @@
+/*---------------------------------------------------------------------------*\
+    The stage operations of cartesianStage: one pass over the cells each
+\*---------------------------------------------------------------------------*/
+
+#include "cartesianStage.H"
+#include "lowStorageRK3.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::cartesianStage::faceFluxes()
+{
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (grid_.empty(d))
+        {
+            continue;
+        }
+        const label s = stride_[d];
+        const scalar a = 0.5*area_[d];
+        const scalarField& u = U_[d];
+        scalarField& f = flux_[d];
+        for (const label h : arrayIndex_)
+        {
+            f[h] = a*(u[h - s] + u[h]);
+        }
+        // The faces above the box
+        for (const patchMap& pm : patches_)
+        {
+            if (pm.dir == d && pm.side == 1)
+            {
+                for (const label g : pm.ghost)
+                {
+                    f[g] = a*(u[g - s] + u[g]);
+                }
+            }
+        }
+    }
+}
+
+
+template<class Type>
+bool Foam::cartesianStage::wallCoeffs
+(
+    const GeometricField<Type, fvPatchField, volMesh>& f,
+    const direction cmpt,
+    const scalar c,
+    scalarList& layerDiag,
+    scalarField& source
+) const
+{
+    // gradientInternalCoeffs per side (0 below, 1 above): must be uniform
+    FixedList<scalar, 2> lo(GREAT), hi(-GREAT);
+    const scalar ry = rh_[vector::Y];
+    for (const patchMap& pm : patches_)
+    {
+        if (pm.coupled)
+        {
+            continue;
+        }
+        const fvPatchField<Type>& pf = f.boundaryField()[pm.patchi];
+        const scalarField gic(pf.gradientInternalCoeffs()().component(cmpt));
+        const scalarField gbc(pf.gradientBoundaryCoeffs()().component(cmpt));
+        lo[pm.side] = min(lo[pm.side], min(gic));
+        hi[pm.side] = max(hi[pm.side], max(gic));
+        const labelUList& cells = pf.patch().faceCells();
+        forAll(cells, i)
+        {
+            source[cells[i]] += c*gbc[i]*ry;
+        }
+    }
+    const label Ny = layerDiag.size();
+    bool implicitWall = false;
+    for (label side = 0; side < 2; ++side)
+    {
+        reduce(lo[side], minOp<scalar>());
+        reduce(hi[side], maxOp<scalar>());
+        if (hi[side] < lo[side])
+        {
+            continue;   // periodic in y
+        }
+        if (hi[side] - lo[side] > 1e-10*max(mag(hi[side]), mag(lo[side])))
+        {
+            FatalErrorInFunction
+                << "The boundary conditions of " << f.name() << " on the "
+                << (side ? "upper" : "lower") << " y boundary do not give"
+                << " one implicit coefficient for all faces (from " << lo[side]
+                << " to " << hi[side] << "). fvSolution RK3 'operators"
+                << " cartesian' needs uniform wall conditions; use 'operators"
+                << " generic'." << exit(FatalError);
+        }
+        // The missing interior neighbour, then the boundary face
+        layerDiag[side ? Ny - 1 : 0] += -c*rh2_[vector::Y] - c*lo[side]*ry;
+        implicitWall = implicitWall || lo[side] != 0;
+    }
+    return implicitWall;
+}
+
+
+Foam::scalar Foam::cartesianStage::divergence()
+{
+    const scalar rV = 1/cmptProduct(grid_.spacing());
+    const label sx = stride_[0], sy = stride_[1], sz = stride_[2];
+    const scalarField& fx = flux_[0];
+    const scalarField& fy = flux_[1];
+    const scalarField& fz = flux_[2];
+    scalar maxDiv = 0;
+    forAll(arrayIndex_, celli)
+    {
+        const label h = arrayIndex_[celli];
+        div_[celli] =
+            (fx[h + sx] - fx[h] + fy[h + sy] - fy[h] + fz[h + sz] - fz[h])*rV;
+        maxDiv = max(maxDiv, mag(div_[celli]));
+    }
+    return returnReduce(maxDiv, maxOp<scalar>());
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::cartesianStage::explicitTerms
+(
+    const volVectorField& U,
+    const surfaceScalarField& phi,
+    const vector& gradP,
+    const scalar nu,
+    const label stage,
+    const scalar dt,
+    const bool crankNicolson
+)
+{
+    gather(U);
+    gatherFlux(phi);
+
+    const scalar gamma = lowStorageRK3::gamma[stage];
+    const scalar zeta = lowStorageRK3::zeta[stage];
+    const scalar alpha = lowStorageRK3::alpha[stage];
+    const scalar rV = 0.5/cmptProduct(grid_.spacing());
+    const scalar rdt = 1/dt;
+    const scalar cLap = crankNicolson ? alpha*nu : nu;
+    const label sx = stride_[0], sy = stride_[1], sz = stride_[2];
+    const scalarField& fx = flux_[0];
+    const scalarField& fy = flux_[1];
+    const scalarField& fz = flux_[2];
+
+    for (direction m = 0; m < 3; ++m)
+    {
+        const scalarField& u = U_[m];
+        scalarField& Rold = Rold_[m];
+        scalarField& rhs = rhs_[m];
+        const scalar source = 2*alpha*gradP[m];
+        forAll(arrayIndex_, celli)
+        {
+            const label h = arrayIndex_[celli];
+            const scalar uc = u[h];
+            const scalar conv =
+            (
+                fx[h + sx]*(uc + u[h + sx]) - fx[h]*(u[h - sx] + uc)
+              + fy[h + sy]*(uc + u[h + sy]) - fy[h]*(u[h - sy] + uc)
+              + fz[h + sz]*(uc + u[h + sz]) - fz[h]*(u[h - sz] + uc)
+            )*rV;
+            const scalar lap =
+                (u[h + sx] - 2*uc + u[h - sx])*rh2_[0]
+              + (u[h + sy] - 2*uc + u[h - sy])*rh2_[1]
+              + (u[h + sz] - 2*uc + u[h - sz])*rh2_[2];
+
+            const scalar R = crankNicolson ? -conv : nu*lap - conv;
+            const scalar explicitPart =
+                gamma*R + zeta*Rold[celli] + source;
+            Rold[celli] = R;
+
+            // Crank-Nicolson: the Helmholtz right-hand side; explicit: u*
+            rhs[celli] =
+                crankNicolson
+              ? uc*rdt + cLap*lap + explicitPart
+              : uc + dt*explicitPart;
+        }
+    }
+}
+
+
+void Foam::cartesianStage::solveMomentum
+(
+    volVectorField& U,
+    const volScalarField& p,
+    const volVectorField& fIbm,
+    const scalar nu,
+    const label stage,
+    const scalar dt,
+    const bool crankNicolson
+)
+{
+    const scalar alpha = lowStorageRK3::alpha[stage];
+    const scalar c = alpha*nu;
+    gather(p);
+
+    vectorField& Ui = U.primitiveFieldRef();
+    const vectorField& fI = fIbm.primitiveField();
+    const scalar fScale = crankNicolson ? 1 : dt;
+    scalarField x(mesh_.nCells());
+    for (direction m = 0; m < 3; ++m)
+    {
+        scalarField& rhs = rhs_[m];
+        forAll(rhs, celli)
+        {
+            rhs[celli] += fScale*fI[celli][m];
+        }
+        if (crankNicolson)
+        {
+            // (1/dt - c lap) u = rhs, the wall rows from U's patches
+            scalarList layerDiag
+            (
+                fft_.nLayers(), 1/dt + 2*c*(rh2_[0] + rh2_[1] + rh2_[2])
+            );
+            wallCoeffs(U, m, c, layerDiag, rhs_[m]);
+            fft_.solve(-c*rh2_, layerDiag, false, rhs_[m], x);
+        }
+        else
+        {
+            x = rhs_[m];
+        }
+
+        // -2 alpha dt grad(p), central: Gauss linear on this grid
+        const label s = stride_[m];
+        const scalar g = alpha*dt*rh_[m];
+        forAll(arrayIndex_, celli)
+        {
+            const label h = arrayIndex_[celli];
+            Ui[celli][m] = x[celli] - g*(s_[h + s] - s_[h - s]);
+        }
+    }
+    U.correctBoundaryConditions();
+}
+
+
+void Foam::cartesianStage::fluxAndDivergence
+(
+    const volVectorField& U,
+    const scalar dtk
+)
+{
+    gather(U);
+    faceFluxes();
+    maxDivBefore_ = divergence();
+    div_ /= dtk;
+}
+
+
+void Foam::cartesianStage::solvePressure
+(
+    volScalarField& psi,
+    const label refCell
+)
+{
+    // lap(psi) = div: c = -1 in the convention of wallCoeffs
+    scalarList layerDiag(fft_.nLayers(), -2*(rh2_[0] + rh2_[1] + rh2_[2]));
+    // Zero-gradient (or periodic) everywhere: singular, fixed by refCell
+    const bool singular = !wallCoeffs(psi, 0, -1, layerDiag, div_);
+
+    scalarField x(mesh_.nCells());
+    fft_.solve(rh2_, layerDiag, singular, div_, x);
+
+    if (singular)
+    {
+        scalar xRef = refCell >= 0 ? x[refCell] : 0;
+        reduce(xRef, sumOp<scalar>());
+        x -= xRef;
+    }
+    psi.primitiveFieldRef() = x;
+    psi.correctBoundaryConditions();
+}
+
+
+void Foam::cartesianStage::correct
+(
+    volVectorField& U,
+    volScalarField& p,
+    volScalarField& psi,
+    surfaceScalarField& phi,
+    const scalar dtk
+)
+{
+    gather(psi);
+
+    // Face fluxes: phi* - dtk |Sf| snGrad(psi)
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (grid_.empty(d))
+        {
+            continue;
+        }
+        const label s = stride_[d];
+        const scalar a = dtk*area_[d]*rh_[d];
+        scalarField& f = flux_[d];
+        for (const label h : arrayIndex_)
+        {
+            f[h] -= a*(s_[h] - s_[h - s]);
+        }
+        for (const patchMap& pm : patches_)
+        {
+            if (pm.dir == d && pm.side == 1)
+            {
+                for (const label g : pm.ghost)
+                {
+                    f[g] -= a*(s_[g] - s_[g - s]);
+                }
+            }
+        }
+    }
+    scatterFlux(phi);
+
+    // Cells: - dtk grad(psi), central
+    vectorField& Ui = U.primitiveFieldRef();
+    const vector g(0.5*dtk*rh_);
+    const label sx = stride_[0], sy = stride_[1], sz = stride_[2];
+    forAll(arrayIndex_, celli)
+    {
+        const label h = arrayIndex_[celli];
+        Ui[celli] -= vector
+        (
+            g.x()*(s_[h + sx] - s_[h - sx]),
+            g.y()*(s_[h + sy] - s_[h - sy]),
+            g.z()*(s_[h + sz] - s_[h - sz])
+        );
+    }
+    U.correctBoundaryConditions();
+
+    p.primitiveFieldRef() += psi.primitiveField();
+    p.correctBoundaryConditions();
+}
+
+
+Foam::scalar Foam::cartesianStage::maxDivAfter()
+{
+    return divergence();
+}
+
+
+// ************************************************************************* //

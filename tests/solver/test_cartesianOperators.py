@@ -1,0 +1,111 @@
+"""The (i,j,k) fast path (fvSolution RK3 { operators cartesian; }) against
+the generic fvm/fvc path and the analytic references.
+
+- Poiseuille (closed and open channel) and Taylor-Green with the cartesian
+  operators meet the bounds and orders of test_poiseuille/test_taylorGreen;
+- a perturbed 3D channel (closed and open, Crank-Nicolson and explicit
+  viscous terms) gives the same U, phi and p as the generic path with
+  direct (FFT) solves to round-off (1e-10 relative);
+- on 2 ranks, split in x, y and z, the cartesian path equals its serial run
+  to 1e-10.
+"""
+import math
+import os
+import sys
+
+here = os.path.dirname(__file__)
+sys.path.insert(0, os.path.join(here, "..", "lib"))
+sys.path.insert(0, here)
+import foamcase as fc
+import test_poiseuille as pois
+import test_taylorGreen as tg
+
+N3, L3 = (16, 16, 8), (2.0, 2.0, 1.0)
+
+
+def fields(case):
+    t = fc.latest_time(case)
+    return {f: fc.read_internal(case, t, f) for f in ("U", "p", "phi")}
+
+
+def flat(values):
+    out = []
+    for v in values:
+        out.extend(v if isinstance(v, (list, tuple)) else [v])
+    return out
+
+
+def rel_diff(a, b):
+    a, b = flat(a), flat(b)
+    scale = max(max(abs(x) for x in b), 1e-300)
+    return max(abs(x - y) for x, y in zip(a, b)) / scale
+
+
+def channel(name, top, viscous, operators, parts=None, u_solver="PCG"):
+    kw = dict(top=top, nu=0.01, endTime=0.2, deltaT=0.01, viscous=viscous, p_tol=1e-14,
+              p_solver="FFT", u_solver=u_solver, operators=operators,
+              U0=fc.perturbed_channel_flow(L3[1], L3[0], L3[2]))
+    if parts:
+        kw["decomposition"] = ("simple", parts)
+    case = fc.channel_case(name, N3, L3, **kw)
+    if parts:
+        fc.run(case, ["decomposePar"], "decomposePar")
+        fc.run(case, ["ibmDemFoam"], "ibmDemFoam", np=2)
+        fc.run(case, ["reconstructPar", "-latestTime"], "reconstructPar")
+    else:
+        fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
+    return case
+
+
+def main():
+    check = fc.Check("cartesianOperators")
+
+    for kind in ("closed", "open"):
+        errs = [pois.solve(kind, m, operators="cartesian")[0] for m in (8, 16, 32)]
+        order = fc.order(errs)
+        print("  Poiseuille %s, cartesian: L2 errors %s, orders %s" % (
+            kind, ["%.3e" % e for e in errs], ["%.2f" % q for q in order]))
+        check.that(errs[1] < 5e-3, "Poiseuille %s: L2 error < 0.5%% at 16 cells" % kind)
+        check.that(all(1.8 <= q <= 2.2 for q in order),
+                   "Poiseuille %s: order within [1.8, 2.2]" % kind)
+    err = pois.solve("closed", 16, viscous="explicit", dt=0.001, operators="cartesian")[0]
+    check.that(err < 5e-3, "Poiseuille closed, explicit viscous, cartesian: L2 error %.2e < 0.5%%"
+               % err)
+
+    F = math.exp(-2 * tg.NU * tg.T)
+    for viscous in ("crankNicolson", "explicit"):
+        errs = []
+        for N in (16, 32, 64):
+            U, U0, _ = tg.solve(N, 0.005, viscous, "N%d" % N, operators="cartesian")
+            errs.append(fc.l2_relative(tg.flat(U), [F * c for c in tg.flat(U0)]))
+        order = fc.order(errs)
+        print("  Taylor-Green %s, cartesian: L2 errors %s, orders %s" % (
+            viscous, ["%.3e" % e for e in errs], ["%.2f" % q for q in order]))
+        check.that(all(1.8 <= q <= 2.2 for q in order),
+                   "Taylor-Green %s: spatial order within [1.8, 2.2]" % viscous)
+
+    for top in ("wall", "slip"):
+        for viscous in ("crankNicolson", "explicit"):
+            tag = "%s-%s" % (top, viscous)
+            gen = fields(channel("cartesianOps-generic-" + tag, top, viscous, "generic",
+                                 u_solver="FFT"))
+            cart = fields(channel("cartesianOps-cartesian-" + tag, top, viscous, "cartesian"))
+            d = {f: rel_diff(cart[f], gen[f]) for f in ("U", "phi", "p")}
+            print("  3D channel %s: cartesian vs generic, relative max difference U %.1e "
+                  "phi %.1e p %.1e" % (tag, d["U"], d["phi"], d["p"]))
+            check.that(max(d.values()) < 1e-10,
+                       "3D channel %s: cartesian equals generic to 1e-10" % tag)
+            if viscous == "crankNicolson":
+                for parts in ((2, 1, 1), (1, 2, 1), (1, 1, 2)):
+                    par = fields(channel("cartesianOps-np2-%s-%d%d%d" % ((tag,) + parts), top,
+                                         viscous, "cartesian", parts))
+                    dp = max(rel_diff(par[f], cart[f]) for f in ("U", "phi", "p"))
+                    print("  3D channel %s on 2 ranks (%d %d %d): relative max difference "
+                          "to serial %.1e" % ((tag,) + parts + (dp,)))
+                    check.that(dp < 1e-10, "3D channel %s, 2 ranks %d%d%d: equals serial to 1e-10"
+                               % ((tag,) + parts))
+    check.done()
+
+
+if __name__ == "__main__":
+    main()
