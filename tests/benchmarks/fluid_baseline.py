@@ -62,6 +62,7 @@ BASELINE = "pimpleFoam"
 FULL = {"n": (128, 64, 64), "steps": 20, "short_steps": 2, "reps": 3, "ranks": (1, 2)}
 QUICK = {"n": (32, 16, 16), "steps": 20, "short_steps": 2, "reps": 3, "ranks": (1, 2)}
 SETUP_CHECK = {"n": (128, 64, 64), "steps": 2, "short_steps": 0, "reps": 1, "ranks": (1,)}
+ACC_T = 25.0                        # Poiseuille accuracy runs: t = 0 .. ACC_T
 
 # ---------------------------------------------------------------------------
 # Case files
@@ -70,7 +71,8 @@ GAMG = "solver GAMG; smoother GaussSeidel; tolerance %r; relTol 0; maxIter 1000;
 
 FFT = "solver FFT; tolerance %r; relTol 0;" % P_TOL
 IBM_P_SOLVERS = {"GAMG": GAMG, "FFT": FFT}
-IBM_P_SOLVER = "GAMG"               # --p-solver FFT: the fluid-step benchmark
+IBM_P_SOLVER = "GAMG"               # --p-solver FFT: generic path with the FFT solver
+IBM_OPERATORS = "generic"           # --operators cartesian: the fluid-step benchmark
 
 
 def ibm_fv_solution():
@@ -79,8 +81,8 @@ def ibm_fv_solution():
     p { %s }
     U { solver PCG; preconditioner DIC; tolerance %r; relTol 0; }
 }
-RK3 { viscousScheme crankNicolson; operators generic; pRefCell 0; pRefValue 0; }
-""" % (IBM_P_SOLVERS[IBM_P_SOLVER], U_TOL)
+RK3 { viscousScheme crankNicolson; operators %s; pRefCell 0; pRefValue 0; }
+""" % (IBM_P_SOLVERS[IBM_P_SOLVER], U_TOL, IBM_OPERATORS)
 
 PIMPLE_FV_SOLUTION = """solvers
 {
@@ -193,6 +195,29 @@ simpleCoeffs { n (%d 1 1); delta 0.001; }
 """ % (ranks, ranks)
 
 
+def prepare_solver(case, solver):
+    """The solver's own system and constant files."""
+    if solver == "ibmDemFoam":
+        fc.write(case, "system/fvSchemes", fc.FV_SCHEMES)
+        fc.write(case, "system/fvSolution", ibm_fv_solution())
+        fc.write(case, "constant/transportProperties",
+                 "nu [0 2 -1 0 0 0 0] %r;\n" % NU)
+        fc.write(case, "constant/drivingForceProperties",
+                 "type constantFlowRate;\nconstantFlowRateCoeffs "
+                 "{ direction (1 0 0); Ubar %r; }\n" % UB)
+    else:
+        fc.write(case, "system/fvSchemes", PIMPLE_FV_SCHEMES)
+        fc.write(case, "system/fvSolution", PIMPLE_FV_SOLUTION)
+        fc.write(case, "constant/transportProperties",
+                 "transportModel Newtonian;\nnu [0 2 -1 0 0 0 0] %r;\n" % NU)
+        fc.write(case, "constant/turbulenceProperties",
+                 "simulationType laminar;\n")
+        fc.write(case, "constant/fvOptions",
+                 "momentumSource\n{\n    type meanVelocityForce;\n"
+                 "    selectionMode all;\n    fields (U);\n"
+                 "    Ubar (%r 0 0);\n}\n" % UB)
+
+
 def prepare(tag, n, ranks_list):
     """One case per solver and rank count, all from one mesh and one 0/U."""
     root = os.path.join(BENCH_WORK, tag)
@@ -216,29 +241,50 @@ def prepare(tag, n, ranks_list):
             shutil.copytree(os.path.join(base, "0"), os.path.join(case, "0"))
             fc.write(case, "system/controlDict", control_dict(solver, 1))
             fc.write(case, "system/decomposeParDict", decompose_dict(ranks))
-            if solver == "ibmDemFoam":
-                fc.write(case, "system/fvSchemes", fc.FV_SCHEMES)
-                fc.write(case, "system/fvSolution", ibm_fv_solution())
-                fc.write(case, "constant/transportProperties",
-                         "nu [0 2 -1 0 0 0 0] %r;\n" % NU)
-                fc.write(case, "constant/drivingForceProperties",
-                         "type constantFlowRate;\nconstantFlowRateCoeffs "
-                         "{ direction (1 0 0); Ubar %r; }\n" % UB)
-            else:
-                fc.write(case, "system/fvSchemes", PIMPLE_FV_SCHEMES)
-                fc.write(case, "system/fvSolution", PIMPLE_FV_SOLUTION)
-                fc.write(case, "constant/transportProperties",
-                         "transportModel Newtonian;\nnu [0 2 -1 0 0 0 0] %r;\n" % NU)
-                fc.write(case, "constant/turbulenceProperties",
-                         "simulationType laminar;\n")
-                fc.write(case, "constant/fvOptions",
-                         "momentumSource\n{\n    type meanVelocityForce;\n"
-                         "    selectionMode all;\n    fields (U);\n"
-                         "    Ubar (%r 0 0);\n}\n" % UB)
+            prepare_solver(case, solver)
             if ranks > 1:
                 fc.run(case, ["decomposePar", "-force"], "decomposePar")
             cases[(solver, ranks)] = case
     return root, cases
+
+
+def poiseuille_accuracy(root, n):
+    """Each solver's steady Poiseuille error at the benchmark's wall-normal
+    resolution, viscosity, bulk velocity and time step: a 4 x ny x 4 column
+    of the same spacing, from the analytic laminar profile to t = ACC_T, L2
+    error of u against 3/2 Ub (1 - (y/h - 1)^2) at the cell centres.  The
+    start differs from the discrete steady state by an even, flux-free
+    deviation of size O(h^2) whose slowest mode decays as
+    exp(-20.2 nu t / h^2): by t = 25 to 0.6% of its initial size."""
+    hx, hz = DOMAIN[0] / n[0], DOMAIN[2] / n[2]
+    nc = (4, n[1], 4)
+    Lc = (4 * hx, DOMAIN[1], 4 * hz)
+    patches = fc.channel_patches()
+    cen = fc.cell_centres(nc, Lc)
+    exact = [1.5 * UB * (1 - (c[1] / H - 1) ** 2) for c in cen]
+    U0 = fc.vector_list([(u, 0, 0) for u in exact])
+    out = {}
+    for solver in SOLVERS:
+        case = os.path.join(root, "poiseuille-" + solver)
+        fc.write(case, "system/blockMeshDict", fc.block_mesh_dict(nc, Lc, patches))
+        prepare_solver(case, solver)
+        steps = int(round(ACC_T / DT))
+        fc.write(case, "system/controlDict", control_dict(solver, steps))
+        fc.run(case, ["blockMesh"], "blockMesh")
+        fc.write_fields(case, patches, U=U0)
+        control = control_dict(solver, steps).replace(
+            "writeInterval 100000000", "writeInterval %d" % steps).replace(
+            "writeFormat binary", "writeFormat ascii")
+        wall, _ = timed_run(case, solver, 1, steps, solver + ".accuracy", control)
+        u = [v[0] for v in fc.read_internal(case, fc.latest_time(case), "U")]
+        err = fc.l2_relative(u, exact)
+        out[solver] = {"L2 error of u": fig(err, "1 (relative)"),
+                       "steps": steps, "wall": fig(wall, "s")}
+        print("  Poiseuille accuracy %-10s 4x%dx4, %d steps of %g: L2 error %.4e"
+              % (solver, n[1], steps, DT, err), flush=True)
+    e = [out[s]["L2 error of u"]["value"] for s in SOLVERS]
+    out["relative difference of the errors"] = fig(abs(e[0] - e[1]) / e[1], "1")
+    return out
 
 
 # ---------------------------------------------------------------------------
@@ -248,9 +294,9 @@ SOLVE_RE = re.compile(r"^(\w+):\s+Solving for (\w+), Initial residual = (\S+), "
                       r"Final residual = (\S+), No Iterations (\d+)", re.M)
 
 
-def timed_run(case, solver, ranks, steps, label):
+def timed_run(case, solver, ranks, steps, label, control=None):
     """Run solver for steps from time 0; return (wall seconds, log path)."""
-    fc.write(case, "system/controlDict", control_dict(solver, steps))
+    fc.write(case, "system/controlDict", control or control_dict(solver, steps))
     shutil.rmtree(os.path.join(case, "postProcessing"), ignore_errors=True)
     cmd = [solver] if ranks == 1 else ["mpirun", "-np", str(ranks), solver, "-parallel"]
     log = os.path.join(case, "log.%s" % label)
@@ -317,10 +363,19 @@ def main():
     ap.add_argument("--ranks", type=int, nargs="+", help="rank counts, e.g. 1 2")
     ap.add_argument("--output", help="JSON path (default: see module doc)")
     ap.add_argument("--p-solver", choices=sorted(IBM_P_SOLVERS), default="GAMG",
-                    help="ibmDemFoam's Poisson solver; FFT writes fluid-step.json")
+                    help="ibmDemFoam's Poisson solver (generic operators)")
+    ap.add_argument("--operators", choices=("generic", "cartesian"), default="generic",
+                    help="ibmDemFoam's stage operators; cartesian writes fluid-step.json")
     args = ap.parse_args()
-    global IBM_P_SOLVER
+    global IBM_P_SOLVER, IBM_OPERATORS
     IBM_P_SOLVER = args.p_solver
+    IBM_OPERATORS = args.operators
+    if IBM_OPERATORS == "cartesian":
+        IBM_P_SOLVER = "FFT"
+        SETTINGS["ibmDemFoam"]["operators"] = (
+            "cartesian: (i,j,k) stencils, direct FFT Helmholtz (3 per stage) and Poisson "
+            "(1 per stage) solves; the fvSolution solvers are not used")
+        SETTINGS["ibmDemFoam"]["U"] = "direct FFT Helmholtz solve per component"
     SETTINGS["ibmDemFoam"]["p"] = (
         "FFT (direct), tolerance %g reported against" % P_TOL if IBM_P_SOLVER == "FFT"
         else SETTINGS["ibmDemFoam"]["p"])
@@ -332,7 +387,7 @@ def main():
     if not 0 <= cfg["short_steps"] < cfg["steps"]:
         ap.error("need 0 <= --short-steps < --steps")
     full = cfg == FULL
-    name = "fluid-step" if IBM_P_SOLVER == "FFT" else "fluid-baseline"
+    name = "fluid-step" if IBM_OPERATORS == "cartesian" else "fluid-baseline"
     tag = (name if full else name + "-quick" if cfg == QUICK
            else name + "-setup-check" if cfg == SETUP_CHECK
            else name + "-custom")
@@ -351,6 +406,7 @@ def main():
           flush=True)
     t_start = time.monotonic()
     root, cases = prepare(tag, n, ranks_list)
+    accuracy = poiseuille_accuracy(root, n)
 
     runs, per_step, summaries = [], {}, {}
     for rep in range(1, reps + 1):
@@ -400,7 +456,8 @@ def main():
 
     hx, hy, hz = (DOMAIN[d] / n[d] for d in range(3))
     report = {
-        "benchmark": "%s: ibmDemFoam (Poisson solver %s) vs Debian's OpenFOAM v1912 pimpleFoam" % (name, IBM_P_SOLVER),
+        "benchmark": "%s: ibmDemFoam (operators %s, Poisson solver %s) vs Debian's OpenFOAM "
+                     "v1912 pimpleFoam" % (name, IBM_OPERATORS, IBM_P_SOLVER),
         "configuration": "full" if full else tag,
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "machine": {"cpu_count": os.cpu_count(), "cpu model": cpu_model(),
@@ -436,6 +493,10 @@ def main():
         "baseline": BASELINE,
         "results": results,
         "ratio pimpleFoam / ibmDemFoam, time per step": ratios,
+        "ratio pimpleFoam / ibmDemFoam, time per unit of simulated time": {
+            "value": "equal to the ratio per step: both solvers run the same deltaT",
+            "deltaT": fig(DT, "s")},
+        "Poiseuille accuracy at this resolution and deltaT": accuracy,
         "parallel speed-up": speedup,
         "runs": runs,
         "work folder": os.path.relpath(root, fc.PROJECT),

@@ -33,7 +33,7 @@ CASES = [
     ("RK3", "system/fvSolution", "RK3 {", "rk3 {", ["RK3"]),
     ("operators", "system/fvSolution", "operators generic;", "operators fast;",
      ["fast", "generic", "cartesian"]),
-    ("operators missing", "system/fvSolution", "operators generic;", "", ["operators", "RK3"]),
+    ("noOperators", "system/fvSolution", "operators generic;", "", ["operators", "RK3"]),
 ]
 
 

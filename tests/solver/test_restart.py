@@ -2,7 +2,8 @@
 same physics: the fields at the end equal those of an uninterrupted run.
 
 Closed channel from a perturbed field at constant flow rate, so the restart
-must restore the flux and the driving pressure gradient.
+must restore the flux and the driving pressure gradient; with the generic
+and with the cartesian stage operators.
 - fixed time step: the restarted run must reproduce the uninterrupted one to
   round-off (1e-14 relative, U and p);
 - adjustable time step: the restart must also restore deltaT.  Here
@@ -21,9 +22,11 @@ import foamcase as fc
 n, L = (12, 12, 6), (2.0, 2.0, 1.0)
 
 
-def case(name, endTime, control):
+def case(name, endTime, control, operators):
     return fc.channel_case(name, n, L, nu=0.01, endTime=endTime, deltaT=0.005,
                            writeInterval=0.1, control=control, p_tol=1e-13,
+                           p_solver="FFT" if operators == "cartesian" else "PCG",
+                           operators=operators,
                            U0=fc.perturbed_channel_flow(L[1], L[0], L[2]))
 
 
@@ -53,12 +56,14 @@ def rel(a, b):
 
 def main():
     check = fc.Check("restart")
-    for tag, control, tolU, tolp in (("fixed", "adjustTimeStep no;", 1e-14, 1e-14),
-                                     ("adjustable", "adjustTimeStep yes; maxCo 0.8; maxDeltaT 0.02;",
-                                      1e-12, None)):
-        whole = case("restart-%s-whole" % tag, 0.3, control)
+    for operators, tag, control, tolU, tolp in (
+            (ops,) + c for ops in ("generic", "cartesian") for c in (
+                ("fixed", "adjustTimeStep no;", 1e-14, 1e-14),
+                ("adjustable", "adjustTimeStep yes; maxCo 0.8; maxDeltaT 0.02;", 1e-12, None))):
+        print("  operators %s" % operators)
+        whole = case("restart-%s-%s-whole" % (operators, tag), 0.3, control, operators)
         fc.run(whole, ["ibmDemFoam"], "ibmDemFoam")
-        split = case("restart-%s-split" % tag, 0.1, control)
+        split = case("restart-%s-%s-split" % (operators, tag), 0.1, control, operators)
         fc.run(split, ["ibmDemFoam"], "ibmDemFoam")
         fc.write(split, "system/controlDict", fc.control_dict(0.3, 0.005, 0.1, control))
         fc.run(split, ["ibmDemFoam"], "ibmDemFoam.restart")
