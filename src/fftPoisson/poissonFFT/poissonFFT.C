@@ -80,7 +80,7 @@ namespace
 }
 
 
-void Foam::poissonFFT::moveBoxesSlabs(scalarField& field, const bool toSlabs) const
+void Foam::poissonFFT::indexBoxesSlabs()
 {
     const label me = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
@@ -94,48 +94,69 @@ void Foam::poissonFFT::moveBoxesSlabs(scalarField& field, const bool toSlabs) co
         jhi = min(b.start.y() + b.size.y(), share(Ny_, nProcs, q + 1));
         return jlo < jhi && b.size.x() > 0 && b.size.z() > 0;
     };
-    auto slabIndex = [&](label i, label j, label k)
-    {
-        return (j - J0_)*Nz_*Nx_ + k*Nx_ + i;
-    };
-    auto cellIndex = [&](label i, label j, label k)
-    {
-        return grid_.cellLabel(labelVector(i, j, k));
-    };
 
-    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    boxCells_.setSize(nProcs);
+    slabCells_.setSize(nProcs);
     label jlo, jhi;
-
-    // Send: the box owner its cells (to slabs), or the slab owner its planes
     for (label q = 0; q < nProcs; ++q)
     {
-        const label boxOwner = toSlabs ? me : q;
-        const label slabOwner = toSlabs ? q : me;
-        if (!cut(boxOwner, slabOwner, jlo, jhi))
+        if (cut(me, q, jlo, jhi))
         {
-            continue;
-        }
-        if (q == me)
-        {
+            DynamicList<label> cells;
             forCut(boxes[me], jlo, jhi, [&](label i, label j, label k)
             {
-                if (toSlabs)
-                {
-                    slab_[slabIndex(i, j, k)] = field[cellIndex(i, j, k)];
-                }
-                else
-                {
-                    field[cellIndex(i, j, k)] = slab_[slabIndex(i, j, k)];
-                }
+                cells.append(grid_.cellLabel(labelVector(i, j, k)));
             });
+            boxCells_[q].transfer(cells);
+        }
+        if (cut(q, me, jlo, jhi))
+        {
+            DynamicList<label> slots;
+            forCut(boxes[q], jlo, jhi, [&](label i, label j, label k)
+            {
+                slots.append((j - J0_)*Nz_*Nx_ + k*Nx_ + i);
+            });
+            slabCells_[q].transfer(slots);
+        }
+    }
+}
+
+
+void Foam::poissonFFT::moveBoxesSlabs(scalarField& field, const bool toSlabs) const
+{
+    const label me = Pstream::myProcNo();
+    const label nProcs = Pstream::nProcs();
+
+    // Own part: a permutation
+    {
+        const labelList& cells = boxCells_[me];
+        const labelList& slots = slabCells_[me];
+        if (toSlabs)
+        {
+            forAll(cells, n) slab_[slots[n]] = field[cells[n]];
+        }
+        else
+        {
+            forAll(cells, n) field[cells[n]] = slab_[slots[n]];
+        }
+    }
+    if (nProcs == 1)
+    {
+        return;
+    }
+
+    // Send: the box owner its cells (to slabs), or the slab owner its planes
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    for (label q = 0; q < nProcs; ++q)
+    {
+        const labelList& index = toSlabs ? boxCells_[q] : slabCells_[q];
+        if (q == me || index.empty())
+        {
             continue;
         }
-        List<double> buf(boxes[boxOwner].size.x()*(jhi - jlo)*boxes[boxOwner].size.z());
-        label n = 0;
-        forCut(boxes[boxOwner], jlo, jhi, [&](label i, label j, label k)
-        {
-            buf[n++] = toSlabs ? field[cellIndex(i, j, k)] : slab_[slabIndex(i, j, k)];
-        });
+        const UList<double>& from = toSlabs ? static_cast<const UList<double>&>(field) : slab_;
+        List<double> buf(index.size());
+        forAll(index, n) buf[n] = from[index[n]];
         UOPstream os(q, pBufs);
         os << buf;
     }
@@ -144,26 +165,15 @@ void Foam::poissonFFT::moveBoxesSlabs(scalarField& field, const bool toSlabs) co
 
     for (label p = 0; p < nProcs; ++p)
     {
-        const label boxOwner = toSlabs ? p : me;
-        const label slabOwner = toSlabs ? me : p;
-        if (p == me || !cut(boxOwner, slabOwner, jlo, jhi))
+        const labelList& index = toSlabs ? slabCells_[p] : boxCells_[p];
+        if (p == me || index.empty())
         {
             continue;
         }
         UIPstream is(p, pBufs);
         const List<double> buf(is);
-        label n = 0;
-        forCut(boxes[boxOwner], jlo, jhi, [&](label i, label j, label k)
-        {
-            if (toSlabs)
-            {
-                slab_[slabIndex(i, j, k)] = buf[n++];
-            }
-            else
-            {
-                field[cellIndex(i, j, k)] = buf[n++];
-            }
-        });
+        UList<double>& to = toSlabs ? static_cast<UList<double>&>(slab_) : field;
+        forAll(index, n) to[index[n]] = buf[n];
     }
 }
 
@@ -187,9 +197,10 @@ void Foam::poissonFFT::moveSlabsColumns(const bool toColumns) const
     {
         return spectrum_[(j - J0_)*C + s];
     };
+    const label nc = C1_ - C0_;
     auto colAt = [&](label j, label s) -> complex&
     {
-        return columns_[(s - C0_)*Ny_ + j];
+        return columns_[j*nc + s - C0_];
     };
 
     PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
@@ -264,32 +275,33 @@ void Foam::poissonFFT::solveColumns
     const bool singular
 ) const
 {
-    using constant::mathematical::twoPi;
-
+    const label nc = C1_ - C0_;
+    if (nc <= 0)
+    {
+        return;
+    }
+    complex* col = Pstream::nProcs() > 1 ? columns_.data() : spectrum_.data();
     const scalar cy = coeffs.y();
     const bool yPeriodic = grid_.periodic(vector::Y) && Ny_ > 1;
 
-    List<scalar> diag(Ny_), work(Ny_), z(Ny_);
-    List<complex> r(Ny_);
-
+    // The x and z neighbours of a Fourier mode are the mode itself
     for (label s = C0_; s < C1_; ++s)
     {
-        const label m = s % Nxh_;
-        const label n = s / Nxh_;
+        lambda_[s - C0_] =
+            2*coeffs.x()*cosX_[s % Nxh_] + 2*coeffs.z()*cosZ_[s / Nxh_];
+    }
 
-        // The x and z neighbours of a Fourier mode are the mode itself
-        const scalar lambda =
-            2*coeffs.x()*std::cos(twoPi*m/Nx_)
-          + 2*coeffs.z()*std::cos(twoPi*n/Nz_);
-
-        complex* col = &columns_[(s - C0_)*Ny_];
+    // One column at a time: the singular mean mode, periodic y
+    List<scalar> diag(Ny_), work(Ny_), z(Ny_);
+    List<complex> r(Ny_);
+    auto solveOne = [&](const label sl, const bool meanMode)
+    {
         for (label j = 0; j < Ny_; ++j)
         {
-            r[j] = col[j];
-            diag[j] = layerDiag[j] + lambda;
+            r[j] = col[j*nc + sl];
+            diag[j] = layerDiag[j] + lambda_[sl];
         }
-
-        if (singular && m == 0 && n == 0)
+        if (meanMode)
         {
             // Pure Laplacian, mean mode: remove the mean (compatibility),
             // fix x_0 = 0, then return the zero-mean solution
@@ -297,7 +309,6 @@ void Foam::poissonFFT::solveColumns
             for (label j = 0; j < Ny_; ++j) mean += r[j];
             mean /= scalar(Ny_);
             for (label j = 0; j < Ny_; ++j) r[j] -= mean;
-
             if (Ny_ > 1)
             {
                 thomas(1, cy, diag, work, r);
@@ -307,10 +318,6 @@ void Foam::poissonFFT::solveColumns
             for (label j = 0; j < Ny_; ++j) mean += r[j];
             mean /= scalar(Ny_);
             for (label j = 0; j < Ny_; ++j) r[j] -= mean;
-        }
-        else if (!yPeriodic)
-        {
-            thomas(0, cy, diag, work, r);
         }
         else
         {
@@ -327,10 +334,55 @@ void Foam::poissonFFT::solveColumns
                 (r[0] + cy*r[Ny_ - 1]/gamma)/(1 + z[0] + cy*z[Ny_ - 1]/gamma);
             for (label j = 0; j < Ny_; ++j) r[j] -= fact*z[j];
         }
-
         for (label j = 0; j < Ny_; ++j)
         {
-            col[j] = r[j];
+            col[j*nc + sl] = r[j];
+        }
+    };
+
+    const label s0 = (singular && C0_ == 0) ? 1 : 0;
+    if (s0)
+    {
+        solveOne(0, true);
+    }
+    if (yPeriodic)
+    {
+        for (label sl = s0; sl < nc; ++sl)
+        {
+            solveOne(sl, false);
+        }
+        return;
+    }
+
+    // Thomas algorithm for all other columns at once (j-major layout):
+    // beta_ holds the reciprocal pivots, work_ the eliminated upper band
+    for (label sl = s0; sl < nc; ++sl)
+    {
+        beta_[sl] = 1/(layerDiag[0] + lambda_[sl]);
+        col[sl] *= beta_[sl];
+    }
+    for (label j = 1; j < Ny_; ++j)
+    {
+        complex* cj = col + j*nc;
+        const complex* cm = cj - nc;
+        scalar* wj = work_.data() + j*nc;
+        const scalar d = layerDiag[j];
+        for (label sl = s0; sl < nc; ++sl)
+        {
+            wj[sl] = cy*beta_[sl];
+            const scalar b = 1/(d + lambda_[sl] - cy*wj[sl]);
+            beta_[sl] = b;
+            cj[sl] = (cj[sl] - cy*cm[sl])*b;
+        }
+    }
+    for (label j = Ny_ - 2; j >= 0; --j)
+    {
+        complex* cj = col + j*nc;
+        const complex* cp = cj + nc;
+        const scalar* wp = work_.data() + (j + 1)*nc;
+        for (label sl = s0; sl < nc; ++sl)
+        {
+            cj[sl] -= wp[sl]*cp[sl];
         }
     }
 }
@@ -399,7 +451,19 @@ Foam::poissonFFT::poissonFFT(const fvMesh& mesh)
     const label nPlanes = J1_ - J0_;
     slab_.setSize(nPlanes*Nz_*Nx_);
     spectrum_.setSize(nPlanes*Nz_*Nxh_);
-    columns_.setSize((C1_ - C0_)*Ny_);
+    // In serial the spectrum is already in column (j-major) layout
+    columns_.setSize(nProcs > 1 ? (C1_ - C0_)*Ny_ : 0);
+    lambda_.setSize(C1_ - C0_);
+    beta_.setSize(C1_ - C0_);
+    work_.setSize((C1_ - C0_)*Ny_);
+
+    using constant::mathematical::twoPi;
+    cosX_.setSize(Nxh_);
+    forAll(cosX_, m) cosX_[m] = std::cos(twoPi*m/Nx_);
+    cosZ_.setSize(Nz_);
+    forAll(cosZ_, n) cosZ_[n] = std::cos(twoPi*n/Nz_);
+
+    indexBoxesSlabs();
 
     if (nPlanes)
     {
@@ -443,9 +507,10 @@ void Foam::poissonFFT::solve
     x = b;
     moveBoxesSlabs(x, true);
     if (forward_) fftw_execute(forward_);
-    moveSlabsColumns(true);
+    const bool transpose = Pstream::nProcs() > 1;
+    if (transpose) moveSlabsColumns(true);
     solveColumns(coeffs, layerDiag, singular);
-    moveSlabsColumns(false);
+    if (transpose) moveSlabsColumns(false);
     if (backward_) fftw_execute(backward_);
     const scalar scale = 1.0/(Nx_*Nz_);
     for (double& v : slab_)

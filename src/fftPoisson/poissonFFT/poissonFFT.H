@@ -63,8 +63,20 @@ class poissonFFT
         mutable List<double> slab_;
         mutable List<complex> spectrum_;
 
-        //- Columns: nCols x Ny complex values, y fastest
+        //- Columns: Ny x nCols complex values, the columns fastest (so
+        //  that the tridiagonal sweeps run over all columns at once)
         mutable List<complex> columns_;
+
+        //- Tridiagonal work: x-z eigenvalue, reciprocal pivot per column,
+        //  eliminated upper band per column and layer
+        mutable List<scalar> lambda_, beta_, work_;
+
+        //- cos(2 pi m/Nx), cos(2 pi n/Nz)
+        List<scalar> cosX_, cosZ_;
+
+        //- Boxes <-> slabs: per processor, this box's cells in its planes
+        //  and the slab slots of its box, in one common order
+        List<labelList> boxCells_, slabCells_;
 
         fftw_plan forward_;
         fftw_plan backward_;
@@ -78,6 +90,9 @@ class poissonFFT
     // Private Member Functions
 
         static label share(label n, label nProcs, label proci);
+
+        //- Build boxCells_ and slabCells_
+        void indexBoxesSlabs();
 
         //- Processor boxes <-> y-slabs; toSlabs false: the reverse
         void moveBoxesSlabs(scalarField& field, bool toSlabs) const;
