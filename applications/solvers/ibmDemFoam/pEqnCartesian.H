@@ -8,7 +8,10 @@
     cartesianOps->solvePressure(psi, pRefCell);
     section(3);
 
-    cartesianOps->correct(U, p, psi, phi, dtk);
+    cartesianOps->correct
+    (
+        U, p, psi, phi, dtk, stage == lowStorageRK3::nStages - 1
+    );
 
     Info<< "continuity: stage " << stage + 1 << " max|div(phi)|*deltaT before "
         << cartesianOps->maxDivBefore()*dt << " after "

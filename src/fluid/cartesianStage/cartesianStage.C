@@ -98,6 +98,12 @@ void Foam::cartesianStage::gather(const volVectorField& vf)
             U_[m][h] = vi[celli][m];
         }
     }
+    gatherGhosts(vf);
+}
+
+
+void Foam::cartesianStage::gatherGhosts(const volVectorField& vf)
+{
     for (const patchMap& pm : patches_)
     {
         const fvPatchVectorField& pf = vf.boundaryField()[pm.patchi];
@@ -192,7 +198,8 @@ Foam::cartesianStage::cartesianStage(const fvMesh& mesh)
     mesh_(mesh),
     grid_(cartesianGrid::New(mesh)),
     fft_(poissonFFT::New(mesh)),
-    maxDivBefore_(0)
+    maxDivBefore_(0),
+    current_(false)
 {
     for (direction d = 0; d < 3; ++d)
     {

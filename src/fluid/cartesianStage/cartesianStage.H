@@ -29,6 +29,10 @@ Description
     fields' gradientInternalCoeffs, which must be uniform over each patch
     (noSlip, slip, zeroGradient, fixedValue).
 
+    Between the stages U and phi are changed by these calls only (and by
+    the drivingForce between solveMomentum and fluxAndDivergence): the
+    ghosted copies are kept from one stage to the next.
+
     Needs the grid poissonFFT accepts: periodic in x and z (or one cell
     thick there), walls, free slip or periodic in y.
 
@@ -51,7 +55,7 @@ Usage
     ops.solveMomentum(U, p, fIbm, nu, stage, dt, crankNicolson);
     ops.fluxAndDivergence(U, dtk);
     ops.solvePressure(psi, refCell);
-    ops.correct(U, p, psi, phi, dtk);
+    ops.correct(U, p, psi, phi, dtk, stage == lowStorageRK3::nStages - 1);
     \endverbatim
 
 SourceFiles
@@ -131,14 +135,18 @@ class cartesianStage
             scalarField div_;
             scalar maxDivBefore_;
 
+            //- U_ and flux_ hold U and phi as the last correct() left them
+            bool current_;
+
 
     // Private Member Functions
 
         void indexCells();
         void indexFaces();
 
-        //- Ghosted copy of a field's components
+        //- Ghosted copy of a field's components; the ghosts only
         void gather(const volVectorField& vf);
+        void gatherGhosts(const volVectorField& vf);
         void gather(const volScalarField& sf);
 
         //- Face fluxes <-> phi
@@ -216,14 +224,17 @@ public:
         //- Solve lap(psi) = div/dtk; psi = 0 at refCell (-1: not here)
         void solvePressure(volScalarField& psi, const label refCell);
 
-        //- Correct phi and U with psi, p += psi
+        //- Correct the fluxes and U with psi, p += psi; phi is written
+        //  from the fluxes when updatePhi (the last stage: nothing reads
+        //  phi between stages)
         void correct
         (
             volVectorField& U,
             volScalarField& p,
             volScalarField& psi,
             surfaceScalarField& phi,
-            const scalar dtk
+            const scalar dtk,
+            const bool updatePhi
         );
 
         //- max |div(phi*)| of the last projection, and after it

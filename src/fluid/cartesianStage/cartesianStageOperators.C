@@ -128,8 +128,11 @@ void Foam::cartesianStage::explicitTerms
     const bool crankNicolson
 )
 {
-    gather(U);
-    gatherFlux(phi);
+    if (!current_)
+    {
+        gather(U);
+        gatherFlux(phi);
+    }
 
     const scalar gamma = lowStorageRK3::gamma[stage];
     const scalar zeta = lowStorageRK3::zeta[stage];
@@ -276,7 +279,8 @@ void Foam::cartesianStage::correct
     volScalarField& p,
     volScalarField& psi,
     surfaceScalarField& phi,
-    const scalar dtk
+    const scalar dtk,
+    const bool updatePhi
 )
 {
     gather(psi);
@@ -306,23 +310,32 @@ void Foam::cartesianStage::correct
             }
         }
     }
-    scatterFlux(phi);
+    if (updatePhi)
+    {
+        scatterFlux(phi);
+    }
 
-    // Cells: - dtk grad(psi), central
+    // Cells: - dtk grad(psi), central; the ghosted copy too
     vectorField& Ui = U.primitiveFieldRef();
     const vector g(0.5*dtk*rh_);
     const label sx = stride_[0], sy = stride_[1], sz = stride_[2];
     forAll(arrayIndex_, celli)
     {
         const label h = arrayIndex_[celli];
-        Ui[celli] -= vector
+        vector& u = Ui[celli];
+        u -= vector
         (
             g.x()*(s_[h + sx] - s_[h - sx]),
             g.y()*(s_[h + sy] - s_[h - sy]),
             g.z()*(s_[h + sz] - s_[h - sz])
         );
+        U_[0][h] = u.x();
+        U_[1][h] = u.y();
+        U_[2][h] = u.z();
     }
     U.correctBoundaryConditions();
+    gatherGhosts(U);
+    current_ = true;
 
     p.primitiveFieldRef() += psi.primitiveField();
     p.correctBoundaryConditions();
