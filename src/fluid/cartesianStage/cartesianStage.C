@@ -87,6 +87,23 @@ void Foam::cartesianStage::indexFaces()
 }
 
 
+template<class Type>
+Foam::tmp<Foam::Field<Type>> Foam::cartesianStage::ghostValues
+(
+    const fvPatchField<Type>& pf,
+    const patchMap& pm
+)
+{
+    // Coupled: the neighbour cells; otherwise the boundary value is the
+    // mean of cell and ghost, the patch snGrad their difference
+    if (pm.coupled)
+    {
+        return pf.patchNeighbourField();
+    }
+    return 2*pf - pf.patchInternalField();
+}
+
+
 void Foam::cartesianStage::gather(const volVectorField& vf)
 {
     const vectorField& vi = vf.primitiveField();
@@ -106,13 +123,7 @@ void Foam::cartesianStage::gatherGhosts(const volVectorField& vf)
 {
     for (const patchMap& pm : patches_)
     {
-        const fvPatchVectorField& pf = vf.boundaryField()[pm.patchi];
-        const vectorField g
-        (
-            pm.coupled
-          ? pf.patchNeighbourField()()
-          : vectorField(2*pf - pf.patchInternalField())
-        );
+        const vectorField g(ghostValues(vf.boundaryField()[pm.patchi], pm));
         forAll(g, i)
         {
             for (direction m = 0; m < 3; ++m)
@@ -133,13 +144,7 @@ void Foam::cartesianStage::gather(const volScalarField& sf)
     }
     for (const patchMap& pm : patches_)
     {
-        const fvPatchScalarField& pf = sf.boundaryField()[pm.patchi];
-        const scalarField g
-        (
-            pm.coupled
-          ? pf.patchNeighbourField()()
-          : scalarField(2*pf - pf.patchInternalField())
-        );
+        const scalarField g(ghostValues(sf.boundaryField()[pm.patchi], pm));
         forAll(g, i)
         {
             s_[pm.ghost[i]] = g[i];

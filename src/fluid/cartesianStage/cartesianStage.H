@@ -144,6 +144,14 @@ class cartesianStage
         void indexCells();
         void indexFaces();
 
+        //- Ghost values of a patch
+        template<class Type>
+        static tmp<Field<Type>> ghostValues
+        (
+            const fvPatchField<Type>& pf,
+            const patchMap& pm
+        );
+
         //- Ghosted copy of a field's components; the ghosts only
         void gather(const volVectorField& vf);
         void gatherGhosts(const volVectorField& vf);
