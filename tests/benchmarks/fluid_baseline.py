@@ -405,6 +405,7 @@ def main():
                                         " ".join(map(str, ranks_list)), os.cpu_count())),
           flush=True)
     t_start = time.monotonic()
+    load_before = os.getloadavg()
     root, cases = prepare(tag, n, ranks_list)
     accuracy = poiseuille_accuracy(root, n)
 
@@ -461,7 +462,9 @@ def main():
         "configuration": "full" if full else tag,
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "machine": {"cpu_count": os.cpu_count(), "cpu model": cpu_model(),
-                    "platform": platform.platform()},
+                    "platform": platform.platform(),
+                    "load average (1, 5, 15 min) at the start": load_before,
+                    "load average (1, 5, 15 min) at the end": os.getloadavg()},
         "project commit": git_commit(),
         "solver binaries": {s: shutil.which(s) for s in SOLVERS},
         "OpenFOAM": "Debian's OpenFOAM v1912 packages (pimpleFoam, blockMesh, "

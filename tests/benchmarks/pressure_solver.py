@@ -68,6 +68,7 @@ def main():
     fc.run(par, ["decomposePar"], "decomposePar")
 
     solvers = "(%s)" % " ".join(ENTRIES)
+    load_before = os.getloadavg()
     results = {}
     for ranks, case in ((1, base), (2, par)):
         per = {e: [] for e in ENTRIES}
@@ -97,7 +98,9 @@ def main():
     report = {
         "benchmark": "pressure solver: FFT vs GAMG vs GAMG-preconditioned CG",
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-        "machine": {"cpu_count": os.cpu_count()},
+        "machine": {"cpu_count": os.cpu_count(), "cpu model": cpu_model(),
+                    "load average (1, 5, 15 min) at the start": load_before,
+                    "load average (1, 5, 15 min) at the end": os.getloadavg()},
         "project commit": git_commit(),
         "case": {"mesh": list(n), "cells": cells, "domain": list(L),
                  "boundaries": "cyclic x and z, zeroGradient walls in y, reference cell 0",
