@@ -19,21 +19,28 @@ def fluid_rows(name, label):
     if not d:
         return []
     rows = []
+    acc = d.get("Poiseuille accuracy at this resolution and deltaT")
+    err = ""
+    if acc:
+        err = ", Poiseuille L2 error %.2e vs %.2e" % (
+            acc["ibmDemFoam"]["L2 error of u"]["value"], acc["pimpleFoam"]["L2 error of u"]["value"])
     for ranks in ("1 ranks", "2 ranks"):
         i = d["results"]["ibmDemFoam"][ranks]["time per cell-step (ns)"]["value"]
         p = d["results"]["pimpleFoam"][ranks]["time per cell-step (ns)"]["value"]
         rows.append("| %s | 128x64x64 laminar channel, %s | ibmDemFoam %.0f ns/cell-step, "
-                    "pimpleFoam %.0f | pimpleFoam/ibmDemFoam = %.2f | %s |"
-                    % (label, ranks.replace(" ranks", " rank(s)"), i, p, p / i, d["date"][:10]))
+                    "pimpleFoam %.0f%s | pimpleFoam/ibmDemFoam = %.2f | %s |"
+                    % (label, ranks.replace(" ranks", " rank(s)"), i, p, err, p / i,
+                       d["date"][:10]))
     return rows
 
 
 def main():
     print("| benchmark | configuration | figures | ratio | date |")
     print("|---|---|---|---|---|")
-    for row in fluid_rows("fluid-baseline", "fluid step, GAMG (`fluid-baseline.json`)"):
+    for row in fluid_rows("fluid-baseline", "fluid step, generic operators, GAMG "
+                                            "(`fluid-baseline.json`)"):
         print(row)
-    for row in fluid_rows("fluid-step", "fluid step, FFT (`fluid-step.json`)"):
+    for row in fluid_rows("fluid-step", "fluid step, cartesian operators (`fluid-step.json`)"):
         print(row)
     d = load("pressure-solver")
     if d:
