@@ -78,7 +78,9 @@ def main():
     vtk = os.path.join(split, "VTK")
     found = [os.path.join(r, f) for r, _, fs in os.walk(vtk) for f in fs
              if "particles" in r or "particles" in f]
-    text = open(found[0]).read() if found else ""
+    # The cloud's data file, not the .series index (listing order varies)
+    data = sorted(f for f in found if f.endswith((".vtp", ".vtk")))
+    text = open(data[0]).read() if data else ""
     check.that(proc.returncode == 0 and found and "300" in text and "omega" in text,
                "foamToVTK writes the cloud with its fields (%s)"
                % [os.path.relpath(f, split) for f in found])

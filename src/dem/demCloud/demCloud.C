@@ -138,22 +138,70 @@ void Foam::demCloud::makeContactModel(const scalar dMax)
 }
 
 
+namespace
+{
+    //- a = a[order] through scratch (swapped in: no allocation when the
+    //  size stays)
+    template<class ListType, class T>
+    void permute
+    (
+        ListType& a,
+        const Foam::labelUList& order,
+        Foam::List<T>& scratch
+    )
+    {
+        scratch.setSize(order.size());
+        forAll(order, k)
+        {
+            scratch[k] = a[order[k]];
+        }
+        a.swap(scratch);
+    }
+}
+
+
 void Foam::demCloud::subset(const labelUList& keep)
 {
-    id_ = labelList(UIndirectList<label>(id_, keep));
-    d_ = scalarField(d_, keep);
-    x_ = vectorField(x_, keep);
-    U_ = vectorField(U_, keep);
-    omega_ = vectorField(omega_, keep);
-    fixed_ = boolList(UIndirectList<bool>(fixed_, keep));
-    fExt_ = vectorField(fExt_, keep);
-    tExt_ = vectorField(tExt_, keep);
-    fc_ = vectorField(fc_, keep);
-    tc_ = vectorField(tc_, keep);
-    dampN_ = scalarField(dampN_, keep);
-    dampT_ = scalarField(dampT_, keep);
-    Up_ = vectorField(Up_, keep);
-    omegaP_ = vectorField(omegaP_, keep);
+    permute(id_, keep, scratchL_);
+    permute(d_, keep, scratchS_);
+    permute(x_, keep, scratchV_);
+    permute(U_, keep, scratchV_);
+    permute(omega_, keep, scratchV_);
+    permute(fixed_, keep, scratchB_);
+    permute(fExt_, keep, scratchV_);
+    permute(tExt_, keep, scratchV_);
+    permute(fc_, keep, scratchV_);
+    permute(tc_, keep, scratchV_);
+    permute(dampN_, keep, scratchS_);
+    permute(dampT_, keep, scratchS_);
+    permute(Up_, keep, scratchV_);
+    permute(omegaP_, keep, scratchV_);
+    setDerived();
+}
+
+
+void Foam::demCloud::setDerived()
+{
+    const label n = size();
+    radius_.setSize(n);
+    mass_.setSize(n);
+    invMass_.setSize(n);
+    invInertia_.setSize(n);
+    weight_.setSize(n);
+    key_.setSize(n);
+    forAll(d_, i)
+    {
+        radius_[i] = 0.5*d_[i];
+        mass_[i] = mass(i);
+        invMass_[i] = fixed_[i] ? 0 : 1/mass_[i];
+        invInertia_[i] = fixed_[i] ? 0 : 1/inertia(i);
+        weight_[i] = weight(i);
+        key_[i] = 27*id_[i] + 13;
+    }
+    if (fExt_.size() == n && tExt_.size() == n)
+    {
+        setExternal();
+    }
 }
 
 
@@ -190,36 +238,14 @@ Foam::label Foam::demCloud::ownerOf(const point& p) const
 }
 
 
-void Foam::demCloud::kickDrift(const scalar dt)
+void Foam::demCloud::setExternal()
 {
-    forAll(x_, i)
+    fConst_.setSize(size());
+    tExtZero_ = true;
+    forAll(fExt_, i)
     {
-        if (fixed_[i])
-        {
-            Up_[i] = Zero;
-            omegaP_[i] = Zero;
-            continue;
-        }
-        const vector a((fc_[i] + fExt_[i] + weight(i))/mass(i));
-        const vector alpha((tc_[i] + tExt_[i])/inertia(i));
-        U_[i] += 0.5*dt*a;
-        omega_[i] += 0.5*dt*alpha;
-        x_[i] += dt*U_[i];
-        Up_[i] = U_[i] + 0.5*dt*a;
-        omegaP_[i] = omega_[i] + 0.5*dt*alpha;
-    }
-}
-
-
-void Foam::demCloud::kick(const scalar dt)
-{
-    forAll(x_, i)
-    {
-        if (!fixed_[i])
-        {
-            U_[i] += (0.5*dt/mass(i))*(fc_[i] + fExt_[i] + weight(i));
-            omega_[i] += (0.5*dt/inertia(i))*(tc_[i] + tExt_[i]);
-        }
+        fConst_[i] = fExt_[i] + weight_[i];
+        tExtZero_ = tExtZero_ && tExt_[i] == vector::zero;
     }
 }
 
@@ -254,6 +280,20 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     hi_(grid_.origin() + cmptMultiply(grid_.spacing(), vector(grid_.nCells()))),
     skin_(0),
     cutoff_(0),
+    tExtZero_(true),
+    dt_(0),
+    nEnd_(1),
+    maxMove2_(0),
+    nRebuilds_(0),
+    batch_(256),
+    bSlotI_(batch_.capacity()),
+    bSlotJ_(batch_.capacity()),
+    bRadiusI_(batch_.capacity()),
+    bRadiusJ_(batch_.capacity()),
+    bInvMassI_(batch_.capacity()),
+    bInvMassJ_(batch_.capacity()),
+    bParticle_(batch_.capacity()),
+    bShare_(batch_.capacity()),
     contactForcesRead_(false),
     nContacts_(0),
     maxOverlap_(0),
@@ -270,10 +310,16 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
         boxHi_[proci] =
             boxLo_[proci] + cmptMultiply(grid_.spacing(), vector(boxes[proci].size));
     }
+    DynamicList<label> walls;
     for (direction d = 0; d < 3; ++d)
     {
         periodic_[d] = grid_.periodic(d);
+        if (!periodic_[d])
+        {
+            walls.append(d);
+        }
     }
+    wallDirs_.transfer(walls);
 
     const bool restart = readState();
     if (!restart)
@@ -284,6 +330,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     tExt_.setSize(size(), Zero);
     Up_ = U_;
     omegaP_ = omega_;
+    setDerived();
 
     const label me = Pstream::myProcNo();
     cells_.reset
@@ -294,7 +341,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     rebuild();
     if (!restart || !contactForcesRead_)
     {
-        contactForces(0);
+        contactForces();
     }
 
     label nFixed = 0;
@@ -356,9 +403,15 @@ void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
     if (!holdAll_)
     {
         const scalar dt = deltaT/nSub;
+        dt_ = dt;
+        setExternal();
+
+        // Velocity Verlet: half kick, drift; forces; half kick.  The
+        // second half kick of a substep and the first of the next (the
+        // same forces) are one pass with the force sums and the drift.
+        kickDrift(dt);
         for (label s = 0; s < nSub; ++s)
         {
-            kickDrift(dt);
             if (listsValid())
             {
                 updateGhosts();
@@ -367,12 +420,17 @@ void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
             {
                 rebuild();
             }
-            contactForces(dt);
-            kick(dt);
+            pairForces(dt);
+            sumForces(dt, s + 1 < nSub ? 2 : 1);
         }
-        rebuild();
     }
     report(holdAll_ ? 0 : nSub);
+}
+
+
+void Foam::demCloud::refresh()
+{
+    rebuild();
 }
 
 
@@ -383,7 +441,7 @@ void Foam::demCloud::stop()
     Up_ = Zero;
     omegaP_ = Zero;
     updateGhosts();
-    contactForces(0);
+    contactForces();
 }
 
 

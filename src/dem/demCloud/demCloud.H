@@ -116,6 +116,7 @@ SourceFiles
 #include "vectorField.H"
 #include "scalarField.H"
 #include "boolList.H"
+#include "DynamicField.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -151,6 +152,9 @@ class demCloud
             point hi_;
             FixedList<bool, 3> periodic_;
 
+            //- The non-periodic directions (walls at lo and hi)
+            labelList wallDirs_;
+
             //- Every processor's box
             List<point> boxLo_;
             List<point> boxHi_;
@@ -182,19 +186,46 @@ class demCloud
             vectorField Up_;
             vectorField omegaP_;
 
-        // Contact partners: the owned particles, then the ghosts
+            // Derived from d, fixed and id (setDerived)
 
-            labelList nbKey_;
-            scalarField nbD_;
-            boolList nbFixed_;
-            vectorField nbX_;
-            vectorField nbUh_;
-            vectorField nbUp_;
-            vectorField nbOmegaP_;
-            scalarField nbDampN_;
-            scalarField nbDampT_;
+                scalarField radius_;
+                scalarField mass_;
+                //- 1/m and 1/I; zero for fixed particles
+                scalarField invMass_;
+                scalarField invInertia_;
+                vectorField weight_;
+                //- Sort key (imageKey of id, no image)
+                labelList key_;
 
-            //- Where each other processor's ghosts start
+            //- External force plus weight, set at the start of evolve()
+            vectorField fConst_;
+
+            //- Is every external torque zero (set with fConst_)?
+            bool tExtZero_;
+
+            //- The substep of the current evolve() (0 before any)
+            scalar dt_;
+
+        // Ghosts: other processors' particles and periodic images
+
+            // Fixed until the next rebuild
+
+                DynamicList<label> gKey_;
+                DynamicField<scalar> gRadius_;
+                DynamicField<scalar> gMass_;
+                DynamicList<bool> gFixed_;
+
+            // Refreshed every substep
+
+                DynamicField<vector> gX_;
+                DynamicField<vector> gUh_;
+                DynamicField<vector> gUp_;
+                DynamicField<vector> gOmegaP_;
+                DynamicField<scalar> gDampN_;
+                DynamicField<scalar> gDampT_;
+
+            //- Where each processor's ghosts start (this processor's own
+            //  periodic images at its own place); size nProcs + 1
             labelList ghostStart_;
 
             //- Particles (and periodic images) sent as ghosts to each
@@ -204,14 +235,107 @@ class demCloud
 
         // Neighbour lists, valid while no particle moved half the skin
 
-            //- Partners of owned particle i: nbPartners_[nbOffset_[i] ..
-            //  nbOffset_[i+1]), sorted by key
-            labelList nbOffset_;
-            labelList nbPartners_;
+            //- Pairs of owned particles, each once: the partners j > i of
+            //  owned particle i are pairJ_[pairStart_[i] .. pairStart_[i+1]);
+            //  pairI_ the i of each pair, pairLim2_ its squared reach of
+            //  contact (r_i + r_j + Delta_c)^2 with a margin of round-off
+            labelList pairStart_;
+            DynamicList<label> pairI_;
+            DynamicList<label> pairJ_;
+            DynamicField<scalar> pairLim2_;
+
+            //- Each pair's slot in the row of i and in the row of j (-1: a
+            //  fixed end, which has no row)
+            DynamicList<label> pairSlotI_;
+            DynamicList<label> pairSlotJ_;
+
+            //- Each pair's effective mass
+            DynamicField<scalar> pairMEff_;
+
+            //- Ghost partners of owned mobile particle i:
+            //  ghostPairG_[ghostPairStart_[i] .. ghostPairStart_[i+1])
+            labelList ghostPairStart_;
+            DynamicList<label> ghostPairI_;
+            DynamicList<label> ghostPairG_;
+            DynamicField<scalar> ghostPairLim2_;
+            DynamicField<scalar> ghostPairMEff_;
+            DynamicList<label> ghostPairSlot_;
+
+            //- The pairs within reach of contact now or at the substep's
+            //  start (contactForces)
+            DynamicList<label> candidates_;
+
+            //- Rows: the slots of owned particle i's partners, in the order
+            //  of the partners' keys, are rowStart_[i] .. rowStart_[i+1]
+            labelList rowStart_;
+
+            //- Per slot: the contact end holding this substep's force,
+            //  torque and damping rates on the row's particle; 0 (an end
+            //  of zeros) when the pair is not in contact
+            DynamicList<label> slotEnd_;
+
+            //- The slots set this substep (reset at the next)
+            DynamicList<label> usedSlots_;
+
+            //- Contact ends of this substep: end 0 is zero, then nEnd_ - 1
+            //  ends written by the contacts in contact
+            DynamicField<vector> endF_;
+            DynamicField<vector> endT_;
+            DynamicField<scalar> endRateN_;
+            DynamicField<scalar> endRateT_;
+            label nEnd_;
+
+            //- Mobile particles in reach of a wall now or at the substep's
+            //  start (found at the drift), in storage order
+            DynamicList<label> wallCandidates_;
+
+            //- Wall contacts of this substep in storage order of their
+            //  particles and per particle in the order of the walls: the
+            //  particle, force, torque and damping rates
+            DynamicList<label> wallP_;
+            DynamicField<vector> wallF_;
+            DynamicField<vector> wallT_;
+            DynamicField<scalar> wallRateN_;
+            DynamicField<scalar> wallRateT_;
+
+            //- Rebuild scratch (kept, so that rebuilds do not allocate):
+            //  row keys and references, fill positions, sort order, and
+            //  one buffer per type for reordering
+            DynamicList<label> rowKey_;
+            DynamicList<label> rowRef_;
+            labelList rowFill_;
+            labelList order_;
+            List<vector> scratchV_;
+            List<scalar> scratchS_;
+            List<label> scratchL_;
+            List<bool> scratchB_;
+
+            //- Positions at the build, and the largest squared displacement
+            //  since then (after the last drift)
             vectorField xBuild_;
+            scalar maxMove2_;
+
+            //- Rebuilds so far (diagnostics)
+            label nRebuilds_;
 
         autoPtr<contactModel> contact_;
         autoPtr<linkedCells> cells_;
+
+        // Contacts evaluated together
+
+            contactBatch batch_;
+
+            //- Per batch entry: slots of the two ends (-1: none), radii,
+            //  masses and share of the contact count; for walls the
+            //  particle in slotI
+            labelList bSlotI_;
+            labelList bSlotJ_;
+            scalarField bRadiusI_;
+            scalarField bRadiusJ_;
+            scalarField bInvMassI_;
+            scalarField bInvMassJ_;
+            labelList bParticle_;
+            scalarField bShare_;
 
         //- Were the contact forces part of the state read?
         bool contactForcesRead_;
@@ -240,6 +364,9 @@ class demCloud
         //- Keep the particles listed (in this order)
         void subset(const labelUList& keep);
 
+        //- Radius, mass, inverse mass and inertia, weight and key
+        void setDerived();
+
         //- Grid cell (i,j,k) holding a point, clamped into the domain
         labelVector cellIjk(const point& p) const;
 
@@ -252,30 +379,66 @@ class demCloud
         //- Send particles to the processors owning their centres
         void migrate();
 
+        //- Order the owned particles by linked cell, then by id
+        void sortSpatially();
+
         //- Choose the ghosts; exchange what they keep until the rebuild
         void selectGhosts();
 
-        //- Refresh the partners' positions and velocities
+        //- Refresh the ghosts' positions, velocities and damping rates
         void updateGhosts();
 
         //- Neighbour lists of the owned particles
         void buildLists();
 
-        //- Wrap, migrate, select ghosts, build the lists
+        //- Wrap, migrate, sort, select ghosts, build the lists
         void rebuild();
 
         //- Has no particle moved more than half the skin since the build?
         bool listsValid() const;
 
-        //- Contact forces and torques at the current positions; dt: the
-        //  substep just taken (0: no motion before)
-        void contactForces(const scalar dt);
+        //- Contact forces and torques at the current positions, without
+        //  motion (dt = 0)
+        void contactForces();
 
-        //- Half kick and drift; predicted velocities
+        //- The contacts of the substep dt just drifted (0: no motion
+        //  before): their forces, torques and damping rates in the slots
+        //  and wall lists
+        void pairForces(const scalar dt);
+
+        //- Evaluate the batch of pair contacts; write their ends and slots
+        void flushPairs();
+
+        //- Evaluate the batch of wall contacts; append them to wallP_ etc.
+        void flushWalls();
+
+        //- Sum each particle's contacts into fc_, tc_, dampN_, dampT_;
+        //  then with nKick 1 the second half kick, with nKick 2 also the
+        //  next substep's first half kick and drift (the same forces)
+        void sumForces(const scalar dt, const label nKick);
+
+        //- Half kick and drift of particle i (kick twice: the last
+        //  substep's second half first); predicted velocities, largest
+        //  displacement, wall candidates
+        inline void kickDrift
+        (
+            const label i,
+            const scalar dt,
+            const bool twice,
+            scalar& maxMove2
+        );
+
+        //- Half kick and drift of all particles (the first of a step)
         void kickDrift(const scalar dt);
 
-        //- Second half kick
-        void kick(const scalar dt);
+        //- Is particle i in reach of a wall now or at the substep's start?
+        inline bool nearWall(const label i, const scalar dt) const;
+
+        //- Find the wall candidates
+        void findWallCandidates(const scalar dt);
+
+        //- fConst_ and tExtZero_ from the external forces and torques
+        void setExternal();
 
         //- Print the state summary line
         void report(const label nSub) const;
@@ -317,7 +480,24 @@ public:
             inline const vectorField& omega() const;
             inline const boolList& fixed() const;
 
-            //- External force [N] and torque [N m], held over a step
+            //- External force [N] on each owned particle (the hydrodynamic
+            //  force of a coupled solver), one value per owned particle in
+            //  the order of id().  Held constant over all substeps of
+            //  evolve(), and kept from one evolve() to the next until set
+            //  again; zero after construction (not part of the state
+            //  written).  The order changes only inside evolve() (lists
+            //  rebuilt: migration, spatial sort), and the values move with
+            //  their particles; set the values after evolve() from id()
+            //  and x().
+            inline vectorField& externalForce();
+            inline const vectorField& externalForce() const;
+
+            //- External torque [N m] on each owned particle, like
+            //  externalForce()
+            inline vectorField& externalTorque();
+            inline const vectorField& externalTorque() const;
+
+            //- Short names of externalForce() and externalTorque()
             inline vectorField& fExt();
             inline vectorField& tExt();
 
@@ -326,6 +506,9 @@ public:
 
             //- Gravity plus buoyancy on particle i [N]
             inline vector weight(const label i) const;
+
+            //- Neighbour-list builds so far (construction included)
+            inline label nRebuilds() const;
 
 
         // Evolution
@@ -341,6 +524,14 @@ public:
 
             //- Set all velocities to zero and recompute the contact forces
             void stop();
+
+            //- Rebuild now: wrap the positions into the domain, move the
+            //  particles to the processors owning their centres, choose the
+            //  ghosts, sort and build the neighbour lists.  evolve()
+            //  rebuilds only when a particle has moved half the skin, so
+            //  in between a centre may lie up to half the skin outside the
+            //  domain or its processor's box.
+            void refresh();
 
 
         // Global diagnostics
@@ -362,11 +553,14 @@ public:
 
         // Output
 
-            //- Write the state now into the current time directory
-            void writeState() const;
+            //- Write the state now into the current time directory.  The
+            //  lists are rebuilt first (positions wrapped into the domain,
+            //  particles on the processors owning their centres), so that
+            //  the run continues exactly as a restart from this state does
+            void writeState();
 
             //- Write the state if this is a write time
-            void write() const;
+            void write();
 };
 
 

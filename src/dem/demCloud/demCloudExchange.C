@@ -32,16 +32,19 @@ namespace
         appendSub(out, l, identity(l.size()));
     }
 
-    //- Distance from p to the box [lo, hi]
-    scalar distToBox(const point& p, const point& lo, const point& hi)
+    //- Squared distance from p to the box [lo, hi]
+    scalar distSqrToBox(const point& p, const point& lo, const point& hi)
     {
         scalar s = 0;
         for (direction d = 0; d < 3; ++d)
         {
             s += sqr(max(scalar(0), max(lo[d] - p[d], p[d] - hi[d])));
         }
-        return std::sqrt(s);
+        return s;
     }
+
+    //- Number of scalars per ghost refreshed every substep
+    const Foam::label nGhostData = 14;
 
     //- Sort key of a partner: its id and periodic image (-1, 0, 1 per axis)
     label imageKey(const label id, const labelVector& s)
@@ -126,6 +129,44 @@ void Foam::demCloud::migrate()
             }
         }
     }
+    setDerived();
+}
+
+
+void Foam::demCloud::sortSpatially()
+{
+    // By linked cell (all owned centres lie in this processor's box now),
+    // then by id: the order depends on the state only
+    cells_->sort(x_, UList<point>());
+    labelList& order = order_;
+    order.setSize(size());
+    for (label c = 0; c < cells_->nCells(); ++c)
+    {
+        const label b = cells_->cellBegin(c);
+        const label e = cells_->cellEnd(c);
+        for (label k = b; k < e; ++k)
+        {
+            // Insertion sort by id: a cell holds a few particles
+            const label i = cells_->sorted(k);
+            label m = k;
+            while (m > b && id_[order[m - 1]] > id_[i])
+            {
+                order[m] = order[m - 1];
+                --m;
+            }
+            order[m] = i;
+        }
+    }
+
+    bool same = true;
+    forAll(order, k)
+    {
+        same = same && order[k] == k;
+    }
+    if (!same)
+    {
+        subset(order);
+    }
 }
 
 
@@ -133,6 +174,7 @@ void Foam::demCloud::selectGhosts()
 {
     const label me = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
+    const scalar cutoff2 = sqr(cutoff_);
 
     List<DynamicList<label>> sendI(nProcs);
     List<DynamicList<labelVector>> sendS(nProcs);
@@ -151,14 +193,18 @@ void Foam::demCloud::selectGhosts()
         for (s.y() = from.y(); s.y() <= to.y(); ++s.y())
         for (s.x() = from.x(); s.x() <= to.x(); ++s.x())
         {
-            const point q(image(i, s));
             const bool self = s == labelVector::zero;
+            if (self && nProcs == 1)
+            {
+                continue;
+            }
+            const point q(image(i, s));
             for (label proci = 0; proci < nProcs; ++proci)
             {
                 if
                 (
                     !(self && proci == me)
-                 && distToBox(q, boxLo_[proci], boxHi_[proci]) < cutoff_
+                 && distSqrToBox(q, boxLo_[proci], boxHi_[proci]) < cutoff2
                 )
                 {
                     sendI[proci].append(i);
@@ -176,16 +222,8 @@ void Foam::demCloud::selectGhosts()
     }
 
     // What stays fixed until the next rebuild: keys, diameters, flags.
-    // Order: the owned particles, own periodic images, then each other
-    // processor's ghosts in processor order.
-    nbKey_.setSize(size());
-    forAll(id_, i)
-    {
-        nbKey_[i] = imageKey(id_[i], labelVector::zero);
-    }
-    nbD_ = d_;
-    nbFixed_ = fixed_;
-
+    // Ghosts in processor order, this processor's own periodic images at
+    // its place.
     auto keys = [&](const label proci)
     {
         labelList k(sendIdx_[proci].size());
@@ -197,46 +235,64 @@ void Foam::demCloud::selectGhosts()
     };
 
     PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
-    for (label proci = 0; proci < nProcs; ++proci)
-    {
-        if (proci != me && sendIdx_[proci].size())
-        {
-            UOPstream os(proci, pBufs);
-            os  << keys(proci) << scalarField(d_, sendIdx_[proci])
-                << boolList(UIndirectList<bool>(fixed_, sendIdx_[proci]));
-        }
-    }
     labelList recvSizes(nProcs, Zero);
     if (Pstream::parRun())
     {
+        for (label proci = 0; proci < nProcs; ++proci)
+        {
+            if (proci != me && sendIdx_[proci].size())
+            {
+                UOPstream os(proci, pBufs);
+                os  << keys(proci) << scalarField(d_, sendIdx_[proci])
+                    << boolList(UIndirectList<bool>(fixed_, sendIdx_[proci]));
+            }
+        }
         pBufs.finishedSends(recvSizes);
     }
 
-    appendAll(nbKey_, keys(me));
-    appendSub<scalar>(nbD_, d_, sendIdx_[me]);
-    appendSub(nbFixed_, fixed_, sendIdx_[me]);
-
+    gKey_.clear();
+    gFixed_.clear();
+    DynamicField<scalar>& gD = gRadius_;
+    gD.clear();
     ghostStart_.setSize(nProcs + 1);
     for (label proci = 0; proci < nProcs; ++proci)
     {
-        ghostStart_[proci] = nbKey_.size();
-        if (proci != me && recvSizes[proci])
+        ghostStart_[proci] = gKey_.size();
+        if (proci == me)
+        {
+            gKey_.append(keys(me));
+            for (const label i : sendIdx_[me])
+            {
+                gD.append(d_[i]);
+                gFixed_.append(fixed_[i]);
+            }
+        }
+        else if (recvSizes[proci])
         {
             UIPstream is(proci, pBufs);
-            appendAll(nbKey_, labelList(is));
-            appendAll<scalar>(nbD_, scalarField(is));
-            appendAll(nbFixed_, boolList(is));
+            gKey_.append(labelList(is));
+            gD.append(scalarField(is));
+            gFixed_.append(boolList(is));
         }
     }
-    ghostStart_[nProcs] = nbKey_.size();
+    ghostStart_[nProcs] = gKey_.size();
 
-    const label n = nbKey_.size();
-    nbX_.setSize(n);
-    nbUh_.setSize(n);
-    nbUp_.setSize(n);
-    nbOmegaP_.setSize(n);
-    nbDampN_.setSize(n);
-    nbDampT_.setSize(n);
+    // gD becomes the radii
+    const label n = gKey_.size();
+    const scalar pi6 = constant::mathematical::pi/6;
+    gMass_.setSize(n);
+    forAll(gD, g)
+    {
+        // As mass(i) of the owner
+        gMass_[g] = rhoP_*pi6*pow3(gD[g]);
+        gRadius_[g] = 0.5*gD[g];
+    }
+    gX_.setSize(n);
+    gUh_.setSize(n);
+    gUp_.setSize(n);
+    gOmegaP_.setSize(n);
+    gDampN_.setSize(n);
+    gDampT_.setSize(n);
 }
 
 
@@ -244,73 +300,91 @@ void Foam::demCloud::updateGhosts()
 {
     const label me = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
-    const label nOwn = size();
 
-    // Own particles, then own periodic images
-    SubList<vector>(nbX_, nOwn) = x_;
-    SubList<vector>(nbUh_, nOwn) = U_;
-    SubList<vector>(nbUp_, nOwn) = Up_;
-    SubList<vector>(nbOmegaP_, nOwn) = omegaP_;
-    SubList<scalar>(nbDampN_, nOwn) = dampN_;
-    SubList<scalar>(nbDampT_, nOwn) = dampT_;
-
-    auto positions = [&](const label proci)
+    // This processor's own periodic images
     {
-        vectorField q(sendIdx_[proci].size());
-        forAll(q, k)
+        const labelList& idx = sendIdx_[me];
+        const List<labelVector>& img = sendImage_[me];
+        const label start = ghostStart_[me];
+        forAll(idx, k)
         {
-            q[k] = image(sendIdx_[proci][k], sendImage_[proci][k]);
+            const label i = idx[k];
+            const label g = start + k;
+            gX_[g] = image(i, img[k]);
+            gUh_[g] = U_[i];
+            gUp_[g] = Up_[i];
+            gOmegaP_[g] = omegaP_[i];
+            gDampN_[g] = dampN_[i];
+            gDampT_[g] = dampT_[i];
         }
-        return q;
-    };
-    auto place = [&](const label start, const vectorField& x,
-        const vectorField& Uh, const vectorField& Up, const vectorField& w,
-        const scalarField& dn, const scalarField& dt)
+    }
+    if (!Pstream::parRun())
     {
-        forAll(x, k)
-        {
-            nbX_[start + k] = x[k];
-            nbUh_[start + k] = Uh[k];
-            nbUp_[start + k] = Up[k];
-            nbOmegaP_[start + k] = w[k];
-            nbDampN_[start + k] = dn[k];
-            nbDampT_[start + k] = dt[k];
-        }
-    };
+        return;
+    }
 
+    // Other processors': one buffer each way
     PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    scalarList buf;
     for (label proci = 0; proci < nProcs; ++proci)
     {
         const labelList& idx = sendIdx_[proci];
-        if (proci != me && idx.size())
+        if (proci == me || idx.empty())
         {
-            UOPstream os(proci, pBufs);
-            os  << positions(proci) << vectorField(U_, idx)
-                << vectorField(Up_, idx) << vectorField(omegaP_, idx)
-                << scalarField(dampN_, idx) << scalarField(dampT_, idx);
+            continue;
         }
+        const List<labelVector>& img = sendImage_[proci];
+        buf.setSize(nGhostData*idx.size());
+        scalar* b = buf.begin();
+        forAll(idx, k)
+        {
+            const label i = idx[k];
+            const point q(image(i, img[k]));
+            const vector* v[4] = {&q, &U_[i], &Up_[i], &omegaP_[i]};
+            for (const vector* p : v)
+            {
+                *b++ = p->x();
+                *b++ = p->y();
+                *b++ = p->z();
+            }
+            *b++ = dampN_[i];
+            *b++ = dampT_[i];
+        }
+        UOPstream os(proci, pBufs);
+        os  << buf;
     }
     labelList recvSizes(nProcs, Zero);
-    if (Pstream::parRun())
-    {
-        pBufs.finishedSends(recvSizes);
-    }
+    pBufs.finishedSends(recvSizes);
 
-    const labelList& own = sendIdx_[me];
-    place
-    (
-        nOwn, positions(me), vectorField(U_, own), vectorField(Up_, own),
-        vectorField(omegaP_, own), scalarField(dampN_, own),
-        scalarField(dampT_, own)
-    );
     for (label proci = 0; proci < nProcs; ++proci)
     {
-        if (proci != me && recvSizes[proci])
+        if (proci == me || !recvSizes[proci])
         {
-            UIPstream is(proci, pBufs);
-            const vectorField x(is), Uh(is), Up(is), w(is);
-            const scalarField dn(is), dt(is);
-            place(ghostStart_[proci], x, Uh, Up, w, dn, dt);
+            continue;
+        }
+        UIPstream is(proci, pBufs);
+        is  >> buf;
+        const label start = ghostStart_[proci];
+        const label n = ghostStart_[proci + 1] - start;
+        if (buf.size() != nGhostData*n)
+        {
+            FatalErrorInFunction
+                << "Processor " << proci << " sent " << buf.size()
+                << " ghost values for " << n << " ghosts"
+                << abort(FatalError);
+        }
+        const scalar* b = buf.cdata();
+        for (label g = start; g < start + n; ++g)
+        {
+            vector* v[4] = {&gX_[g], &gUh_[g], &gUp_[g], &gOmegaP_[g]};
+            for (vector* p : v)
+            {
+                p->x() = *b++;
+                p->y() = *b++;
+                p->z() = *b++;
+            }
+            gDampN_[g] = *b++;
+            gDampT_[g] = *b++;
         }
     }
 }
@@ -318,48 +392,207 @@ void Foam::demCloud::updateGhosts()
 
 void Foam::demCloud::buildLists()
 {
-    cells_->bin(nbX_);
+    const label nOwn = size();
+    cells_->sort(x_, gX_);
     const scalar reach = contact_->range() + skin_;
 
-    nbOffset_.setSize(size() + 1);
-    DynamicList<label> partners(12*size());
-    DynamicList<label> mine;
+    // Pairs within reach: owned pairs once (j > i), ghosts from the owned
+    // mobile side
+    DynamicList<label>& pairJ = pairJ_;
+    DynamicList<label>& ghostG = ghostPairG_;
+    pairJ.clear();
+    ghostG.clear();
+    pairStart_.setSize(nOwn + 1);
+    ghostPairStart_.setSize(nOwn + 1);
     forAll(x_, i)
     {
-        nbOffset_[i] = partners.size();
-        if (fixed_[i])
-        {
-            continue;
-        }
+        pairStart_[i] = pairJ.size();
+        ghostPairStart_[i] = ghostG.size();
         const point& xi = x_[i];
-        const scalar ri = 0.5*d_[i];
-        mine.clear();
-        for (const label c : cells_->neighbours(cells_->cellIndex(xi)))
+        const scalar ri = radius_[i];
+        const bool fi = fixed_[i];
+        for (const label c : cells_->neighbours(cells_->cellOfPoint(i)))
         {
-            for (label j = cells_->first(c); j >= 0; j = cells_->next(j))
+            for (label k = cells_->cellBegin(c); k < cells_->cellEnd(c); ++k)
             {
-                if
+                const label q = cells_->sorted(k);
+                if (q < nOwn)
+                {
+                    if
+                    (
+                        q > i
+                     && !(fi && fixed_[q])
+                     && magSqr(x_[q] - xi) < sqr(ri + radius_[q] + reach)
+                    )
+                    {
+                        pairJ.append(q);
+                    }
+                }
+                else if
                 (
-                    j != i
-                 && magSqr(nbX_[j] - xi) < sqr(ri + 0.5*nbD_[j] + reach)
+                    !fi
+                 && magSqr(gX_[q - nOwn] - xi)
+                  < sqr(ri + gRadius_[q - nOwn] + reach)
                 )
                 {
-                    mine.append(j);
+                    ghostG.append(q - nOwn);
                 }
             }
         }
-        // Partners in the order of their ids: the force sums then do not
-        // depend on the decomposition or on the storage order
-        std::sort
-        (
-            mine.begin(),
-            mine.end(),
-            [&](const label a, const label b) { return nbKey_[a] < nbKey_[b]; }
-        );
-        partners.append(mine);
     }
-    nbOffset_[size()] = partners.size();
-    nbPartners_.transfer(partners);
+    pairStart_[nOwn] = pairJ.size();
+    ghostPairStart_[nOwn] = ghostG.size();
+
+    // Flat lists with each pair's squared reach of contact, the exact test
+    // (|r| - (r_i + r_j) < Delta_c) widened by a margin of round-off
+    const scalar range = contact_->range();
+    const scalar margin = 1 + 1e-10;
+    pairI_.setSize(pairJ.size());
+    pairLim2_.setSize(pairJ.size());
+    ghostPairI_.setSize(ghostG.size());
+    ghostPairLim2_.setSize(ghostG.size());
+    forAll(x_, i)
+    {
+        for (label p = pairStart_[i]; p < pairStart_[i + 1]; ++p)
+        {
+            pairI_[p] = i;
+            pairLim2_[p] = sqr(radius_[i] + radius_[pairJ[p]] + range)*margin;
+        }
+        for (label p = ghostPairStart_[i]; p < ghostPairStart_[i + 1]; ++p)
+        {
+            ghostPairI_[p] = i;
+            ghostPairLim2_[p] =
+                sqr(radius_[i] + gRadius_[ghostG[p]] + range)*margin;
+        }
+    }
+    candidates_.setCapacity(max(pairJ.size(), ghostG.size()));
+
+    // Effective masses: the moving particle's against a fixed partner
+    pairMEff_.setSize(pairJ.size());
+    ghostPairMEff_.setSize(ghostG.size());
+    forAll(pairJ_, p)
+    {
+        const label i = pairI_[p];
+        const label j = pairJ_[p];
+        const scalar mi = mass_[i];
+        const scalar mj = mass_[j];
+        pairMEff_[p] = fixed_[i] ? mj : fixed_[j] ? mi : mi*mj/(mi + mj);
+    }
+    forAll(ghostPairG_, p)
+    {
+        const scalar mi = mass_[ghostPairI_[p]];
+        const scalar mg = gMass_[ghostPairG_[p]];
+        ghostPairMEff_[p] = gFixed_[ghostPairG_[p]] ? mi : mi*mg/(mi + mg);
+    }
+
+    // Rows of the mobile particles: count, then fill with (key, ref);
+    // ref 2p (end i of pair p), 2p + 1 (end j), -1 - k (ghost pair k)
+    rowStart_.setSize(nOwn + 1);
+    rowStart_ = 0;
+    forAll(x_, i)
+    {
+        for (label p = pairStart_[i]; p < pairStart_[i + 1]; ++p)
+        {
+            rowStart_[i + 1] += !fixed_[i];
+            rowStart_[pairJ_[p] + 1] += !fixed_[pairJ_[p]];
+        }
+        rowStart_[i + 1] += ghostPairStart_[i + 1] - ghostPairStart_[i];
+    }
+    for (label i = 0; i < nOwn; ++i)
+    {
+        rowStart_[i + 1] += rowStart_[i];
+    }
+    const label nSlots = rowStart_[nOwn];
+    DynamicList<label>& rowKey = rowKey_;
+    DynamicList<label>& rowRef = rowRef_;
+    rowKey.setSize(nSlots);
+    rowRef.setSize(nSlots);
+    labelList& fill = rowFill_;
+    fill = SubList<label>(rowStart_, nOwn);
+    forAll(x_, i)
+    {
+        for (label p = pairStart_[i]; p < pairStart_[i + 1]; ++p)
+        {
+            const label j = pairJ_[p];
+            if (!fixed_[i])
+            {
+                const label e = fill[i]++;
+                rowKey[e] = key_[j];
+                rowRef[e] = 2*p;
+            }
+            if (!fixed_[j])
+            {
+                const label e = fill[j]++;
+                rowKey[e] = key_[i];
+                rowRef[e] = 2*p + 1;
+            }
+        }
+        for (label k = ghostPairStart_[i]; k < ghostPairStart_[i + 1]; ++k)
+        {
+            const label e = fill[i]++;
+            rowKey[e] = gKey_[ghostPairG_[k]];
+            rowRef[e] = -1 - k;
+        }
+    }
+
+    // Partners in the order of their keys: the force sums then do not
+    // depend on the decomposition or on the storage order
+    pairSlotI_.setSize(pairJ_.size());
+    pairSlotJ_.setSize(pairJ_.size());
+    pairSlotI_ = -1;
+    pairSlotJ_ = -1;
+    ghostPairSlot_.setSize(ghostPairG_.size());
+    forAll(x_, i)
+    {
+        const label b = rowStart_[i];
+        const label e = rowStart_[i + 1];
+        for (label s = b + 1; s < e; ++s)
+        {
+            const label key = rowKey[s];
+            const label ref = rowRef[s];
+            label m = s;
+            while (m > b && rowKey[m - 1] > key)
+            {
+                rowKey[m] = rowKey[m - 1];
+                rowRef[m] = rowRef[m - 1];
+                --m;
+            }
+            rowKey[m] = key;
+            rowRef[m] = ref;
+        }
+        for (label s = b; s < e; ++s)
+        {
+            const label ref = rowRef[s];
+            if (ref < 0)
+            {
+                ghostPairSlot_[-1 - ref] = s;
+            }
+            else if (ref % 2)
+            {
+                pairSlotJ_[ref/2] = s;
+            }
+            else
+            {
+                pairSlotI_[ref/2] = s;
+            }
+        }
+    }
+
+    // No contacts yet: every slot on end 0, which is zero; room for an end
+    // per slot
+    slotEnd_.setSize(nSlots);
+    slotEnd_ = 0;
+    usedSlots_.clear();
+    usedSlots_.setCapacity(max(usedSlots_.capacity(), nSlots));
+    endF_.setSize(nSlots + 1);
+    endT_.setSize(nSlots + 1);
+    endRateN_.setSize(nSlots + 1);
+    endRateT_.setSize(nSlots + 1);
+    endF_[0] = Zero;
+    endT_[0] = Zero;
+    endRateN_[0] = 0;
+    endRateT_[0] = 0;
+    nEnd_ = 1;
 }
 
 
@@ -385,22 +618,20 @@ void Foam::demCloud::rebuild()
         }
     }
     migrate();
+    sortSpatially();
     selectGhosts();
     updateGhosts();
     buildLists();
     xBuild_ = x_;
+    maxMove2_ = 0;
+    findWallCandidates(dt_);
+    ++nRebuilds_;
 }
 
 
 bool Foam::demCloud::listsValid() const
 {
-    const scalar limit = sqr(0.5*skin_);
-    bool valid = true;
-    forAll(x_, i)
-    {
-        valid = valid && magSqr(x_[i] - xBuild_[i]) < limit;
-    }
-    return returnReduce(valid, andOp<bool>());
+    return returnReduce(maxMove2_ < sqr(0.5*skin_), andOp<bool>());
 }
 
 

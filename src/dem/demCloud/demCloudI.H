@@ -62,6 +62,36 @@ inline const Foam::boolList& Foam::demCloud::fixed() const
 }
 
 
+inline Foam::vectorField& Foam::demCloud::externalForce()
+{
+    return fExt_;
+}
+
+
+inline const Foam::vectorField& Foam::demCloud::externalForce() const
+{
+    return fExt_;
+}
+
+
+inline Foam::vectorField& Foam::demCloud::externalTorque()
+{
+    return tExt_;
+}
+
+
+inline const Foam::vectorField& Foam::demCloud::externalTorque() const
+{
+    return tExt_;
+}
+
+
+inline Foam::label Foam::demCloud::nRebuilds() const
+{
+    return nRebuilds_;
+}
+
+
 inline Foam::vectorField& Foam::demCloud::fExt()
 {
     return fExt_;

@@ -164,8 +164,12 @@ Foam::scalar Foam::demCloud::weightTimesDiameter() const
 }
 
 
-void Foam::demCloud::writeState() const
+void Foam::demCloud::writeState()
 {
+    // Wrapped into the domain, each particle on the processor owning its
+    // centre; and the run goes on from a rebuild, as a restart does
+    rebuild();
+
     passiveParticleCloud cloud(mesh_, name_, IDLList<passiveParticle>());
     forAll(x_, i)
     {
@@ -206,7 +210,7 @@ void Foam::demCloud::writeState() const
 }
 
 
-void Foam::demCloud::write() const
+void Foam::demCloud::write()
 {
     if (mesh_.time().writeTime())
     {
@@ -232,7 +236,8 @@ void Foam::demCloud::report(const label nSub) const
         << maxOverlap()/contact_->range() << nl
         << "DEM energy: kinetic " << K << " elastic " << elasticEnergy()
         << " potential " << potentialEnergy() << " kinetic/(weight D) "
-        << (WD > 0 ? K/WD : 0) << endl;
+        << (WD > 0 ? K/WD : 0) << nl
+        << "DEM lists: " << nRebuilds_ << " builds" << endl;
 }
 
 

@@ -132,4 +132,30 @@ void Foam::linkedCells::candidates
 }
 
 
+void Foam::linkedCells::sort(const UList<point>& a, const UList<point>& b)
+{
+    const label na = a.size();
+    const label n = na + b.size();
+    cellOfPoint_.setSize(n);
+    cellStart_.setSize(head_.size() + 1);
+    cellStart_ = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        const label c = cellIndex(i < na ? a[i] : b[i - na]);
+        cellOfPoint_[i] = c;
+        ++cellStart_[c + 1];
+    }
+    for (label c = 0; c < head_.size(); ++c)
+    {
+        cellStart_[c + 1] += cellStart_[c];
+    }
+    sorted_.setSize(n);
+    fill_ = SubList<label>(cellStart_, head_.size());
+    for (label i = 0; i < n; ++i)
+    {
+        sorted_[fill_[cellOfPoint_[i]]++] = i;
+    }
+}
+
+
 // ************************************************************************* //

@@ -17,6 +17,11 @@ Description
     adjacent cells, so candidates() of a point lists all its neighbours
     within that distance (and some further away).
 
+    Two ways to fill it: insert() (or bin()) builds the linked lists, for
+    points added one by one; sort() puts whole lists of points in cell
+    order (a counting sort), so that each cell's points are contiguous:
+    sorted(cellBegin(c)) .. sorted(cellEnd(c) - 1), in the order given.
+
 Usage
     \verbatim
     linkedCells cells(lo, hi, cutoff, wrap);   // wrap: FixedList<bool, 3>
@@ -26,6 +31,15 @@ Usage
     for (const label c : cells.neighbours(cells.cellIndex(p)))
     {
         for (label j = cells.first(c); j >= 0; j = cells.next(j)) { ... }
+    }
+
+    cells.sort(owned, ghosts);                 // ghosts as owned.size() + k
+    for (const label c : cells.neighbours(cells.cellIndex(p)))
+    {
+        for (label k = cells.cellBegin(c); k < cells.cellEnd(c); ++k)
+        {
+            const label j = cells.sorted(k); ...
+        }
     }
     \endverbatim
 
@@ -77,6 +91,18 @@ class linkedCells
         //- Each cell's neighbour cells (itself included, each once)
         labelListList neighbours_;
 
+        //- sort(): where each cell's points start in sorted_
+        labelList cellStart_;
+
+        //- sort(): the points in cell order
+        DynamicList<label> sorted_;
+
+        //- sort(): cell of each point
+        DynamicList<label> cellOfPoint_;
+
+        //- sort(): fill positions
+        labelList fill_;
+
 
     // Private Member Functions
 
@@ -120,6 +146,25 @@ public:
 
         //- Append to near the points in p's cell and its neighbours
         void candidates(const point& p, DynamicList<label>& near) const;
+
+        //- Put the points of a, then those of b (numbered a.size() + k),
+        //  in cell order; keeps the given order within a cell
+        void sort(const UList<point>& a, const UList<point>& b);
+
+        //- sort(): first position of cell c's points
+        inline label cellBegin(const label c) const;
+
+        //- sort(): one past the last position of cell c's points
+        inline label cellEnd(const label c) const;
+
+        //- sort(): the point at position k
+        inline label sorted(const label k) const;
+
+        //- sort(): cell index of point i
+        inline label cellOfPoint(const label i) const;
+
+        //- Number of cells, halo included
+        inline label nCells() const;
 
         //- Index of the cell of p
         inline label cellIndex(const point& p) const;

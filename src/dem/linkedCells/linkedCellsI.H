@@ -47,6 +47,36 @@ inline Foam::label Foam::linkedCells::next(const label i) const
 }
 
 
+inline Foam::label Foam::linkedCells::cellBegin(const label c) const
+{
+    return cellStart_[c];
+}
+
+
+inline Foam::label Foam::linkedCells::cellEnd(const label c) const
+{
+    return cellStart_[c + 1];
+}
+
+
+inline Foam::label Foam::linkedCells::sorted(const label k) const
+{
+    return sorted_[k];
+}
+
+
+inline Foam::label Foam::linkedCells::cellOfPoint(const label i) const
+{
+    return cellOfPoint_[i];
+}
+
+
+inline Foam::label Foam::linkedCells::nCells() const
+{
+    return head_.size();
+}
+
+
 inline const Foam::vector& Foam::linkedCells::size() const
 {
     return size_;

@@ -20,6 +20,13 @@ Description
     are too stiff for the substep (see demCloud.H); damping() gives the
     coefficients it needs to judge that.
 
+    The cloud evaluates its contacts in batches (contactBatch): one call of
+    evaluate() per batch of up to a few hundred contacts.  The default
+    evaluate() calls the virtual force(), damping() and energy() per
+    contact; a law that overrides it with a loop over substepForce() on its
+    own (final, inline) force gets the force inlined.  Both give the same
+    numbers as pairForce() to the last bit.
+
 Usage
     In constant/<cloudName>Properties:
     \verbatim
@@ -47,6 +54,7 @@ SourceFiles
 #include "vector.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
+#include "contactBatch.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -164,6 +172,7 @@ public:
         virtual void writeInfo(Ostream& os) const = 0;
 
         //- Force over a substep that ends at gap and began at gapOld
+        //  (substepForce() with this law)
         inline vector pairForce
         (
             const scalar gap,
@@ -174,6 +183,25 @@ public:
             const scalar sn = 1,
             const scalar st = 1
         ) const;
+
+        //- pairForce() with the force of law (a class with the force()
+        //  signature of contactModel; a final class inlines it)
+        template<class Law>
+        inline vector substepForce
+        (
+            const Law& law,
+            const scalar gap,
+            const scalar gapOld,
+            const vector& n,
+            const vector& uRel,
+            const scalar mEff,
+            const scalar sn,
+            const scalar st
+        ) const;
+
+        //- Forces, dashpot coefficients and elastic energies of a batch of
+        //  contacts
+        virtual void evaluate(contactBatch& batch) const;
 };
 
 

@@ -17,13 +17,30 @@ inline Foam::vector Foam::contactModel::pairForce
     const scalar st
 ) const
 {
+    return substepForce(*this, gap, gapOld, n, uRel, mEff, sn, st);
+}
+
+
+template<class Law>
+inline Foam::vector Foam::contactModel::substepForce
+(
+    const Law& law,
+    const scalar gap,
+    const scalar gapOld,
+    const vector& n,
+    const vector& uRel,
+    const scalar mEff,
+    const scalar sn,
+    const scalar st
+) const
+{
     const bool now = gap < range_;
     const bool before = gapOld < range_;
 
     vector F(Zero);
     if (now)
     {
-        F = force(range_ - gap, n, uRel, mEff, sn, st);
+        F = law.force(range_ - gap, n, uRel, mEff, sn, st);
     }
     if (now != before)
     {
@@ -36,7 +53,7 @@ inline Foam::vector Foam::contactModel::pairForce
           ? (range_ - gap)/(gapOld - gap)
           : (range_ - gapOld)/(gap - gapOld);
 
-        F += (inContact - 0.5)*force(0, n, uRel, mEff, sn, st);
+        F += (inContact - 0.5)*law.force(0, n, uRel, mEff, sn, st);
     }
     return F;
 }

@@ -79,53 +79,6 @@ Foam::contactModels::linearSpringDashpot::linearSpringDashpot
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::vector Foam::contactModels::linearSpringDashpot::force
-(
-    const scalar overlap,
-    const vector& n,
-    const vector& uRel,
-    const scalar mEff,
-    const scalar sn,
-    const scalar st
-) const
-{
-    const scalar c = cn(mEff);
-    const scalar un = uRel & n;
-    const scalar fn = kn_*overlap + sn*c*un;
-
-    vector Ft(-st*(ct_ < 0 ? c : ct_)*(uRel - un*n));
-    const scalar cap = muC_*mag(fn);
-    const scalar ft2 = magSqr(Ft);
-    if (ft2 > sqr(cap))
-    {
-        Ft *= cap/std::sqrt(ft2);
-    }
-
-    return Ft - fn*n;
-}
-
-
-void Foam::contactModels::linearSpringDashpot::damping
-(
-    const scalar mEff,
-    scalar& cn,
-    scalar& ct
-) const
-{
-    cn = this->cn(mEff);
-    ct = ct_ < 0 ? cn : ct_;
-}
-
-
-Foam::scalar Foam::contactModels::linearSpringDashpot::energy
-(
-    const scalar overlap
-) const
-{
-    return 0.5*kn_*sqr(overlap);
-}
-
-
 Foam::scalar Foam::contactModels::linearSpringDashpot::duration
 (
     const scalar mEff
@@ -166,6 +119,37 @@ void Foam::contactModels::linearSpringDashpot::writeInfo(Ostream& os) const
         os  << ct_ << " kg/s";
     }
     os  << ", mu_c " << muC_ << nl;
+}
+
+
+void Foam::contactModels::linearSpringDashpot::evaluate
+(
+    contactBatch& batch
+) const
+{
+    const scalarField& gap = batch.gap();
+    const scalarField& gapOld = batch.gapOld();
+    const vectorField& n = batch.n();
+    const vectorField& uRel = batch.uRel();
+    const scalarField& mEff = batch.mEff();
+    const scalarField& sn = batch.sn();
+    const scalarField& st = batch.st();
+    vectorField& F = batch.F();
+    scalarField& cn = batch.cn();
+    scalarField& ct = batch.ct();
+    scalarField& energy = batch.energy();
+
+    for (label c = 0; c < batch.size(); ++c)
+    {
+        const pairLaw pair(*this, mEff[c]);
+        F[c] = substepForce
+        (
+            pair, gap[c], gapOld[c], n[c], uRel[c], mEff[c], sn[c], st[c]
+        );
+        cn[c] = pair.cn();
+        ct[c] = pair.ct();
+        energy[c] = gap[c] < range_ ? this->energy(range_ - gap[c]) : 0;
+    }
 }
 
 

@@ -21,6 +21,10 @@ Description
     and the contact lasts T_c = pi / sqrt(k_n/m_eff - (c_n/(2 m_eff))^2).
     c_t = c_n unless ct is given.
 
+    The class is final and its force is inline, so that evaluate() (one
+    call per batch of contacts) inlines it; force(), damping() and energy()
+    give the same numbers through the virtual interface.
+
 Usage
     \verbatim
     contactModel    linearSpringDashpot;
@@ -59,7 +63,7 @@ namespace Foam
 namespace contactModels
 {
 
-class linearSpringDashpot
+class linearSpringDashpot final
 :
     public contactModel
 {
@@ -92,6 +96,71 @@ class linearSpringDashpot
             return cn_ < 0 ? 2*xi_*std::sqrt(mEff*kn_) : cn_;
         }
 
+        //- Tangential damping for normal damping c
+        inline scalar ct(const scalar c) const
+        {
+            return ct_ < 0 ? c : ct_;
+        }
+
+        //- The law with the dashpot coefficients c (normal), ct (tangential)
+        inline vector law
+        (
+            const scalar c,
+            const scalar ctc,
+            const scalar overlap,
+            const vector& n,
+            const vector& uRel,
+            const scalar sn,
+            const scalar st
+        ) const
+        {
+            const scalar un = uRel & n;
+            const scalar fn = kn_*overlap + sn*c*un;
+
+            vector Ft(-st*ctc*(uRel - un*n));
+            const scalar cap = muC_*mag(fn);
+            const scalar ft2 = magSqr(Ft);
+            if (ft2 > sqr(cap))
+            {
+                Ft *= cap/std::sqrt(ft2);
+            }
+
+            return Ft - fn*n;
+        }
+
+        //- The law for one pair with its dashpots computed once
+        class pairLaw
+        {
+            const linearSpringDashpot& model_;
+            const scalar cn_;
+            const scalar ct_;
+
+        public:
+
+            pairLaw(const linearSpringDashpot& model, const scalar mEff)
+            :
+                model_(model),
+                cn_(model.cn(mEff)),
+                ct_(model.ct(cn_))
+            {}
+
+            inline scalar cn() const { return cn_; }
+            inline scalar ct() const { return ct_; }
+
+            inline vector force
+            (
+                const scalar overlap,
+                const vector& n,
+                const vector& uRel,
+                const scalar,
+                const scalar sn,
+                const scalar st
+            ) const
+            {
+                return model_.law(cn_, ct_, overlap, n, uRel, sn, st);
+            }
+        };
+
 
 public:
 
@@ -118,20 +187,34 @@ public:
             const scalar mEff,
             const scalar sn,
             const scalar st
-        ) const;
+        ) const
+        {
+            const scalar c = cn(mEff);
+            return law(c, ct(c), overlap, n, uRel, sn, st);
+        }
 
         virtual void damping
         (
             const scalar mEff,
             scalar& cn,
             scalar& ct
-        ) const;
+        ) const
+        {
+            cn = this->cn(mEff);
+            ct = this->ct(cn);
+        }
 
-        virtual scalar energy(const scalar overlap) const;
+        virtual scalar energy(const scalar overlap) const
+        {
+            return 0.5*kn_*sqr(overlap);
+        }
 
         virtual scalar duration(const scalar mEff) const;
 
         virtual void writeInfo(Ostream& os) const;
+
+        //- The batch, with the law inlined
+        virtual void evaluate(contactBatch& batch) const;
 };
 
 
