@@ -40,7 +40,6 @@ Foam::vector Foam::FFTSolver::stencil
     const labelUList& u = A.lduAddr().upperAddr();
     const scalarField& upper = A.upper();
     const scalarField& diag = A.diag();
-    const labelList& faceDir = fft.faceDirections();
     const labelList& patchDir = fft.patchDirections();
 
     // Off-diagonal coefficient of each connection, by direction (positive
@@ -48,14 +47,22 @@ Foam::vector Foam::FFTSolver::stencil
     scalarField rowSum(diag);
     vector cMax(vector::uniform(-GREAT)), cMin(vector::uniform(GREAT));
 
+    const List<labelList>& facesByDir = fft.facesByDirection();
+    for (direction d = 0; d < 3; ++d)
+    {
+        scalar hi = -GREAT, lo = GREAT;
+        for (const label facei : facesByDir[d])
+        {
+            hi = max(hi, upper[facei]);
+            lo = min(lo, upper[facei]);
+        }
+        cMax[d] = hi;
+        cMin[d] = lo;
+    }
     forAll(upper, facei)
     {
-        const scalar c = upper[facei];
-        const label d = faceDir[facei];
-        cMax[d] = max(cMax[d], c);
-        cMin[d] = min(cMin[d], c);
-        rowSum[l[facei]] += c;
-        rowSum[u[facei]] += c;
+        rowSum[l[facei]] += upper[facei];
+        rowSum[u[facei]] += upper[facei];
     }
     if (!A.symmetric() && max(mag(A.lower() - upper)) > stencilTol*max(mag(upper)))
     {

@@ -433,6 +433,11 @@ Foam::poissonFFT::poissonFFT(const fvMesh& mesh)
         const labelVector step(grid_.ijk(u[facei]) - grid_.ijk(l[facei]));
         faceDir_[facei] = step.x() ? 0 : (step.y() ? 1 : 2);
     }
+    facesByDir_.setSize(3);
+    for (direction d = 0; d < 3; ++d)
+    {
+        facesByDir_[d] = findIndices(faceDir_, label(d));
+    }
     cellLayer_.setSize(mesh.nCells());
     forAll(cellLayer_, celli)
     {

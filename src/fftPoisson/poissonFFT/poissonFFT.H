@@ -83,6 +83,7 @@ class poissonFFT
 
         //- Direction (0, 1, 2) of each internal face and of each patch
         labelList faceDir_;
+        List<labelList> facesByDir_;
         labelList cellLayer_;
         labelList patchDir_;
 
@@ -130,6 +131,12 @@ public:
         const labelList& faceDirections() const
         {
             return faceDir_;
+        }
+
+        //- The internal faces of each direction
+        const List<labelList>& facesByDirection() const
+        {
+            return facesByDir_;
         }
 
         //- Global y index of each local cell
