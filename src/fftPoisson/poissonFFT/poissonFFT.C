@@ -3,7 +3,8 @@
 \*---------------------------------------------------------------------------*/
 
 #include "poissonFFT.H"
-#include "PstreamBuffers.H"
+#include "UPstream.H"
+#include <algorithm>
 #include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -145,36 +146,79 @@ void Foam::poissonFFT::moveBoxesSlabs(scalarField& field, const bool toSlabs) co
         return;
     }
 
-    // Send: the box owner its cells (to slabs), or the slab owner its planes
-    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    // The others: packed in processor order, one MPI_Alltoallv
+    const List<labelList>& sendIndex = toSlabs ? boxCells_ : slabCells_;
+    const List<labelList>& recvIndex = toSlabs ? slabCells_ : boxCells_;
+    UList<double>& cells = field;
+    const UList<double>& src = toSlabs ? cells : slab_;
+    UList<double>& dst = toSlabs ? slab_ : cells;
+
+    labelList sendCount(nProcs, Zero), recvCount(nProcs, Zero);
+    label n = 0;
     for (label q = 0; q < nProcs; ++q)
     {
-        const labelList& index = toSlabs ? boxCells_[q] : slabCells_[q];
-        if (q == me || index.empty())
+        if (q != me)
         {
-            continue;
+            sendCount[q] = sendIndex[q].size();
+            recvCount[q] = recvIndex[q].size();
         }
-        const UList<double>& from = toSlabs ? static_cast<const UList<double>&>(field) : slab_;
-        List<double> buf(index.size());
-        forAll(index, n) buf[n] = from[index[n]];
-        UOPstream os(q, pBufs);
-        os << buf;
     }
-
-    pBufs.finishedSends();
-
+    reserveBuffers(sendCount, recvCount);
+    for (label q = 0; q < nProcs; ++q)
+    {
+        if (q != me)
+        {
+            for (const label i : sendIndex[q]) sendBuf_[n++] = src[i];
+        }
+    }
+    allToAll(sendCount, recvCount);
+    n = 0;
     for (label p = 0; p < nProcs; ++p)
     {
-        const labelList& index = toSlabs ? slabCells_[p] : boxCells_[p];
-        if (p == me || index.empty())
+        if (p != me)
         {
-            continue;
+            for (const label i : recvIndex[p]) dst[i] = recvBuf_[n++];
         }
-        UIPstream is(p, pBufs);
-        const List<double> buf(is);
-        UList<double>& to = toSlabs ? static_cast<UList<double>&>(slab_) : field;
-        forAll(index, n) to[index[n]] = buf[n];
     }
+}
+
+
+void Foam::poissonFFT::reserveBuffers
+(
+    const labelList& sendCount,
+    const labelList& recvCount
+) const
+{
+    const label nSend = sum(sendCount), nRecv = sum(recvCount);
+    if (sendBuf_.size() < nSend) sendBuf_.setSize(nSend);
+    if (recvBuf_.size() < nRecv) recvBuf_.setSize(nRecv);
+}
+
+
+void Foam::poissonFFT::allToAll
+(
+    const labelList& sendCount,
+    const labelList& recvCount
+) const
+{
+    // Counts of doubles -> byte sizes and offsets
+    const label nProcs = Pstream::nProcs();
+    List<int> sendSize(nProcs), sendOffset(nProcs), recvSize(nProcs), recvOffset(nProcs);
+    int so = 0, ro = 0;
+    for (label p = 0; p < nProcs; ++p)
+    {
+        sendSize[p] = int(sendCount[p]*sizeof(double));
+        recvSize[p] = int(recvCount[p]*sizeof(double));
+        sendOffset[p] = so;
+        recvOffset[p] = ro;
+        so += sendSize[p];
+        ro += recvSize[p];
+    }
+    UPstream::allToAll
+    (
+        reinterpret_cast<const char*>(sendBuf_.cdata()), sendSize, sendOffset,
+        reinterpret_cast<char*>(recvBuf_.data()), recvSize, recvOffset
+    );
 }
 
 
@@ -203,46 +247,55 @@ void Foam::poissonFFT::moveSlabsColumns(const bool toColumns) const
         return columns_[j*nc + s - C0_];
     };
 
-    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    // Own block copied; the others packed row by row (each row a
+    // contiguous run of wavenumbers on both sides), one MPI_Alltoallv
     label j0, j1, c0, c1;
-
+    labelList sendCount(nProcs, Zero), recvCount(nProcs, Zero);
     for (label q = 0; q < nProcs; ++q)
     {
         const label slabOwner = toColumns ? me : q;
         const label colOwner = toColumns ? q : me;
-        if (!range(slabOwner, colOwner, j0, j1, c0, c1))
+        if (range(slabOwner, colOwner, j0, j1, c0, c1))
         {
-            continue;
-        }
-        if (q == me)
-        {
-            for (label j = j0; j < j1; ++j)
+            if (q == me)
             {
-                for (label s = c0; s < c1; ++s)
+                for (label j = j0; j < j1; ++j)
                 {
-                    if (toColumns) colAt(j, s) = specAt(j, s);
-                    else specAt(j, s) = colAt(j, s);
+                    complex* a = &specAt(j, c0);
+                    complex* b = &colAt(j, c0);
+                    if (toColumns) std::copy(a, a + c1 - c0, b);
+                    else std::copy(b, b + c1 - c0, a);
                 }
+                continue;
             }
+            sendCount[q] = 2*(j1 - j0)*(c1 - c0);
+        }
+        const label recvSlab = toColumns ? q : me;
+        const label recvCol = toColumns ? me : q;
+        if (q != me && range(recvSlab, recvCol, j0, j1, c0, c1))
+        {
+            recvCount[q] = 2*(j1 - j0)*(c1 - c0);
+        }
+    }
+    reserveBuffers(sendCount, recvCount);
+
+    complex* send = reinterpret_cast<complex*>(sendBuf_.data());
+    for (label q = 0; q < nProcs; ++q)
+    {
+        const label slabOwner = toColumns ? me : q;
+        const label colOwner = toColumns ? q : me;
+        if (q == me || !range(slabOwner, colOwner, j0, j1, c0, c1))
+        {
             continue;
         }
-        List<double> buf(2*(j1 - j0)*(c1 - c0));
-        label n = 0;
         for (label j = j0; j < j1; ++j)
         {
-            for (label s = c0; s < c1; ++s)
-            {
-                const complex v(toColumns ? specAt(j, s) : colAt(j, s));
-                buf[n++] = v.real();
-                buf[n++] = v.imag();
-            }
+            const complex* a = toColumns ? &specAt(j, c0) : &colAt(j, c0);
+            send = std::copy(a, a + c1 - c0, send);
         }
-        UOPstream os(q, pBufs);
-        os << buf;
     }
-
-    pBufs.finishedSends();
-
+    allToAll(sendCount, recvCount);
+    const complex* recv = reinterpret_cast<const complex*>(recvBuf_.cdata());
     for (label p = 0; p < nProcs; ++p)
     {
         const label slabOwner = toColumns ? p : me;
@@ -251,18 +304,11 @@ void Foam::poissonFFT::moveSlabsColumns(const bool toColumns) const
         {
             continue;
         }
-        UIPstream is(p, pBufs);
-        const List<double> buf(is);
-        label n = 0;
         for (label j = j0; j < j1; ++j)
         {
-            for (label s = c0; s < c1; ++s)
-            {
-                const complex v(buf[n], buf[n + 1]);
-                n += 2;
-                if (toColumns) colAt(j, s) = v;
-                else specAt(j, s) = v;
-            }
+            complex* b = toColumns ? &colAt(j, c0) : &specAt(j, c0);
+            std::copy(recv, recv + c1 - c0, b);
+            recv += c1 - c0;
         }
     }
 }

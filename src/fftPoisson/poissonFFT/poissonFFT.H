@@ -16,7 +16,8 @@ Description
     is moved from the processor boxes to y-slabs (whole x-z planes), planes
     are transformed, the spectrum is moved to columns (whole y lines of a
     range of wavenumbers), and back.  Each move is one exchange through
-    Pstream.  FFTW plans are made once per mesh and reused.
+    MPI_Alltoallv (UPstream::allToAll).  FFTW plans are made once per mesh
+    and reused.
 
     Solutions are fixed up to a constant: the caller sets the level.
 
@@ -78,6 +79,9 @@ class poissonFFT
         //  and the slab slots of its box, in one common order
         List<labelList> boxCells_, slabCells_;
 
+        //- Packed data of the exchanges
+        mutable List<double> sendBuf_, recvBuf_;
+
         fftw_plan forward_;
         fftw_plan backward_;
 
@@ -97,6 +101,20 @@ class poissonFFT
 
         //- Processor boxes <-> y-slabs; toSlabs false: the reverse
         void moveBoxesSlabs(scalarField& field, bool toSlabs) const;
+
+        //- Grow the exchange buffers to hold these counts of doubles
+        void reserveBuffers
+        (
+            const labelList& sendCount,
+            const labelList& recvCount
+        ) const;
+
+        //- MPI_Alltoallv of sendBuf_ into recvBuf_, doubles per processor
+        void allToAll
+        (
+            const labelList& sendCount,
+            const labelList& recvCount
+        ) const;
 
         //- Slabs' spectrum <-> columns; toColumns false: the reverse
         void moveSlabsColumns(bool toColumns) const;
