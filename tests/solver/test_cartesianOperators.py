@@ -7,7 +7,10 @@ the generic fvm/fvc path and the analytic references.
   viscous terms) gives the same U, phi and p as the generic path with
   direct (FFT) solves to round-off (1e-10 relative);
 - on 2 ranks, split in x, y and z, the cartesian path equals its serial run
-  to 1e-10.
+  to 1e-10;
+- Couette flow (top wall moving, fixedValue): the discrete solution is the
+  exact linear profile u = U_w y/H, reached to 1e-10 with either path (the
+  wall's boundary source of the implicit viscous operator).
 """
 import math
 import os
@@ -57,8 +60,38 @@ def channel(name, top, viscous, operators, parts=None, u_solver="PCG"):
     return case
 
 
+def couette(operators):
+    n, L = (4, 16, 4), (1.0, 1.0, 1.0)
+    patches = fc.channel_patches()
+    case = fc.new_case("cartesianOps-couette-" + operators)
+    fc.write(case, "system/blockMeshDict", fc.block_mesh_dict(n, L, patches))
+    fc.write(case, "system/controlDict", fc.control_dict(3.0, 0.01))
+    fc.write(case, "system/fvSchemes", fc.FV_SCHEMES)
+    fc.write(case, "system/fvSolution", fc.fv_solution(p_solver="FFT", u_solver="FFT",
+                                                       operators=operators))
+    fc.constant_dicts(case, 1.0, ("gradP", (0, 0, 0)))
+    fc.write_fields(case, patches)
+    path = os.path.join(case, "0", "U")
+    with open(path) as f:
+        text = f.read()
+    assert "top { type noSlip; }" in text
+    with open(path, "w") as f:
+        f.write(text.replace("top { type noSlip; }",
+                             "top { type fixedValue; value uniform (1 0 0); }"))
+    fc.run(case, ["blockMesh"], "blockMesh")
+    fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
+    U = fc.read_internal(case, fc.latest_time(case), "U")
+    exact = [(c[1], 0.0, 0.0) for c in fc.cell_centres(n, L)]
+    return max(abs(a - b) for u, e in zip(U, exact) for a, b in zip(u, e))
+
+
 def main():
     check = fc.Check("cartesianOperators")
+
+    for operators in ("generic", "cartesian"):
+        err = couette(operators)
+        print("  Couette flow, %s operators: max |u - U_w y/H| = %.1e" % (operators, err))
+        check.that(err < 1e-10, "Couette, %s: the exact linear profile to 1e-10" % operators)
 
     for kind in ("closed", "open"):
         errs = [pois.solve(kind, m, operators="cartesian")[0] for m in (8, 16, 32)]
