@@ -29,6 +29,7 @@ Usage
 
 SourceFiles
     poissonFFT.C
+    poissonFFTTridiagonal.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -118,6 +119,19 @@ class poissonFFT
 
         //- Slabs' spectrum <-> columns; toColumns false: the reverse
         void moveSlabsColumns(bool toColumns) const;
+
+        //- Tridiagonal solves in y of nLines Fourier modes stored
+        //  data[j*nLines + l], with x-z eigenvalues lambda[l]; line 0 is
+        //  the singular mean mode when meanModeFirst
+        void solveBlock
+        (
+            complex* data,
+            const label nLines,
+            const scalar* lambda,
+            const scalar cy,
+            const scalarList& layerDiag,
+            const bool meanModeFirst
+        ) const;
 
         //- Tridiagonal solve of every local column
         void solveColumns
