@@ -73,8 +73,7 @@ def main():
             continue
         serial = fc.read_internal(case, "0", "psi_FFT")
         # decomposePar gives box pieces only where the counts divide evenly
-        splits = (((2, 1, 1), 2), ((1, 2, 1), 2), ((1, 1, 2), 2), ((2, 2, 1), 4),
-                  ((4, 1, 1), 4))
+        splits = (((2, 1, 1), 2), ((1, 2, 1), 2), ((1, 1, 2), 2), ((2, 2, 1), 4))
         for parts, nproc in [sp for sp in splits if all(c % p == 0 for c, p in zip(n, sp[0]))]:
             tag = "%d%d%d" % parts
             pcase = case + "-" + tag
@@ -85,10 +84,6 @@ def main():
                      % ((nproc,) + parts))
             fc.run(pcase, ["decomposePar", "-force"], "decomposePar")
             res, diff = compare(pcase, np=nproc, solvers="(FFT PCG)")
-            with open(os.path.join(pcase, "log.compare%d" % nproc)) as f:
-                pencils = "decomposition in x only" in f.read()
-            check.that(pencils == (parts[1] == parts[2] == 1),
-                       "%s %s: the %s path" % (name, tag, "x-pencil" if pencils else "y-slab"))
             fc.run(pcase, ["reconstructPar", "-withZero", "-fields", "(psi_FFT)"], "reconstructPar")
             d = rel(serial, fc.read_internal(pcase, "0", "psi_FFT"))
             print("  %s on %d ranks (%s): |parallel-serial| %.1e, |FFT-PCG| %.1e" % (name, nproc, tag, d, diff["PCG"]))

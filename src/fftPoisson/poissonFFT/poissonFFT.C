@@ -298,12 +298,7 @@ Foam::poissonFFT::poissonFFT(const fvMesh& mesh)
     Nz_(grid_.nCells().z()),
     Nxh_(Nx_/2 + 1),
     forward_(nullptr),
-    backward_(nullptr),
-    pencils_(false),
-    K0_(0),
-    K1_(0),
-    xForward_(nullptr),
-    xBackward_(nullptr)
+    backward_(nullptr)
 {
     for (const direction d : {vector::X, vector::Z})
     {
@@ -357,31 +352,20 @@ Foam::poissonFFT::poissonFFT(const fvMesh& mesh)
         }
     }
 
-    using constant::mathematical::twoPi;
-    cosX_.setSize(Nx_);
-    forAll(cosX_, m) cosX_[m] = std::cos(twoPi*m/Nx_);
-    cosZ_.setSize(Nz_);
-    forAll(cosZ_, n) cosZ_[n] = std::cos(twoPi*n/Nz_);
-
-    pencils_ = pencilsApply();
-    if (Pstream::parRun())
-    {
-        Info<< "poissonFFT: " << (pencils_
-            ? "decomposition in x only: z-pencils <-> x-pencils, one move each way"
-            : "boxes <-> y-slabs <-> wavenumber columns, two moves each way")
-            << endl;
-    }
-    if (pencils_)
-    {
-        constructPencils();
-        return;
-    }
-
     const label nPlanes = J1_ - J0_;
     slab_.setSize(nPlanes*Nz_*Nx_);
     spectrum_.setSize(nPlanes*Nz_*Nxh_);
     // In serial the spectrum is already in column (j-major) layout
     columns_.setSize(nProcs > 1 ? (C1_ - C0_)*Ny_ : 0);
+    lambda_.setSize(C1_ - C0_);
+    beta_.setSize(C1_ - C0_);
+    work_.setSize((C1_ - C0_)*Ny_);
+
+    using constant::mathematical::twoPi;
+    cosX_.setSize(Nxh_);
+    forAll(cosX_, m) cosX_[m] = std::cos(twoPi*m/Nx_);
+    cosZ_.setSize(Nz_);
+    forAll(cosZ_, n) cosZ_[n] = std::cos(twoPi*n/Nz_);
 
     indexBoxesSlabs();
 
@@ -410,8 +394,6 @@ Foam::poissonFFT::~poissonFFT()
 {
     if (forward_) fftw_destroy_plan(forward_);
     if (backward_) fftw_destroy_plan(backward_);
-    if (xForward_) fftw_destroy_plan(xForward_);
-    if (xBackward_) fftw_destroy_plan(xBackward_);
 }
 
 
@@ -426,11 +408,6 @@ void Foam::poissonFFT::solve
     scalarField& x
 ) const
 {
-    if (pencils_)
-    {
-        solvePencils(coeffs, layerDiag, singular, b, x);
-        return;
-    }
     x = b;
     moveBoxesSlabs(x, true);
     if (forward_) fftw_execute(forward_);

@@ -15,11 +15,9 @@ Description
     Parallel for every box decomposition the grid layer accepts: the field
     is moved from the processor boxes to y-slabs (whole x-z planes), planes
     are transformed, the spectrum is moved to columns (whole y lines of a
-    range of wavenumbers), and back.  A decomposition in x only takes one
-    move each way instead: FFTs in z on the processor's own planes, a move
-    to whole x lines of a range of z wavenumbers, FFTs in x, and the y
-    lines are local.  Each move is one exchange through MPI_Alltoallv
-    (UPstream::allToAll).  FFTW plans are made once per mesh and reused.
+    range of wavenumbers), and back.  Each move is one exchange through
+    MPI_Alltoallv (UPstream::allToAll).  FFTW plans are made once per mesh
+    and reused.
 
     Solutions are fixed up to a constant: the caller sets the level.
 
@@ -31,7 +29,6 @@ Usage
 
 SourceFiles
     poissonFFT.C
-    poissonFFTPencils.C
     poissonFFTTridiagonal.C
 
 \*---------------------------------------------------------------------------*/
@@ -76,7 +73,7 @@ class poissonFFT
         //  eliminated upper band per column and layer
         mutable List<scalar> lambda_, beta_, work_;
 
-        //- cos(2 pi m/Nx), cos(2 pi n/Nz), m < Nx, n < Nz
+        //- cos(2 pi m/Nx), cos(2 pi n/Nz)
         List<scalar> cosX_, cosZ_;
 
         //- Boxes <-> slabs: per processor, this box's cells in its planes
@@ -89,25 +86,6 @@ class poissonFFT
         fftw_plan forward_;
         fftw_plan backward_;
 
-        // Decomposition in x only (poissonFFTPencils.C): forward_ and
-        // backward_ are then the z transforms
-
-            //- Whether the pencil path is used
-            bool pencils_;
-
-            //- This processor's z wavenumbers [K0, K1)
-            label K0_, K1_;
-
-            //- Cell of each entry of the z-pencils (x fastest, then y, z)
-            labelList pencilCells_;
-
-            //- z-pencils: real, then z spectrum; x-pencils (x fastest)
-            mutable List<double> pencilReal_;
-            mutable List<complex> pencilZ_, pencilX_;
-
-            fftw_plan xForward_;
-            fftw_plan xBackward_;
-
         //- Direction (0, 1, 2) of each internal face and of each patch
         labelList faceDir_;
         List<labelList> facesByDir_;
@@ -118,25 +96,6 @@ class poissonFFT
     // Private Member Functions
 
         static label share(label n, label nProcs, label proci);
-
-        //- Is every box whole in y and z (and are there enough z modes)?
-        bool pencilsApply() const;
-
-        //- Index, buffers and plans of the pencil path
-        void constructPencils();
-
-        //- z-pencils' spectrum <-> x-pencils; toX false: the reverse
-        void transposePencils(const bool toX) const;
-
-        //- The whole solve on the pencil path
-        void solvePencils
-        (
-            const vector& coeffs,
-            const scalarList& layerDiag,
-            const bool singular,
-            const scalarField& b,
-            scalarField& x
-        ) const;
 
         //- Build boxCells_ and slabCells_
         void indexBoxesSlabs();
