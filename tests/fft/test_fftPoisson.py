@@ -73,7 +73,8 @@ def main():
             continue
         serial = fc.read_internal(case, "0", "psi_FFT")
         # decomposePar gives box pieces only where the counts divide evenly
-        splits = (((2, 1, 1), 2), ((1, 2, 1), 2), ((1, 1, 2), 2), ((2, 2, 1), 4))
+        splits = (((2, 1, 1), 2), ((1, 2, 1), 2), ((1, 1, 2), 2), ((2, 2, 1), 4),
+                  ((4, 1, 1), 4))
         for parts, nproc in [sp for sp in splits if all(c % p == 0 for c, p in zip(n, sp[0]))]:
             tag = "%d%d%d" % parts
             pcase = case + "-" + tag
