@@ -62,6 +62,8 @@ int main(int argc, char *argv[])
         runTime.printExecutionTime(Info);
     }
 
+    dem.writeTiming(Info);
+
     Info<< "End\n" << endl;
 
     return 0;

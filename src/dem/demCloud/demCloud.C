@@ -5,6 +5,7 @@
 #include "demCloud.H"
 #include "demInput.H"
 #include "initialParticles.H"
+#include <chrono>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -101,8 +102,8 @@ void Foam::demCloud::createParticles()
     omega_.setSize(mine.size(), Zero);
     fc_.setSize(mine.size(), Zero);
     tc_.setSize(mine.size(), Zero);
-    dampN_.setSize(mine.size(), Zero);
-    dampT_.setSize(mine.size(), Zero);
+    const contactState rest{vector::zero, vector::zero, 0, 0};
+    cs_.setSize(mine.size(), rest);
 }
 
 
@@ -121,6 +122,16 @@ void Foam::demCloud::makeContactModel(const scalar dMax)
         }
     }
     contact_ = contactModel::New(dict_, ref);
+    gEff_ = (rho/rhoP_)*g_;
+    rMax_ = 0.5*dMax;
+    for (direction d = 0; d < 3; ++d)
+    {
+        const scalar reach =
+            rMax_ + contact_->range()
+          + 1e-9*(mag(lo_[d]) + mag(hi_[d]) + rMax_ + contact_->range());
+        wallLo_[d] = periodic_[d] ? -GREAT : lo_[d] + reach;
+        wallHi_[d] = periodic_[d] ? GREAT : hi_[d] - reach;
+    }
     skin_ = 0.1*dMax;
     cutoff_ = dMax + contact_->range() + skin_;
 
@@ -172,10 +183,7 @@ void Foam::demCloud::subset(const labelUList& keep)
     permute(tExt_, keep, scratchV_);
     permute(fc_, keep, scratchV_);
     permute(tc_, keep, scratchV_);
-    permute(dampN_, keep, scratchS_);
-    permute(dampT_, keep, scratchS_);
-    permute(Up_, keep, scratchV_);
-    permute(omegaP_, keep, scratchV_);
+    permute(cs_, keep, scratchC_);
     setDerived();
 }
 
@@ -187,20 +195,17 @@ void Foam::demCloud::setDerived()
     mass_.setSize(n);
     invMass_.setSize(n);
     invInertia_.setSize(n);
-    weight_.setSize(n);
     key_.setSize(n);
+    wallCn_.setSize(n);
+    wallCt_.setSize(n);
     forAll(d_, i)
     {
+        contact_->damping(mass(i), wallCn_[i], wallCt_[i]);
         radius_[i] = 0.5*d_[i];
         mass_[i] = mass(i);
         invMass_[i] = fixed_[i] ? 0 : 1/mass_[i];
         invInertia_[i] = fixed_[i] ? 0 : 1/inertia(i);
-        weight_[i] = weight(i);
         key_[i] = 27*id_[i] + 13;
-    }
-    if (fExt_.size() == n && tExt_.size() == n)
-    {
-        setExternal();
     }
 }
 
@@ -240,11 +245,11 @@ Foam::label Foam::demCloud::ownerOf(const point& p) const
 
 void Foam::demCloud::setExternal()
 {
-    fConst_.setSize(size());
+    fExtZero_ = true;
     tExtZero_ = true;
     forAll(fExt_, i)
     {
-        fConst_[i] = fExt_[i] + weight_[i];
+        fExtZero_ = fExtZero_ && fExt_[i] == vector::zero;
         tExtZero_ = tExtZero_ && tExt_[i] == vector::zero;
     }
 }
@@ -280,21 +285,21 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     hi_(grid_.origin() + cmptMultiply(grid_.spacing(), vector(grid_.nCells()))),
     skin_(0),
     cutoff_(0),
+    gEff_(Zero),
+    fExtZero_(true),
     tExtZero_(true),
     dt_(0),
+    nUsed_(0),
     nEnd_(1),
-    maxMove2_(0),
+    moveBound_(0),
+    maxSpeed2_(0),
+    rMax_(0),
+    wallLo_(Zero),
+    wallHi_(Zero),
     nRebuilds_(0),
-    batch_(256),
-    bSlotI_(batch_.capacity()),
-    bSlotJ_(batch_.capacity()),
-    bRadiusI_(batch_.capacity()),
-    bRadiusJ_(batch_.capacity()),
-    bInvMassI_(batch_.capacity()),
-    bInvMassJ_(batch_.capacity()),
-    bParticle_(batch_.capacity()),
-    bShare_(batch_.capacity()),
     contactForcesRead_(false),
+    wallTime_(Zero),
+    particleSteps_(0),
     nContacts_(0),
     maxOverlap_(0),
     elasticEnergy_(0)
@@ -328,8 +333,11 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     }
     fExt_.setSize(size(), Zero);
     tExt_.setSize(size(), Zero);
-    Up_ = U_;
-    omegaP_ = omega_;
+    forAll(cs_, i)
+    {
+        cs_[i].Up = U_[i];
+        cs_[i].omegaP = omega_[i];
+    }
     setDerived();
 
     const label me = Pstream::myProcNo();
@@ -409,20 +417,39 @@ void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
         // Velocity Verlet: half kick, drift; forces; half kick.  The
         // second half kick of a substep and the first of the next (the
         // same forces) are one pass with the force sums and the drift.
-        kickDrift(dt);
+        typedef std::chrono::steady_clock clock;
+        auto seconds = [](const clock::time_point& a, const clock::time_point& b)
+        {
+            return std::chrono::duration<scalar>(b - a).count();
+        };
+        clock::time_point t0 = clock::now();
+        sumForces(dt, stage::kickDrift);
+        clock::time_point t1 = clock::now();
+        wallTime_[1] += seconds(t0, t1);
         for (label s = 0; s < nSub; ++s)
         {
+            t0 = t1;
             if (listsValid())
             {
                 updateGhosts();
+                t1 = clock::now();
+                wallTime_[2] += seconds(t0, t1);
             }
             else
             {
                 rebuild();
+                t1 = clock::now();
+                wallTime_[3] += seconds(t0, t1);
             }
             pairForces(dt);
-            sumForces(dt, s + 1 < nSub ? 2 : 1);
+            clock::time_point t2 = clock::now();
+            sumForces(dt, s + 1 < nSub ? stage::kickKickDrift : stage::kick);
+            t0 = t1;
+            t1 = clock::now();
+            wallTime_[0] += seconds(t0, t2);
+            wallTime_[1] += seconds(t2, t1);
         }
+        particleSteps_ += scalar(nSub)*size();
     }
     report(holdAll_ ? 0 : nSub);
 }
@@ -438,8 +465,11 @@ void Foam::demCloud::stop()
 {
     U_ = Zero;
     omega_ = Zero;
-    Up_ = Zero;
-    omegaP_ = Zero;
+    for (contactState& c : cs_)
+    {
+        c.Up = Zero;
+        c.omegaP = Zero;
+    }
     updateGhosts();
     contactForces();
 }

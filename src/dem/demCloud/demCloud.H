@@ -125,6 +125,53 @@ namespace Foam
 
 class demCloud
 {
+public:
+
+    //- What a contact needs of a particle besides its position and
+    //  velocity, refreshed every substep (one cache line)
+    struct contactState
+    {
+        //- Velocity and spin predicted to the end of the substep
+        vector Up;
+        vector omegaP;
+
+        //- Sum over the last contacts of c_n/m and of 3.5 c_t/m [1/s]
+        scalar dampN;
+        scalar dampT;
+    };
+
+    //- What a contact gives one of its particles: force (0-2), torque
+    //  (3-5), normal and tangential damping rates (6, 7); one cache line,
+    //  summed component by component
+    struct contactEnd
+    {
+        scalar v[8];
+    };
+
+    //- A pair's data needed only when it is in reach of contact
+    struct pairData
+    {
+        //- Slots of the ends in their rows (-1: none: a fixed end, a ghost)
+        label slotI;
+        label slotJ;
+
+        //- Effective mass, dashpot coefficients (contactModel::damping),
+        //  radii, inverse masses of the ends
+        scalar mEff;
+        scalar cn;
+        scalar ct;
+        scalar ri;
+        scalar rj;
+        scalar invMi;
+        scalar invMj;
+
+        //- Share of the contact count (a ghost's owner counts the rest)
+        scalar share;
+    };
+
+
+private:
+
     // Private data
 
         const fvMesh& mesh_;
@@ -179,12 +226,8 @@ class demCloud
             vectorField tExt_;
             vectorField fc_;
             vectorField tc_;
-            //- Sum over the last contacts of c_n/m and of 3.5 c_t/m [1/s]
-            scalarField dampN_;
-            scalarField dampT_;
-            //- Velocities predicted to the end of the substep
-            vectorField Up_;
-            vectorField omegaP_;
+            //- Predicted velocities and damping rates
+            List<contactState> cs_;
 
             // Derived from d, fixed and id (setDerived)
 
@@ -193,14 +236,19 @@ class demCloud
                 //- 1/m and 1/I; zero for fixed particles
                 scalarField invMass_;
                 scalarField invInertia_;
-                vectorField weight_;
+                //- Dashpot coefficients against a wall
+                scalarField wallCn_;
+                scalarField wallCt_;
                 //- Sort key (imageKey of id, no image)
                 labelList key_;
 
-            //- External force plus weight, set at the start of evolve()
-            vectorField fConst_;
+            //- Acceleration by the weight (gravity and buoyancy), the same
+            //  for every particle (one density)
+            vector gEff_;
 
-            //- Is every external torque zero (set with fConst_)?
+            //- Is every external force, and every external torque, zero?
+            //  (set at the start of evolve(): the sums skip them)
+            bool fExtZero_;
             bool tExtZero_;
 
             //- The substep of the current evolve() (0 before any)
@@ -219,10 +267,7 @@ class demCloud
 
                 DynamicField<vector> gX_;
                 DynamicField<vector> gUh_;
-                DynamicField<vector> gUp_;
-                DynamicField<vector> gOmegaP_;
-                DynamicField<scalar> gDampN_;
-                DynamicField<scalar> gDampT_;
+                DynamicList<contactState> gCs_;
 
             //- Where each processor's ghosts start (this processor's own
             //  periodic images at its own place); size nProcs + 1
@@ -244,13 +289,8 @@ class demCloud
             DynamicList<label> pairJ_;
             DynamicField<scalar> pairLim2_;
 
-            //- Each pair's slot in the row of i and in the row of j (-1: a
-            //  fixed end, which has no row)
-            DynamicList<label> pairSlotI_;
-            DynamicList<label> pairSlotJ_;
-
-            //- Each pair's effective mass
-            DynamicField<scalar> pairMEff_;
+            //- The rest of each pair's data
+            DynamicList<pairData> pairData_;
 
             //- Ghost partners of owned mobile particle i:
             //  ghostPairG_[ghostPairStart_[i] .. ghostPairStart_[i+1])
@@ -258,8 +298,7 @@ class demCloud
             DynamicList<label> ghostPairI_;
             DynamicList<label> ghostPairG_;
             DynamicField<scalar> ghostPairLim2_;
-            DynamicField<scalar> ghostPairMEff_;
-            DynamicList<label> ghostPairSlot_;
+            DynamicList<pairData> ghostPairData_;
 
             //- The pairs within reach of contact now or at the substep's
             //  start (contactForces)
@@ -274,15 +313,14 @@ class demCloud
             //  of zeros) when the pair is not in contact
             DynamicList<label> slotEnd_;
 
-            //- The slots set this substep (reset at the next)
-            DynamicList<label> usedSlots_;
+            //- The slots set this substep (reset at the next): the first
+            //  nUsed_ (room for every slot)
+            labelList usedSlots_;
+            label nUsed_;
 
             //- Contact ends of this substep: end 0 is zero, then nEnd_ - 1
             //  ends written by the contacts in contact
-            DynamicField<vector> endF_;
-            DynamicField<vector> endT_;
-            DynamicField<scalar> endRateN_;
-            DynamicField<scalar> endRateT_;
+            DynamicList<contactEnd> ends_;
             label nEnd_;
 
             //- Mobile particles in reach of a wall now or at the substep's
@@ -291,12 +329,9 @@ class demCloud
 
             //- Wall contacts of this substep in storage order of their
             //  particles and per particle in the order of the walls: the
-            //  particle, force, torque and damping rates
+            //  particle and its end
             DynamicList<label> wallP_;
-            DynamicField<vector> wallF_;
-            DynamicField<vector> wallT_;
-            DynamicField<scalar> wallRateN_;
-            DynamicField<scalar> wallRateT_;
+            DynamicList<contactEnd> wallEnds_;
 
             //- Rebuild scratch (kept, so that rebuilds do not allocate):
             //  row keys and references, fill positions, sort order, and
@@ -309,11 +344,24 @@ class demCloud
             List<scalar> scratchS_;
             List<label> scratchL_;
             List<bool> scratchB_;
+            List<contactState> scratchC_;
 
-            //- Positions at the build, and the largest squared displacement
-            //  since then (after the last drift)
+            //- Positions at the build
             vectorField xBuild_;
-            scalar maxMove2_;
+
+            //- Bound of the largest displacement since the build (the sum
+            //  over the substeps of dt times the largest speed), and the
+            //  largest squared speed of the last drift
+            scalar moveBound_;
+            scalar maxSpeed2_;
+
+            //- Largest radius of all particles
+            scalar rMax_;
+
+            //- A particle whose centre lies below wallLo_ or above wallHi_
+            //  may touch a wall (-inf and inf in periodic directions)
+            vector wallLo_;
+            vector wallHi_;
 
             //- Rebuilds so far (diagnostics)
             label nRebuilds_;
@@ -321,24 +369,15 @@ class demCloud
         autoPtr<contactModel> contact_;
         autoPtr<linkedCells> cells_;
 
-        // Contacts evaluated together
-
-            contactBatch batch_;
-
-            //- Per batch entry: slots of the two ends (-1: none), radii,
-            //  masses and share of the contact count; for walls the
-            //  particle in slotI
-            labelList bSlotI_;
-            labelList bSlotJ_;
-            scalarField bRadiusI_;
-            scalarField bRadiusJ_;
-            scalarField bInvMassI_;
-            scalarField bInvMassJ_;
-            labelList bParticle_;
-            scalarField bShare_;
-
         //- Were the contact forces part of the state read?
         bool contactForcesRead_;
+
+        // Timing of evolve() on this processor [s]: contacts (pairForces),
+        // sums/kicks/drift, ghost refresh and list check, rebuilds; and the
+        // particle-substeps done
+
+            FixedList<scalar, 4> wallTime_;
+            scalar particleSteps_;
 
         // Diagnostics of the last contact evaluation (this processor)
 
@@ -395,7 +434,7 @@ class demCloud
         void rebuild();
 
         //- Has no particle moved more than half the skin since the build?
-        bool listsValid() const;
+        bool listsValid();
 
         //- Contact forces and torques at the current positions, without
         //  motion (dt = 0)
@@ -406,38 +445,34 @@ class demCloud
         //  and wall lists
         void pairForces(const scalar dt);
 
-        //- Evaluate the batch of pair contacts; write their ends and slots
-        void flushPairs();
+        //- pairForces with the law (the contact model, or its final class:
+        //  then the law inlines into the loops)
+        template<class Law>
+        void pairForces(const Law& law, const scalar dt);
 
-        //- Evaluate the batch of wall contacts; append them to wallP_ etc.
-        void flushWalls();
+        //- What sumForces does after summing
+        enum class stage
+        {
+            forces,         //!< sum only
+            kick,           //!< then the second half kick
+            kickKickDrift,  //!< then also the next first half kick, drift
+            kickDrift       //!< no sum: half kick with fc_, tc_, drift
+        };
 
-        //- Sum each particle's contacts into fc_, tc_, dampN_, dampT_;
-        //  then with nKick 1 the second half kick, with nKick 2 also the
-        //  next substep's first half kick and drift (the same forces)
-        void sumForces(const scalar dt, const label nKick);
+        //- Sum each particle's contacts into fc_, tc_, dampN_, dampT_
+        //  (fc_, tc_ only where they are needed later: not before a
+        //  kickKickDrift), then the kicks and the drift of the stage; a
+        //  drift also finds the wall candidates and the largest speed
+        void sumForces(const scalar dt, const stage what);
 
-        //- Half kick and drift of particle i (kick twice: the last
-        //  substep's second half first); predicted velocities, largest
-        //  displacement, wall candidates
-        inline void kickDrift
-        (
-            const label i,
-            const scalar dt,
-            const bool twice,
-            scalar& maxMove2
-        );
-
-        //- Half kick and drift of all particles (the first of a step)
-        void kickDrift(const scalar dt);
-
-        //- Is particle i in reach of a wall now or at the substep's start?
+        //- Is particle i possibly in reach of a wall now or at the
+        //  substep's start? (wallLo_, wallHi_)
         inline bool nearWall(const label i, const scalar dt) const;
 
         //- Find the wall candidates
         void findWallCandidates(const scalar dt);
 
-        //- fConst_ and tExtZero_ from the external forces and torques
+        //- fExtZero_ and tExtZero_
         void setExternal();
 
         //- Print the state summary line
@@ -561,6 +596,10 @@ public:
 
             //- Write the state if this is a write time
             void write();
+
+            //- Print the wall time of evolve() so far by part, per
+            //  particle-substep (this processor)
+            void writeTiming(Ostream& os) const;
 };
 
 

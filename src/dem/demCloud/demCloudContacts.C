@@ -5,13 +5,14 @@
 
     1. pairForces: the pairs of the neighbour lists (owned pairs once,
        ghost pairs from the owned side) and the wall candidates.  A cheap
-       test (squared distances, no branch) drops the pairs out of reach of
-       contact now and at the substep's start, with a margin of round-off
-       over the exact test; the others go into a batch, the contact model
-       evaluates each full batch in one call, and each contact writes its
-       force, torque and damping rates on each mobile end to a contact end
-       (an owned pair: F on i, -F on j), referenced from the end's slot in
-       its particle's row;
+       test (squared distances, no branch), in chunks of pairs, drops the
+       pairs out of reach of contact now and at the substep's start, with a
+       margin of round-off over the exact test.  For the others the contact
+       law (inlined for linearSpringDashpot: the loop is a template on the
+       law) gives the force, and each contact writes its force, torque and
+       damping rates on each mobile end to a contact end (an owned pair: F
+       on i, -F on j, exactly what j would compute), referenced from the
+       end's slot in its particle's row;
     2. sumForces: each mobile particle sums the ends of its row, which lists
        the partners in the order of their keys (ids and periodic images),
        then its walls: the same sums, in the same order, as one particle
@@ -21,6 +22,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demCloud.H"
+#include "linearSpringDashpot.H"
 
 namespace
 {
@@ -32,6 +34,54 @@ namespace
     {
         return h > maxDampingNumber ? maxDampingNumber/h : 1;
     }
+
+    //- The end of a contact on a particle: force F, torque (r n) x F,
+    //  damping rates cn/m, 3.5 ct/m when in contact now (else zero)
+    inline void setEnd
+    (
+        Foam::demCloud::contactEnd& e,
+        const Foam::vector& F,
+        const Foam::vector& T,
+        const bool now,
+        const Foam::scalar cn,
+        const Foam::scalar ct,
+        const Foam::scalar invM
+    )
+    {
+        e.v[0] = F.x();
+        e.v[1] = F.y();
+        e.v[2] = F.z();
+        e.v[3] = T.x();
+        e.v[4] = T.y();
+        e.v[5] = T.z();
+        e.v[6] = now ? cn*invM : 0;
+        e.v[7] = now ? 3.5*ct*invM : 0;
+    }
+
+    //- The gap at the substep's start from the separation rOld then.
+    //  Its value matters only for a contact beginning or ending within the
+    //  substep (the surfaces on either side of the force range at the
+    //  start and the end); otherwise only its side, which the squared
+    //  distance gives without a square root
+    inline Foam::scalar oldGap
+    (
+        const Foam::vector& rOld,
+        const Foam::demCloud::pairData& d,
+        const Foam::scalar gap,
+        const Foam::scalar range
+    )
+    {
+        const Foam::scalar rs = d.ri + d.rj;
+        const bool before = Foam::magSqr(rOld) < Foam::sqr(rs + range);
+        if (before != (gap < range))
+        {
+            const Foam::scalar g = Foam::mag(rOld) - rs;
+            // The same side as the squared test (they differ only within
+            // round-off of the range)
+            return before ? Foam::min(g, range*(1 - 1e-15)) : Foam::max(g, range);
+        }
+        return before ? -range : 2*range;
+    }
 }
 
 
@@ -39,19 +89,20 @@ namespace
 
 inline bool Foam::demCloud::nearWall(const label i, const scalar dt) const
 {
-    const scalar range = contact_->range();
+    // Within the largest radius plus the force range (and a margin of
+    // round-off) of a wall now or at the substep's start: a superset of
+    // the particles pairForces() finds in contact with a wall.  Without
+    // walls in a direction its bounds are infinite.
     const point& xi = x_[i];
     const vector& Ui = U_[i];
-    const scalar ri = radius_[i];
     bool near = false;
-    for (const label d : wallDirs_)
+    for (direction d = 0; d < 3; ++d)
     {
-        const scalar gapLo = xi[d] - lo_[d] - ri;
-        const scalar gapHi = hi_[d] - xi[d] - ri;
+        const scalar back = dt*mag(Ui[d]);
         near =
             near
-          | (gapLo < range) | (gapLo + dt*(-Ui[d]) < range)
-          | (gapHi < range) | (gapHi + dt*Ui[d] < range);
+          | (xi[d] - back < wallLo_[d])
+          | (xi[d] + back > wallHi_[d]);
     }
     return near;
 }
@@ -73,97 +124,8 @@ void Foam::demCloud::findWallCandidates(const scalar dt)
 }
 
 
-void Foam::demCloud::flushPairs()
-{
-    contactBatch& b = batch_;
-    if (!b.size())
-    {
-        return;
-    }
-    contact_->evaluate(b);
-
-    const scalar range = contact_->range();
-    const scalarField& gap = b.gap();
-    const vectorField& n = b.n();
-    const vectorField& F = b.F();
-    const scalarField& cn = b.cn();
-    const scalarField& ct = b.ct();
-    const scalarField& energy = b.energy();
-
-    label e = nEnd_;
-    for (label c = 0; c < b.size(); ++c)
-    {
-        const bool now = gap[c] < range;
-        const label si = bSlotI_[c];
-        const label sj = bSlotJ_[c];
-        if (si >= 0)
-        {
-            endF_[e] = F[c];
-            endT_[e] = (bRadiusI_[c]*n[c]) ^ F[c];
-            endRateN_[e] = now ? cn[c]*bInvMassI_[c] : 0;
-            endRateT_[e] = now ? 3.5*ct[c]*bInvMassI_[c] : 0;
-            slotEnd_[si] = e++;
-            usedSlots_.append(si);
-        }
-        if (sj >= 0)
-        {
-            // From j's side n and F change sign, the lever arm n x F not
-            endF_[e] = -F[c];
-            endT_[e] = (bRadiusJ_[c]*n[c]) ^ F[c];
-            endRateN_[e] = now ? cn[c]*bInvMassJ_[c] : 0;
-            endRateT_[e] = now ? 3.5*ct[c]*bInvMassJ_[c] : 0;
-            slotEnd_[sj] = e++;
-            usedSlots_.append(sj);
-        }
-        if (now)
-        {
-            nContacts_ += bShare_[c];
-            maxOverlap_ = max(maxOverlap_, range - gap[c]);
-            elasticEnergy_ += bShare_[c]*energy[c];
-        }
-    }
-    nEnd_ = e;
-    b.clear();
-}
-
-
-void Foam::demCloud::flushWalls()
-{
-    contactBatch& b = batch_;
-    if (!b.size())
-    {
-        return;
-    }
-    contact_->evaluate(b);
-
-    const scalar range = contact_->range();
-    const scalarField& gap = b.gap();
-    const vectorField& n = b.n();
-    const vectorField& F = b.F();
-    const scalarField& cn = b.cn();
-    const scalarField& ct = b.ct();
-    const scalarField& energy = b.energy();
-
-    for (label c = 0; c < b.size(); ++c)
-    {
-        const bool now = gap[c] < range;
-        wallP_.append(bParticle_[c]);
-        wallF_.append(F[c]);
-        wallT_.append((bRadiusI_[c]*n[c]) ^ F[c]);
-        wallRateN_.append(now ? cn[c]*bInvMassI_[c] : 0);
-        wallRateT_.append(now ? 3.5*ct[c]*bInvMassI_[c] : 0);
-        if (now)
-        {
-            nContacts_ += 1;
-            maxOverlap_ = max(maxOverlap_, range - gap[c]);
-            elasticEnergy_ += energy[c];
-        }
-    }
-    b.clear();
-}
-
-
-void Foam::demCloud::pairForces(const scalar dt)
+template<class Law>
+void Foam::demCloud::pairForces(const Law& law, const scalar dt)
 {
     const scalar range = contact_->range();
 
@@ -171,24 +133,58 @@ void Foam::demCloud::pairForces(const scalar dt)
     maxOverlap_ = 0;
     elasticEnergy_ = 0;
 
-    // The damping rates (dampN_, dampT_) are the previous substep's until
-    // sumForces
-    for (const label s : usedSlots_)
+    // The damping rates in cs_ are the previous substep's until sumForces
+    for (label k = 0; k < nUsed_; ++k)
     {
-        slotEnd_[s] = 0;
+        slotEnd_[usedSlots_[k]] = 0;
     }
-    usedSlots_.clear();
-    nEnd_ = 1;
-    batch_.clear();
-    DynamicList<label>& cand = candidates_;
+    label nUsed = 0;
+    label e = 1;
 
-    // Owned pairs within reach now or at the substep's start (no branch:
-    // the test only counts)
+    // A contact: its force on the first body to the ends of its mobile
+    // particles (on j: -F, and the lever arm n x F unchanged)
+    auto add = [&]
+    (
+        const pairData& d,
+        const scalar gap,
+        const vector& n,
+        const vector& F
+    )
     {
-        const label nPairs = pairJ_.size();
-        cand.setSize(nPairs);
+        const bool now = gap < range;
+        if (d.slotI >= 0)
+        {
+            setEnd(ends_[e], F, (d.ri*n) ^ F, now, d.cn, d.ct, d.invMi);
+            slotEnd_[d.slotI] = e++;
+            usedSlots_[nUsed++] = d.slotI;
+        }
+        if (d.slotJ >= 0)
+        {
+            setEnd(ends_[e], -F, (d.rj*n) ^ F, now, d.cn, d.ct, d.invMj);
+            slotEnd_[d.slotJ] = e++;
+            usedSlots_[nUsed++] = d.slotJ;
+        }
+        if (now)
+        {
+            nContacts_ += d.share;
+            maxOverlap_ = max(maxOverlap_, range - gap);
+            elasticEnergy_ += d.share*law.energy(range - gap);
+        }
+    };
+
+    // Pairs in chunks: a test of squared distances without branches keeps
+    // the pairs within reach now or at the substep's start, whose
+    // contacts follow while their data are in cache
+    const label chunk = 512;
+    label cand[chunk];
+
+    // Owned pairs, each once
+    const label nPairs = pairJ_.size();
+    for (label p0 = 0; p0 < nPairs; p0 += chunk)
+    {
+        const label p1 = min(p0 + chunk, nPairs);
         label nc = 0;
-        for (label p = 0; p < nPairs; ++p)
+        for (label p = p0; p < p1; ++p)
         {
             const label i = pairI_[p];
             const label j = pairJ_[p];
@@ -197,55 +193,50 @@ void Foam::demCloud::pairForces(const scalar dt)
             cand[nc] = p;
             nc += (magSqr(r) < pairLim2_[p]) | (magSqr(rOld) < pairLim2_[p]);
         }
-        cand.setSize(nc);
-    }
-
-    // Their contacts, in batches
-    for (const label p : cand)
-    {
-        const label i = pairI_[p];
-        const label j = pairJ_[p];
-        const vector r(x_[j] - x_[i]);
-        const vector rOld(r - dt*(U_[j] - U_[i]));
-        const scalar ri = radius_[i];
-        const scalar rj = radius_[j];
-        const scalar dist = mag(r);
-        const scalar gap = dist - (ri + rj);
-        const scalar gapOld = mag(rOld) - (ri + rj);
-        if (gap >= range && gapOld >= range)
+        for (label k = 0; k < nc; ++k)
         {
-            continue;
-        }
-        const vector n((1/dist)*r);
-        const label c = batch_.append
-        (
-            gap,
-            gapOld,
-            n,
-            Up_[i] - Up_[j] + ((ri*omegaP_[i] + rj*omegaP_[j]) ^ n),
-            pairMEff_[p],
-            dampingScale(dt*(dampN_[i] + dampN_[j])),
-            dampingScale(dt*(dampT_[i] + dampT_[j]))
-        );
-        bSlotI_[c] = pairSlotI_[p];
-        bSlotJ_[c] = pairSlotJ_[p];
-        bRadiusI_[c] = ri;
-        bRadiusJ_[c] = rj;
-        bInvMassI_[c] = invMass_[i];
-        bInvMassJ_[c] = invMass_[j];
-        bShare_[c] = 1;
-        if (batch_.full())
-        {
-            flushPairs();
+            const label p = cand[k];
+            const label i = pairI_[p];
+            const label j = pairJ_[p];
+            const pairData& d = pairData_[p];
+            const vector r(x_[j] - x_[i]);
+            const vector rOld(r - dt*(U_[j] - U_[i]));
+            const scalar dist = mag(r);
+            const scalar gap = dist - (d.ri + d.rj);
+            const scalar gapOld = oldGap(rOld, d, gap, range);
+            if (gap >= range && gapOld >= range)
+            {
+                continue;
+            }
+            const contactState& ci = cs_[i];
+            const contactState& cj = cs_[j];
+            const vector n((1/dist)*r);
+            const vector F
+            (
+                law.pairForce
+                (
+                    gap,
+                    gapOld,
+                    n,
+                    ci.Up - cj.Up + ((d.ri*ci.omegaP + d.rj*cj.omegaP) ^ n),
+                    d.mEff,
+                    d.cn,
+                    d.ct,
+                    dampingScale(dt*(ci.dampN + cj.dampN)),
+                    dampingScale(dt*(ci.dampT + cj.dampT))
+                )
+            );
+            add(d, gap, n, F);
         }
     }
 
     // Ghost pairs, from the owned side
+    const label nGhostPairs = ghostPairG_.size();
+    for (label p0 = 0; p0 < nGhostPairs; p0 += chunk)
     {
-        const label nPairs = ghostPairG_.size();
-        cand.setSize(nPairs);
+        const label p1 = min(p0 + chunk, nGhostPairs);
         label nc = 0;
-        for (label p = 0; p < nPairs; ++p)
+        for (label p = p0; p < p1; ++p)
         {
             const label i = ghostPairI_[p];
             const label g = ghostPairG_[p];
@@ -256,57 +247,54 @@ void Foam::demCloud::pairForces(const scalar dt)
                 (magSqr(r) < ghostPairLim2_[p])
               | (magSqr(rOld) < ghostPairLim2_[p]);
         }
-        cand.setSize(nc);
-    }
-    for (const label p : cand)
-    {
-        const label i = ghostPairI_[p];
-        const label g = ghostPairG_[p];
-        const vector r(gX_[g] - x_[i]);
-        const vector rOld(r - dt*(gUh_[g] - U_[i]));
-        const scalar ri = radius_[i];
-        const scalar rg = gRadius_[g];
-        const scalar dist = mag(r);
-        const scalar gap = dist - (ri + rg);
-        const scalar gapOld = mag(rOld) - (ri + rg);
-        if (gap >= range && gapOld >= range)
+        for (label k = 0; k < nc; ++k)
         {
-            continue;
-        }
-        const vector n((1/dist)*r);
-        const label c = batch_.append
-        (
-            gap,
-            gapOld,
-            n,
-            Up_[i] - gUp_[g] + ((ri*omegaP_[i] + rg*gOmegaP_[g]) ^ n),
-            ghostPairMEff_[p],
-            dampingScale(dt*(dampN_[i] + gDampN_[g])),
-            dampingScale(dt*(dampT_[i] + gDampT_[g]))
-        );
-        bSlotI_[c] = ghostPairSlot_[p];
-        bSlotJ_[c] = -1;
-        bRadiusI_[c] = ri;
-        bInvMassI_[c] = invMass_[i];
-        // Shared with the ghost's owner unless the ghost is fixed
-        bShare_[c] = gFixed_[g] ? 1 : 0.5;
-        if (batch_.full())
-        {
-            flushPairs();
+            const label p = cand[k];
+            const label i = ghostPairI_[p];
+            const label g = ghostPairG_[p];
+            const pairData& d = ghostPairData_[p];
+            const vector r(gX_[g] - x_[i]);
+            const vector rOld(r - dt*(gUh_[g] - U_[i]));
+            const scalar dist = mag(r);
+            const scalar gap = dist - (d.ri + d.rj);
+            const scalar gapOld = oldGap(rOld, d, gap, range);
+            if (gap >= range && gapOld >= range)
+            {
+                continue;
+            }
+            const contactState& ci = cs_[i];
+            const contactState& cg = gCs_[g];
+            const vector n((1/dist)*r);
+            const vector F
+            (
+                law.pairForce
+                (
+                    gap,
+                    gapOld,
+                    n,
+                    ci.Up - cg.Up + ((d.ri*ci.omegaP + d.rj*cg.omegaP) ^ n),
+                    d.mEff,
+                    d.cn,
+                    d.ct,
+                    dampingScale(dt*(ci.dampN + cg.dampN)),
+                    dampingScale(dt*(ci.dampT + cg.dampT))
+                )
+            );
+            add(d, gap, n, F);
         }
     }
-    flushPairs();
+    nUsed_ = nUsed;
+    nEnd_ = e;
 
-    // Walls: the domain bounds of non-periodic directions
+    // Walls: the domain bounds of non-periodic directions, in the order
+    // of the particles and per particle of the walls
     wallP_.clear();
-    wallF_.clear();
-    wallT_.clear();
-    wallRateN_.clear();
-    wallRateT_.clear();
+    wallEnds_.clear();
     for (const label i : wallCandidates_)
     {
         const point& xi = x_[i];
         const scalar ri = radius_[i];
+        const contactState& ci = cs_[i];
         for (const label d : wallDirs_)
         {
             for (label side = 0; side < 2; ++side)
@@ -321,147 +309,175 @@ void Foam::demCloud::pairForces(const scalar dt)
                 }
                 vector n(Zero);
                 n[d] = side ? 1 : -1;
-                const label c = batch_.append
+                const vector F
                 (
-                    gap,
-                    gapOld,
-                    n,
-                    Up_[i] + ((ri*omegaP_[i]) ^ n),
-                    mass_[i],
-                    dampingScale(dt*dampN_[i]),
-                    dampingScale(dt*dampT_[i])
+                    law.pairForce
+                    (
+                        gap,
+                        gapOld,
+                        n,
+                        ci.Up + ((ri*ci.omegaP) ^ n),
+                        mass_[i],
+                        wallCn_[i],
+                        wallCt_[i],
+                        dampingScale(dt*ci.dampN),
+                        dampingScale(dt*ci.dampT)
+                    )
                 );
-                bParticle_[c] = i;
-                bRadiusI_[c] = ri;
-                bInvMassI_[c] = invMass_[i];
-                if (batch_.full())
+                const bool now = gap < range;
+                wallP_.append(i);
+                wallEnds_.append(contactEnd());
+                setEnd
+                (
+                    wallEnds_.last(), F, (ri*n) ^ F, now, wallCn_[i],
+                    wallCt_[i], invMass_[i]
+                );
+                if (now)
                 {
-                    flushWalls();
+                    nContacts_ += 1;
+                    maxOverlap_ = max(maxOverlap_, range - gap);
+                    elasticEnergy_ += law.energy(range - gap);
                 }
             }
         }
     }
-    flushWalls();
 }
 
 
-inline void Foam::demCloud::kickDrift
-(
-    const label i,
-    const scalar dt,
-    const bool twice,
-    scalar& maxMove2
-)
+void Foam::demCloud::pairForces(const scalar dt)
 {
+    // The built-in law inlines; any other through its virtual functions
+    const contactModels::linearSpringDashpot* lsd =
+        dynamic_cast<const contactModels::linearSpringDashpot*>(&contact_());
+    if (lsd)
+    {
+        pairForces(*lsd, dt);
+    }
+    else
+    {
+        pairForces(*contact_, dt);
+    }
+}
+
+
+void Foam::demCloud::sumForces(const scalar dt, const stage what)
+{
+    const bool sum = what != stage::kickDrift;
+    const bool kick = what != stage::forces;
+    const bool drift = what == stage::kickDrift || what == stage::kickKickDrift;
+    const bool twice = what == stage::kickKickDrift;
+    // fc_ and tc_ are read at the next step's first kick (and written
+    // with the state); within a step the sums go straight to the kicks
+    const bool store = what == stage::forces || what == stage::kick;
+    const bool walls = drift && wallDirs_.size();
+    const bool fExt = !fExtZero_;
+    const bool tExt = !tExtZero_;
     const scalar h = 0.5*dt;
-    const vector dU((h*invMass_[i])*(fc_[i] + fConst_[i]));
-    const vector dW
-    (
-        (h*invInertia_[i])*(tExtZero_ ? tc_[i] : tc_[i] + tExt_[i])
-    );
-    vector& U = U_[i];
-    vector& omega = omega_[i];
-    if (twice)
-    {
-        U += dU;
-        omega += dW;
-    }
-    U += dU;
-    omega += dW;
-    x_[i] += dt*U;
-    Up_[i] = U + dU;
-    omegaP_[i] = omega + dW;
-    maxMove2 = max(maxMove2, magSqr(x_[i] - xBuild_[i]));
-    if (wallDirs_.size() && nearWall(i, dt))
-    {
-        wallCandidates_.append(i);
-    }
-}
 
-
-void Foam::demCloud::kickDrift(const scalar dt)
-{
-    wallCandidates_.clear();
-    scalar maxMove2 = 0;
-    forAll(x_, i)
-    {
-        if (fixed_[i])
-        {
-            Up_[i] = Zero;
-            omegaP_[i] = Zero;
-        }
-        else
-        {
-            kickDrift(i, dt, false, maxMove2);
-        }
-    }
-    maxMove2_ = maxMove2;
-}
-
-
-void Foam::demCloud::sumForces(const scalar dt, const label nKick)
-{
-    if (nKick == 2)
+    if (drift)
     {
         wallCandidates_.clear();
     }
-    const scalar h = 0.5*dt;
-    scalar maxMove2 = 0;
+    scalar maxSpeed2 = 0;
     label w = 0;
     const label nWall = wallP_.size();
 
     forAll(x_, i)
     {
+        contactState& cs = cs_[i];
         if (fixed_[i])
         {
-            fc_[i] = Zero;
-            tc_[i] = Zero;
-            dampN_[i] = 0;
-            dampT_[i] = 0;
+            if (sum)
+            {
+                fc_[i] = Zero;
+                tc_[i] = Zero;
+            }
+            cs = contactState{vector::zero, vector::zero, 0, 0};
             continue;
         }
 
-        // Partners in the order of their keys (end 0 of the pairs not in
-        // contact is zero: adding it leaves the sum as skipping it would),
-        // then the walls
-        vector F(Zero);
-        vector T(Zero);
-        scalar rateN = 0;
-        scalar rateT = 0;
-        for (label s = rowStart_[i]; s < rowStart_[i + 1]; ++s)
+        vector F;
+        vector T;
+        if (sum)
         {
-            const label e = slotEnd_[s];
-            F += endF_[e];
-            T += endT_[e];
-            rateN += endRateN_[e];
-            rateT += endRateT_[e];
+            // Partners in the order of their keys (end 0 of the pairs not
+            // in contact is zero: adding it leaves the sum as skipping it
+            // would), then the walls
+            scalar a[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+            for (label s = rowStart_[i]; s < rowStart_[i + 1]; ++s)
+            {
+                const scalar* v = ends_[slotEnd_[s]].v;
+                for (label k = 0; k < 8; ++k)
+                {
+                    a[k] += v[k];
+                }
+            }
+            for (; w < nWall && wallP_[w] == i; ++w)
+            {
+                const scalar* v = wallEnds_[w].v;
+                for (label k = 0; k < 8; ++k)
+                {
+                    a[k] += v[k];
+                }
+            }
+            F = vector(a[0], a[1], a[2]);
+            T = vector(a[3], a[4], a[5]);
+            cs.dampN = a[6];
+            cs.dampT = a[7];
+            if (store)
+            {
+                fc_[i] = F;
+                tc_[i] = T;
+            }
         }
-        for (; w < nWall && wallP_[w] == i; ++w)
+        else
         {
-            F += wallF_[w];
-            T += wallT_[w];
-            rateN += wallRateN_[w];
-            rateT += wallRateT_[w];
+            F = fc_[i];
+            T = tc_[i];
         }
-        fc_[i] = F;
-        tc_[i] = T;
-        dampN_[i] = rateN;
-        dampT_[i] = rateT;
+        if (!kick)
+        {
+            continue;
+        }
 
-        if (nKick == 1)
+        // Velocity changes of half a substep
+        if (fExt)
         {
-            U_[i] += (h*invMass_[i])*(F + fConst_[i]);
-            omega_[i] +=
-                (h*invInertia_[i])*(tExtZero_ ? T : T + tExt_[i]);
+            F += fExt_[i];
         }
-        else if (nKick == 2)
+        if (tExt)
         {
-            kickDrift(i, dt, true, maxMove2);
+            T += tExt_[i];
+        }
+        const vector dU(h*(invMass_[i]*F + gEff_));
+        const vector dW((h*invInertia_[i])*T);
+        vector& U = U_[i];
+        vector& omega = omega_[i];
+        U += dU;
+        omega += dW;
+        if (!drift)
+        {
+            continue;
+        }
+        if (twice)
+        {
+            U += dU;
+            omega += dW;
+        }
+        x_[i] += dt*U;
+        cs.Up = U + dU;
+        cs.omegaP = omega + dW;
+        maxSpeed2 = max(maxSpeed2, magSqr(U));
+        if (walls && nearWall(i, dt))
+        {
+            wallCandidates_.append(i);
         }
     }
-    if (nKick == 2)
+
+    if (drift)
     {
-        maxMove2_ = maxMove2;
+        maxSpeed2_ = maxSpeed2;
+        moveBound_ += dt*std::sqrt(maxSpeed2);
     }
 }
 
@@ -470,7 +486,7 @@ void Foam::demCloud::contactForces()
 {
     findWallCandidates(0);
     pairForces(0);
-    sumForces(0, 0);
+    sumForces(0, stage::forces);
 }
 
 

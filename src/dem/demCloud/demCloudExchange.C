@@ -89,16 +89,28 @@ void Foam::demCloud::migrate()
         if (proci != me && send[proci].size())
         {
             const labelList& s = send[proci];
+            scalarList c(8*s.size());
+            forAll(s, k)
+            {
+                const contactState& cs = cs_[s[k]];
+                const scalar v[8] =
+                {
+                    cs.Up.x(), cs.Up.y(), cs.Up.z(), cs.omegaP.x(),
+                    cs.omegaP.y(), cs.omegaP.z(), cs.dampN, cs.dampT
+                };
+                for (label m = 0; m < 8; ++m)
+                {
+                    c[8*k + m] = v[m];
+                }
+            }
             UOPstream os(proci, pBufs);
             os  << labelList(UIndirectList<label>(id_, s))
                 << boolList(UIndirectList<bool>(fixed_, s))
-                << scalarField(d_, s) << scalarField(dampN_, s)
-                << scalarField(dampT_, s)
+                << scalarField(d_, s) << c
                 << vectorField(x_, s) << vectorField(U_, s)
                 << vectorField(omega_, s) << vectorField(fExt_, s)
                 << vectorField(tExt_, s) << vectorField(fc_, s)
-                << vectorField(tc_, s) << vectorField(Up_, s)
-                << vectorField(omegaP_, s);
+                << vectorField(tc_, s);
         }
     }
     labelList recvSizes;
@@ -116,13 +128,20 @@ void Foam::demCloud::migrate()
             UIPstream is(proci, pBufs);
             appendAll(id_, labelList(is));
             appendAll(fixed_, boolList(is));
-            scalarField* s[3] = {&d_, &dampN_, &dampT_};
-            for (scalarField* f : s)
+            appendAll<scalar>(d_, scalarField(is));
+            const scalarList c(is);
+            List<contactState> cs(c.size()/8);
+            forAll(cs, k)
             {
-                appendAll<scalar>(*f, scalarField(is));
+                const scalar* v = &c[8*k];
+                cs[k] = contactState
+                {
+                    vector(v[0], v[1], v[2]), vector(v[3], v[4], v[5]),
+                    v[6], v[7]
+                };
             }
-            vectorField* v[9] =
-                {&x_, &U_, &omega_, &fExt_, &tExt_, &fc_, &tc_, &Up_, &omegaP_};
+            appendAll(cs_, cs);
+            vectorField* v[7] = {&x_, &U_, &omega_, &fExt_, &tExt_, &fc_, &tc_};
             for (vectorField* f : v)
             {
                 appendAll<vector>(*f, vectorField(is));
@@ -136,19 +155,22 @@ void Foam::demCloud::migrate()
 void Foam::demCloud::sortSpatially()
 {
     // By linked cell (all owned centres lie in this processor's box now),
-    // then by id: the order depends on the state only
+    // then by id: the order depends on the state only.  (The cells in
+    // lexicographic order: the partners of a particle then come in a few
+    // streams through memory, which the hardware prefetches; a Z-order
+    // was slower.)
     cells_->sort(x_, UList<point>());
     labelList& order = order_;
     order.setSize(size());
+    label n = 0;
     for (label c = 0; c < cells_->nCells(); ++c)
     {
-        const label b = cells_->cellBegin(c);
-        const label e = cells_->cellEnd(c);
-        for (label k = b; k < e; ++k)
+        const label b = n;
+        for (label k = cells_->cellBegin(c); k < cells_->cellEnd(c); ++k)
         {
             // Insertion sort by id: a cell holds a few particles
             const label i = cells_->sorted(k);
-            label m = k;
+            label m = n++;
             while (m > b && id_[order[m - 1]] > id_[i])
             {
                 order[m] = order[m - 1];
@@ -289,10 +311,7 @@ void Foam::demCloud::selectGhosts()
     }
     gX_.setSize(n);
     gUh_.setSize(n);
-    gUp_.setSize(n);
-    gOmegaP_.setSize(n);
-    gDampN_.setSize(n);
-    gDampT_.setSize(n);
+    gCs_.setSize(n);
 }
 
 
@@ -312,10 +331,7 @@ void Foam::demCloud::updateGhosts()
             const label g = start + k;
             gX_[g] = image(i, img[k]);
             gUh_[g] = U_[i];
-            gUp_[g] = Up_[i];
-            gOmegaP_[g] = omegaP_[i];
-            gDampN_[g] = dampN_[i];
-            gDampT_[g] = dampT_[i];
+            gCs_[g] = cs_[i];
         }
     }
     if (!Pstream::parRun())
@@ -340,15 +356,16 @@ void Foam::demCloud::updateGhosts()
         {
             const label i = idx[k];
             const point q(image(i, img[k]));
-            const vector* v[4] = {&q, &U_[i], &Up_[i], &omegaP_[i]};
+            const contactState& cs = cs_[i];
+            const vector* v[4] = {&q, &U_[i], &cs.Up, &cs.omegaP};
             for (const vector* p : v)
             {
                 *b++ = p->x();
                 *b++ = p->y();
                 *b++ = p->z();
             }
-            *b++ = dampN_[i];
-            *b++ = dampT_[i];
+            *b++ = cs.dampN;
+            *b++ = cs.dampT;
         }
         UOPstream os(proci, pBufs);
         os  << buf;
@@ -376,15 +393,16 @@ void Foam::demCloud::updateGhosts()
         const scalar* b = buf.cdata();
         for (label g = start; g < start + n; ++g)
         {
-            vector* v[4] = {&gX_[g], &gUh_[g], &gUp_[g], &gOmegaP_[g]};
+            contactState& cs = gCs_[g];
+            vector* v[4] = {&gX_[g], &gUh_[g], &cs.Up, &cs.omegaP};
             for (vector* p : v)
             {
                 p->x() = *b++;
                 p->y() = *b++;
                 p->z() = *b++;
             }
-            gDampN_[g] = *b++;
-            gDampT_[g] = *b++;
+            cs.dampN = *b++;
+            cs.dampT = *b++;
         }
     }
 }
@@ -411,16 +429,21 @@ void Foam::demCloud::buildLists()
         const point& xi = x_[i];
         const scalar ri = radius_[i];
         const bool fi = fixed_[i];
-        for (const label c : cells_->neighbours(cells_->cellOfPoint(i)))
+        // Owned partners in the cells after i's own and after i in its
+        // own (the others find i), ghosts in every neighbour cell
+        const label ci = cells_->cellOfPoint(i);
+        for (const label c : cells_->neighbours(ci))
         {
-            for (label k = cells_->cellBegin(c); k < cells_->cellEnd(c); ++k)
+            const label k0 =
+                c < ci ? cells_->cellSecondBegin(c) : cells_->cellBegin(c);
+            for (label k = k0; k < cells_->cellEnd(c); ++k)
             {
                 const label q = cells_->sorted(k);
                 if (q < nOwn)
                 {
                     if
                     (
-                        q > i
+                        (c != ci || q > i)
                      && !(fi && fixed_[q])
                      && magSqr(x_[q] - xi) < sqr(ri + radius_[q] + reach)
                     )
@@ -468,21 +491,55 @@ void Foam::demCloud::buildLists()
     candidates_.setCapacity(max(pairJ.size(), ghostG.size()));
 
     // Effective masses: the moving particle's against a fixed partner
-    pairMEff_.setSize(pairJ.size());
-    ghostPairMEff_.setSize(ghostG.size());
+    pairData_.setSize(pairJ.size());
+    ghostPairData_.setSize(ghostG.size());
+
+    // The dashpots of the last effective mass (few distinct values)
+    scalar mLast = -1, cnLast = 0, ctLast = 0;
+    auto damping = [&](pairData& d)
+    {
+        if (d.mEff != mLast)
+        {
+            mLast = d.mEff;
+            contact_->damping(mLast, cnLast, ctLast);
+        }
+        d.cn = cnLast;
+        d.ct = ctLast;
+    };
     forAll(pairJ_, p)
     {
         const label i = pairI_[p];
         const label j = pairJ_[p];
         const scalar mi = mass_[i];
         const scalar mj = mass_[j];
-        pairMEff_[p] = fixed_[i] ? mj : fixed_[j] ? mi : mi*mj/(mi + mj);
+        pairData& d = pairData_[p];
+        d.slotI = -1;
+        d.slotJ = -1;
+        d.mEff = fixed_[i] ? mj : fixed_[j] ? mi : mi*mj/(mi + mj);
+        damping(d);
+        d.ri = radius_[i];
+        d.rj = radius_[j];
+        d.invMi = invMass_[i];
+        d.invMj = invMass_[j];
+        d.share = 1;
     }
     forAll(ghostPairG_, p)
     {
-        const scalar mi = mass_[ghostPairI_[p]];
-        const scalar mg = gMass_[ghostPairG_[p]];
-        ghostPairMEff_[p] = gFixed_[ghostPairG_[p]] ? mi : mi*mg/(mi + mg);
+        const label i = ghostPairI_[p];
+        const label g = ghostPairG_[p];
+        const scalar mi = mass_[i];
+        const scalar mg = gMass_[g];
+        pairData& d = ghostPairData_[p];
+        d.slotI = -1;
+        d.slotJ = -1;
+        d.mEff = gFixed_[g] ? mi : mi*mg/(mi + mg);
+        damping(d);
+        d.ri = radius_[i];
+        d.rj = gRadius_[g];
+        d.invMi = invMass_[i];
+        d.invMj = 0;
+        // Shared with the ghost's owner unless the ghost is fixed
+        d.share = gFixed_[g] ? 1 : 0.5;
     }
 
     // Rows of the mobile particles: count, then fill with (key, ref);
@@ -537,11 +594,6 @@ void Foam::demCloud::buildLists()
 
     // Partners in the order of their keys: the force sums then do not
     // depend on the decomposition or on the storage order
-    pairSlotI_.setSize(pairJ_.size());
-    pairSlotJ_.setSize(pairJ_.size());
-    pairSlotI_ = -1;
-    pairSlotJ_ = -1;
-    ghostPairSlot_.setSize(ghostPairG_.size());
     forAll(x_, i)
     {
         const label b = rowStart_[i];
@@ -565,15 +617,15 @@ void Foam::demCloud::buildLists()
             const label ref = rowRef[s];
             if (ref < 0)
             {
-                ghostPairSlot_[-1 - ref] = s;
+                ghostPairData_[-1 - ref].slotI = s;
             }
             else if (ref % 2)
             {
-                pairSlotJ_[ref/2] = s;
+                pairData_[ref/2].slotJ = s;
             }
             else
             {
-                pairSlotI_[ref/2] = s;
+                pairData_[ref/2].slotI = s;
             }
         }
     }
@@ -582,16 +634,13 @@ void Foam::demCloud::buildLists()
     // per slot
     slotEnd_.setSize(nSlots);
     slotEnd_ = 0;
-    usedSlots_.clear();
-    usedSlots_.setCapacity(max(usedSlots_.capacity(), nSlots));
-    endF_.setSize(nSlots + 1);
-    endT_.setSize(nSlots + 1);
-    endRateN_.setSize(nSlots + 1);
-    endRateT_.setSize(nSlots + 1);
-    endF_[0] = Zero;
-    endT_[0] = Zero;
-    endRateN_[0] = 0;
-    endRateT_[0] = 0;
+    usedSlots_.setSize(nSlots);
+    nUsed_ = 0;
+    ends_.setSize(nSlots + 1);
+    for (scalar& v : ends_[0].v)
+    {
+        v = 0;
+    }
     nEnd_ = 1;
 }
 
@@ -623,15 +672,35 @@ void Foam::demCloud::rebuild()
     updateGhosts();
     buildLists();
     xBuild_ = x_;
-    maxMove2_ = 0;
+    moveBound_ = 0;
     findWallCandidates(dt_);
     ++nRebuilds_;
 }
 
 
-bool Foam::demCloud::listsValid() const
+bool Foam::demCloud::listsValid()
 {
-    return returnReduce(maxMove2_ < sqr(0.5*skin_), andOp<bool>());
+    // Valid while no particle has moved half the skin.  The bound (dt
+    // times the largest speed, summed over the substeps) spares computing
+    // the displacements until it comes near; it exceeds the displacements
+    // by far more than their round-off, so the answer is always that of
+    // the displacements.
+    const scalar limit = 0.5*skin_;
+    bool valid = moveBound_ < 0.999*limit;
+    if (!valid)
+    {
+        scalar maxMove2 = 0;
+        forAll(x_, i)
+        {
+            maxMove2 = max(maxMove2, magSqr(x_[i] - xBuild_[i]));
+        }
+        valid = maxMove2 < sqr(limit);
+        if (valid)
+        {
+            moveBound_ = std::sqrt(maxMove2);
+        }
+    }
+    return returnReduce(valid, andOp<bool>());
 }
 
 

@@ -77,17 +77,24 @@ bool Foam::demCloud::readState()
         fixed_[i] = fixed[i] != 0;
     }
 
+    scalarField dampN, dampT;
     contactForcesRead_ =
         readField(cloud, "contactForce", fc_, n, false)
      && readField(cloud, "contactTorque", tc_, n, false)
-     && readField(cloud, "normalDampingRate", dampN_, n, false)
-     && readField(cloud, "tangentialDampingRate", dampT_, n, false);
+     && readField(cloud, "normalDampingRate", dampN, n, false)
+     && readField(cloud, "tangentialDampingRate", dampT, n, false);
     if (!contactForcesRead_)
     {
         fc_.setSize(n, Zero);
         tc_.setSize(n, Zero);
-        dampN_.setSize(n, Zero);
-        dampT_.setSize(n, Zero);
+        dampN.setSize(n, Zero);
+        dampT.setSize(n, Zero);
+    }
+    cs_.setSize(n);
+    forAll(cs_, i)
+    {
+        cs_[i].dampN = dampN[i];
+        cs_[i].dampT = dampT[i];
     }
 
     forAll(d_, i)
@@ -203,8 +210,14 @@ void Foam::demCloud::writeState()
     IOField<label>(io("id"), id_).write();
     IOField<vector>(io("contactForce"), fc_).write();
     IOField<vector>(io("contactTorque"), tc_).write();
-    IOField<scalar>(io("normalDampingRate"), dampN_).write();
-    IOField<scalar>(io("tangentialDampingRate"), dampT_).write();
+    scalarField dampN(size()), dampT(size());
+    forAll(cs_, i)
+    {
+        dampN[i] = cs_[i].dampN;
+        dampT[i] = cs_[i].dampT;
+    }
+    IOField<scalar>(io("normalDampingRate"), dampN).write();
+    IOField<scalar>(io("tangentialDampingRate"), dampT).write();
 
     IOstream::defaultPrecision(prec);
 }
@@ -216,6 +229,32 @@ void Foam::demCloud::write()
     {
         writeState();
     }
+}
+
+
+void Foam::demCloud::writeTiming(Ostream& os) const
+{
+    const char* parts[4] =
+    {
+        "contacts", "sums, kicks and drift", "ghosts and list check",
+        "list rebuilds"
+    };
+    scalar total = 0;
+    for (const scalar t : wallTime_)
+    {
+        total += t;
+    }
+    const scalar n = max(particleSteps_, scalar(1));
+    os  << "DEM timing (processor " << Pstream::myProcNo() << ", "
+        << particleSteps_ << " particle-substeps, " << nRebuilds_
+        << " list builds): " << total << " s, " << 1e9*total/n
+        << " ns per particle-substep" << nl;
+    forAll(wallTime_, k)
+    {
+        os  << "    " << parts[k] << ": " << wallTime_[k] << " s, "
+            << 1e9*wallTime_[k]/n << " ns per particle-substep" << nl;
+    }
+    os  << endl;
 }
 
 

@@ -151,7 +151,12 @@ void Foam::linkedCells::sort(const UList<point>& a, const UList<point>& b)
     }
     sorted_.setSize(n);
     fill_ = SubList<label>(cellStart_, head_.size());
-    for (label i = 0; i < n; ++i)
+    for (label i = 0; i < na; ++i)
+    {
+        sorted_[fill_[cellOfPoint_[i]]++] = i;
+    }
+    secondStart_ = fill_;
+    for (label i = na; i < n; ++i)
     {
         sorted_[fill_[cellOfPoint_[i]]++] = i;
     }

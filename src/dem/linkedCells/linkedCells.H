@@ -34,6 +34,7 @@ Usage
     }
 
     cells.sort(owned, ghosts);                 // ghosts as owned.size() + k
+                                               // (after the owned in a cell)
     for (const label c : cells.neighbours(cells.cellIndex(p)))
     {
         for (label k = cells.cellBegin(c); k < cells.cellEnd(c); ++k)
@@ -93,6 +94,9 @@ class linkedCells
 
         //- sort(): where each cell's points start in sorted_
         labelList cellStart_;
+
+        //- sort(): where each cell's points of the second list start
+        labelList secondStart_;
 
         //- sort(): the points in cell order
         DynamicList<label> sorted_;
@@ -156,6 +160,9 @@ public:
 
         //- sort(): one past the last position of cell c's points
         inline label cellEnd(const label c) const;
+
+        //- sort(): first position of cell c's points of the second list
+        inline label cellSecondBegin(const label c) const;
 
         //- sort(): the point at position k
         inline label sorted(const label k) const;

@@ -59,6 +59,12 @@ inline Foam::label Foam::linkedCells::cellEnd(const label c) const
 }
 
 
+inline Foam::label Foam::linkedCells::cellSecondBegin(const label c) const
+{
+    return secondStart_[c];
+}
+
+
 inline Foam::label Foam::linkedCells::sorted(const label k) const
 {
     return sorted_[k];

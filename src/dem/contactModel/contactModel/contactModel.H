@@ -20,12 +20,12 @@ Description
     are too stiff for the substep (see demCloud.H); damping() gives the
     coefficients it needs to judge that.
 
-    The cloud evaluates its contacts in batches (contactBatch): one call of
-    evaluate() per batch of up to a few hundred contacts.  The default
-    evaluate() calls the virtual force(), damping() and energy() per
-    contact; a law that overrides it with a loop over substepForce() on its
-    own (final, inline) force gets the force inlined.  Both give the same
-    numbers as pairForce() to the last bit.
+    The cloud keeps each pair's dashpot coefficients (damping() of its
+    effective mass) and calls pairForce() with them.  Its contact loop is a
+    template on the law: for a final law class with an inline pairForce()
+    of that signature (linearSpringDashpot) the law inlines into the loop;
+    any other law works through the virtual force() and energy().  Both
+    give the same numbers as pairForce() to the last bit.
 
 Usage
     In constant/<cloudName>Properties:
@@ -54,7 +54,6 @@ SourceFiles
 #include "vector.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
-#include "contactBatch.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -184,6 +183,26 @@ public:
             const scalar st = 1
         ) const;
 
+        //- pairForce() for a pair whose dashpot coefficients cn, ct
+        //  (damping() of mEff) are known; the base finds them again
+        //  through force().  A final law with the same non-virtual
+        //  function inlines into a loop over contacts.
+        inline vector pairForce
+        (
+            const scalar gap,
+            const scalar gapOld,
+            const vector& n,
+            const vector& uRel,
+            const scalar mEff,
+            const scalar cn,
+            const scalar ct,
+            const scalar sn,
+            const scalar st
+        ) const
+        {
+            return pairForce(gap, gapOld, n, uRel, mEff, sn, st);
+        }
+
         //- pairForce() with the force of law (a class with the force()
         //  signature of contactModel; a final class inlines it)
         template<class Law>
@@ -198,10 +217,6 @@ public:
             const scalar sn,
             const scalar st
         ) const;
-
-        //- Forces, dashpot coefficients and elastic energies of a batch of
-        //  contacts
-        virtual void evaluate(contactBatch& batch) const;
 };
 
 

@@ -122,35 +122,4 @@ void Foam::contactModels::linearSpringDashpot::writeInfo(Ostream& os) const
 }
 
 
-void Foam::contactModels::linearSpringDashpot::evaluate
-(
-    contactBatch& batch
-) const
-{
-    const scalarField& gap = batch.gap();
-    const scalarField& gapOld = batch.gapOld();
-    const vectorField& n = batch.n();
-    const vectorField& uRel = batch.uRel();
-    const scalarField& mEff = batch.mEff();
-    const scalarField& sn = batch.sn();
-    const scalarField& st = batch.st();
-    vectorField& F = batch.F();
-    scalarField& cn = batch.cn();
-    scalarField& ct = batch.ct();
-    scalarField& energy = batch.energy();
-
-    for (label c = 0; c < batch.size(); ++c)
-    {
-        const pairLaw pair(*this, mEff[c]);
-        F[c] = substepForce
-        (
-            pair, gap[c], gapOld[c], n[c], uRel[c], mEff[c], sn[c], st[c]
-        );
-        cn[c] = pair.cn();
-        ct[c] = pair.ct();
-        energy[c] = gap[c] < range_ ? this->energy(range_ - gap[c]) : 0;
-    }
-}
-
-
 // ************************************************************************* //

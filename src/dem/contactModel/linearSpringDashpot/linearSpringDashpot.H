@@ -21,9 +21,10 @@ Description
     and the contact lasts T_c = pi / sqrt(k_n/m_eff - (c_n/(2 m_eff))^2).
     c_t = c_n unless ct is given.
 
-    The class is final and its force is inline, so that evaluate() (one
-    call per batch of contacts) inlines it; force(), damping() and energy()
-    give the same numbers through the virtual interface.
+    The class is final and its force is inline, so that the cloud's contact
+    loop inlines it (pairForce() with the pair's dashpots given); force(),
+    damping() and energy() give the same numbers through the virtual
+    interface.
 
 Usage
     \verbatim
@@ -137,15 +138,17 @@ class linearSpringDashpot final
 
         public:
 
-            pairLaw(const linearSpringDashpot& model, const scalar mEff)
+            pairLaw
+            (
+                const linearSpringDashpot& model,
+                const scalar cn,
+                const scalar ct
+            )
             :
                 model_(model),
-                cn_(model.cn(mEff)),
-                ct_(model.ct(cn_))
+                cn_(cn),
+                ct_(ct)
             {}
-
-            inline scalar cn() const { return cn_; }
-            inline scalar ct() const { return ct_; }
 
             inline vector force
             (
@@ -213,8 +216,28 @@ public:
 
         virtual void writeInfo(Ostream& os) const;
 
-        //- The batch, with the law inlined
-        virtual void evaluate(contactBatch& batch) const;
+        using contactModel::pairForce;
+
+        //- The substep force of a pair with its dashpots cn, ct given
+        //  (damping() of mEff: the same number as pairForce()), inline
+        inline vector pairForce
+        (
+            const scalar gap,
+            const scalar gapOld,
+            const vector& n,
+            const vector& uRel,
+            const scalar mEff,
+            const scalar cn,
+            const scalar ct,
+            const scalar sn,
+            const scalar st
+        ) const
+        {
+            return substepForce
+            (
+                pairLaw(*this, cn, ct), gap, gapOld, n, uRel, mEff, sn, st
+            );
+        }
 };
 
 
