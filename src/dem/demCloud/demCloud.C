@@ -441,7 +441,7 @@ void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
                 t1 = clock::now();
                 wallTime_[3] += seconds(t0, t1);
             }
-            pairForces(dt);
+            pairForces(dt, s + 1 == nSub);
             clock::time_point t2 = clock::now();
             sumForces(dt, s + 1 < nSub ? stage::kickKickDrift : stage::kick);
             t0 = t1;

@@ -278,6 +278,10 @@ private:
             labelListList sendIdx_;
             List<List<labelVector>> sendImage_;
 
+            //- Buffers of the ghost refresh, per processor
+            List<scalarList> ghostSend_;
+            List<scalarList> ghostRecv_;
+
         // Neighbour lists, valid while no particle moved half the skin
 
             //- Pairs of owned particles, each once: the partners j > i of
@@ -442,13 +446,14 @@ private:
 
         //- The contacts of the substep dt just drifted (0: no motion
         //  before): their forces, torques and damping rates in the slots
-        //  and wall lists
-        void pairForces(const scalar dt);
+        //  and wall lists; with diagnose also the contact count, largest
+        //  penetration and elastic energy (for the report)
+        void pairForces(const scalar dt, const bool diagnose);
 
         //- pairForces with the law (the contact model, or its final class:
         //  then the law inlines into the loops)
         template<class Law>
-        void pairForces(const Law& law, const scalar dt);
+        void pairForces(const Law& law, const scalar dt, const bool diagnose);
 
         //- What sumForces does after summing
         enum class stage

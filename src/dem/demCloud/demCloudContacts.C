@@ -35,7 +35,7 @@ namespace
         return h > maxDampingNumber ? maxDampingNumber/h : 1;
     }
 
-    //- The end of a contact on a particle: force F, torque (r n) x F,
+    //- The end of a contact on a particle: force F, torque r (n x F),
     //  damping rates cn/m, 3.5 ct/m when in contact now (else zero)
     inline void setEnd
     (
@@ -125,13 +125,21 @@ void Foam::demCloud::findWallCandidates(const scalar dt)
 
 
 template<class Law>
-void Foam::demCloud::pairForces(const Law& law, const scalar dt)
+void Foam::demCloud::pairForces
+(
+    const Law& law,
+    const scalar dt,
+    const bool diagnose
+)
 {
     const scalar range = contact_->range();
 
-    nContacts_ = 0;
-    maxOverlap_ = 0;
-    elasticEnergy_ = 0;
+    if (diagnose)
+    {
+        nContacts_ = 0;
+        maxOverlap_ = 0;
+        elasticEnergy_ = 0;
+    }
 
     // The damping rates in cs_ are the previous substep's until sumForces
     for (label k = 0; k < nUsed_; ++k)
@@ -142,7 +150,7 @@ void Foam::demCloud::pairForces(const Law& law, const scalar dt)
     label e = 1;
 
     // A contact: its force on the first body to the ends of its mobile
-    // particles (on j: -F, and the lever arm n x F unchanged)
+    // particles (on j: -F, and n x F unchanged)
     auto add = [&]
     (
         const pairData& d,
@@ -152,19 +160,20 @@ void Foam::demCloud::pairForces(const Law& law, const scalar dt)
     )
     {
         const bool now = gap < range;
+        const vector G(n ^ F);
         if (d.slotI >= 0)
         {
-            setEnd(ends_[e], F, (d.ri*n) ^ F, now, d.cn, d.ct, d.invMi);
+            setEnd(ends_[e], F, d.ri*G, now, d.cn, d.ct, d.invMi);
             slotEnd_[d.slotI] = e++;
             usedSlots_[nUsed++] = d.slotI;
         }
         if (d.slotJ >= 0)
         {
-            setEnd(ends_[e], -F, (d.rj*n) ^ F, now, d.cn, d.ct, d.invMj);
+            setEnd(ends_[e], -F, d.rj*G, now, d.cn, d.ct, d.invMj);
             slotEnd_[d.slotJ] = e++;
             usedSlots_[nUsed++] = d.slotJ;
         }
-        if (now)
+        if (diagnose && now)
         {
             nContacts_ += d.share;
             maxOverlap_ = max(maxOverlap_, range - gap);
@@ -329,10 +338,10 @@ void Foam::demCloud::pairForces(const Law& law, const scalar dt)
                 wallEnds_.append(contactEnd());
                 setEnd
                 (
-                    wallEnds_.last(), F, (ri*n) ^ F, now, wallCn_[i],
+                    wallEnds_.last(), F, ri*(n ^ F), now, wallCn_[i],
                     wallCt_[i], invMass_[i]
                 );
-                if (now)
+                if (diagnose && now)
                 {
                     nContacts_ += 1;
                     maxOverlap_ = max(maxOverlap_, range - gap);
@@ -344,18 +353,18 @@ void Foam::demCloud::pairForces(const Law& law, const scalar dt)
 }
 
 
-void Foam::demCloud::pairForces(const scalar dt)
+void Foam::demCloud::pairForces(const scalar dt, const bool diagnose)
 {
     // The built-in law inlines; any other through its virtual functions
     const contactModels::linearSpringDashpot* lsd =
         dynamic_cast<const contactModels::linearSpringDashpot*>(&contact_());
     if (lsd)
     {
-        pairForces(*lsd, dt);
+        pairForces(*lsd, dt, diagnose);
     }
     else
     {
-        pairForces(*contact_, dt);
+        pairForces(*contact_, dt, diagnose);
     }
 }
 
@@ -485,7 +494,7 @@ void Foam::demCloud::sumForces(const scalar dt, const stage what)
 void Foam::demCloud::contactForces()
 {
     findWallCandidates(0);
-    pairForces(0);
+    pairForces(0, true);
     sumForces(0, stage::forces);
 }
 

@@ -339,9 +339,27 @@ void Foam::demCloud::updateGhosts()
         return;
     }
 
-    // Other processors': one buffer each way
-    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
-    scalarList buf;
+    // Other processors': one message each way, of a size both sides know
+    // since the rebuild (no exchange of sizes)
+    ghostRecv_.setSize(nProcs);
+    ghostSend_.setSize(nProcs);
+    const label start = UPstream::nRequests();
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        const label n = ghostStart_[proci + 1] - ghostStart_[proci];
+        if (proci != me && n)
+        {
+            scalarList& buf = ghostRecv_[proci];
+            buf.setSize(nGhostData*n);
+            UIPstream::read
+            (
+                Pstream::commsTypes::nonBlocking,
+                proci,
+                reinterpret_cast<char*>(buf.data()),
+                buf.byteSize()
+            );
+        }
+    }
     for (label proci = 0; proci < nProcs; ++proci)
     {
         const labelList& idx = sendIdx_[proci];
@@ -350,8 +368,9 @@ void Foam::demCloud::updateGhosts()
             continue;
         }
         const List<labelVector>& img = sendImage_[proci];
+        scalarList& buf = ghostSend_[proci];
         buf.setSize(nGhostData*idx.size());
-        scalar* b = buf.begin();
+        scalar* b = buf.data();
         forAll(idx, k)
         {
             const label i = idx[k];
@@ -367,31 +386,26 @@ void Foam::demCloud::updateGhosts()
             *b++ = cs.dampN;
             *b++ = cs.dampT;
         }
-        UOPstream os(proci, pBufs);
-        os  << buf;
+        UOPstream::write
+        (
+            Pstream::commsTypes::nonBlocking,
+            proci,
+            reinterpret_cast<const char*>(buf.cdata()),
+            buf.byteSize()
+        );
     }
-    labelList recvSizes(nProcs, Zero);
-    pBufs.finishedSends(recvSizes);
+    UPstream::waitRequests(start);
 
     for (label proci = 0; proci < nProcs; ++proci)
     {
-        if (proci == me || !recvSizes[proci])
+        const label g0 = ghostStart_[proci];
+        const label g1 = ghostStart_[proci + 1];
+        if (proci == me || g1 == g0)
         {
             continue;
         }
-        UIPstream is(proci, pBufs);
-        is  >> buf;
-        const label start = ghostStart_[proci];
-        const label n = ghostStart_[proci + 1] - start;
-        if (buf.size() != nGhostData*n)
-        {
-            FatalErrorInFunction
-                << "Processor " << proci << " sent " << buf.size()
-                << " ghost values for " << n << " ghosts"
-                << abort(FatalError);
-        }
-        const scalar* b = buf.cdata();
-        for (label g = start; g < start + n; ++g)
+        const scalar* b = ghostRecv_[proci].cdata();
+        for (label g = g0; g < g1; ++g)
         {
             contactState& cs = gCs_[g];
             vector* v[4] = {&gX_[g], &gUh_[g], &cs.Up, &cs.omegaP};
