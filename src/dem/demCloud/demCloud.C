@@ -135,6 +135,17 @@ void Foam::demCloud::makeContactModel(const scalar dMax)
     skin_ = 0.1*dMax;
     cutoff_ = dMax + contact_->range() + skin_;
 
+    // The key grid over the domain, and its cells over this processor's box
+    const label me = Pstream::myProcNo();
+    for (direction d = 0; d < 3; ++d)
+    {
+        const scalar L = hi_[d] - lo_[d];
+        keyCells_[d] = max(label(1), label(L/cutoff_));
+        keyCellSize_[d] = L/keyCells_[d];
+    }
+    keyLo_ = keyCell(boxLo_[me]);
+    keyHi_ = keyCell(boxHi_[me]);
+
     for (direction d = 0; d < 3; ++d)
     {
         if (periodic_[d] && hi_[d] - lo_[d] < cutoff_)
@@ -184,6 +195,10 @@ void Foam::demCloud::subset(const labelUList& keep)
     permute(fc_, keep, scratchV_);
     permute(tc_, keep, scratchV_);
     permute(cs_, keep, scratchC_);
+    if (key_.size() == keep.size())
+    {
+        permute(key_, keep, scratchK_);
+    }
     setDerived();
 }
 
@@ -195,7 +210,6 @@ void Foam::demCloud::setDerived()
     mass_.setSize(n);
     invMass_.setSize(n);
     invInertia_.setSize(n);
-    key_.setSize(n);
     wallCn_.setSize(n);
     wallCt_.setSize(n);
     forAll(d_, i)
@@ -205,7 +219,6 @@ void Foam::demCloud::setDerived()
         mass_[i] = mass(i);
         invMass_[i] = fixed_[i] ? 0 : 1/mass_[i];
         invInertia_[i] = fixed_[i] ? 0 : 1/inertia(i);
-        key_[i] = 27*id_[i] + 13;
     }
 }
 
@@ -285,12 +298,14 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     hi_(grid_.origin() + cmptMultiply(grid_.spacing(), vector(grid_.nCells()))),
     skin_(0),
     cutoff_(0),
+    keyCells_(Zero),
+    keyCellSize_(Zero),
+    keyLo_(Zero),
+    keyHi_(Zero),
     gEff_(Zero),
     fExtZero_(true),
     tExtZero_(true),
     dt_(0),
-    nUsed_(0),
-    nEnd_(1),
     moveBound_(0),
     maxSpeed2_(0),
     rMax_(0),

@@ -117,6 +117,7 @@ SourceFiles
 #include "scalarField.H"
 #include "boolList.H"
 #include "DynamicField.H"
+#include <cstdint>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -140,20 +141,26 @@ public:
         scalar dampT;
     };
 
-    //- What a contact gives one of its particles: force (0-2), torque
-    //  (3-5), normal and tangential damping rates (6, 7); one cache line,
-    //  summed component by component
+    //- What contacts give a particle: force (0-2), torque (3-5), normal
+    //  and tangential damping rates (6, 7); one cache line, summed
+    //  component by component
     struct contactEnd
     {
         scalar v[8];
     };
 
+    //- The order of the contact sums: a particle's key is its cell of the
+    //  global grid (cells >= cutoff) at the last rebuild, then its id, then
+    //  the periodic image (13: none); a pair's key is the smaller key of
+    //  its ends, then the larger
+    typedef std::uint64_t sortKey;
+
     //- A pair's data needed only when it is in reach of contact
     struct pairData
     {
-        //- Slots of the ends in their rows (-1: none: a fixed end, a ghost)
-        label slotI;
-        label slotJ;
+        //- Do the ends receive the force (mobile and owned)?
+        bool toI;
+        bool toJ;
 
         //- Effective mass, dashpot coefficients (contactModel::damping),
         //  radii, inverse masses of the ends
@@ -213,6 +220,13 @@ private:
             //  diameter + Delta_c + skin
             scalar cutoff_;
 
+            //- The global grid of the sort keys: cells per direction and
+            //  their size; the range of its cells over this processor's box
+            labelVector keyCells_;
+            vector keyCellSize_;
+            labelVector keyLo_;
+            labelVector keyHi_;
+
         // Owned particles (structure of arrays)
 
             labelList id_;
@@ -239,8 +253,8 @@ private:
                 //- Dashpot coefficients against a wall
                 scalarField wallCn_;
                 scalarField wallCt_;
-                //- Sort key (imageKey of id, no image)
-                labelList key_;
+                //- Sort keys (set by sortSpatially)
+                List<sortKey> key_;
 
             //- Acceleration by the weight (gravity and buoyancy), the same
             //  for every particle (one density)
@@ -258,7 +272,7 @@ private:
 
             // Fixed until the next rebuild
 
-                DynamicList<label> gKey_;
+                DynamicList<sortKey> gKey_;
                 DynamicField<scalar> gRadius_;
                 DynamicField<scalar> gMass_;
                 DynamicList<bool> gFixed_;
@@ -284,11 +298,10 @@ private:
 
         // Neighbour lists, valid while no particle moved half the skin
 
-            //- Pairs of owned particles, each once: the partners j > i of
-            //  owned particle i are pairJ_[pairStart_[i] .. pairStart_[i+1]);
-            //  pairI_ the i of each pair, pairLim2_ its squared reach of
-            //  contact (r_i + r_j + Delta_c)^2 with a margin of round-off
-            labelList pairStart_;
+            //- Pairs of owned particles (i < j in storage, which is key
+            //  order), each once, in the order of their keys; pairLim2_
+            //  their squared reach of contact (r_i + r_j + Delta_c)^2 with a
+            //  margin of round-off
             DynamicList<label> pairI_;
             DynamicList<label> pairJ_;
             DynamicField<scalar> pairLim2_;
@@ -296,36 +309,22 @@ private:
             //- The rest of each pair's data
             DynamicList<pairData> pairData_;
 
-            //- Ghost partners of owned mobile particle i:
-            //  ghostPairG_[ghostPairStart_[i] .. ghostPairStart_[i+1])
-            labelList ghostPairStart_;
+            //- Pairs of an owned mobile particle and a ghost, in the order
+            //  of their keys (ghostPairKey_)
             DynamicList<label> ghostPairI_;
             DynamicList<label> ghostPairG_;
             DynamicField<scalar> ghostPairLim2_;
             DynamicList<pairData> ghostPairData_;
+            DynamicList<sortKey> ghostPairKeyMin_;
+            DynamicList<sortKey> ghostPairKeyMax_;
 
-            //- The pairs within reach of contact now or at the substep's
-            //  start (contactForces)
-            DynamicList<label> candidates_;
+            //- The ghost pairs within reach of contact (pairForces)
+            DynamicList<label> ghostCandidates_;
 
-            //- Rows: the slots of owned particle i's partners, in the order
-            //  of the partners' keys, are rowStart_[i] .. rowStart_[i+1]
-            labelList rowStart_;
-
-            //- Per slot: the contact end holding this substep's force,
-            //  torque and damping rates on the row's particle; 0 (an end
-            //  of zeros) when the pair is not in contact
-            DynamicList<label> slotEnd_;
-
-            //- The slots set this substep (reset at the next): the first
-            //  nUsed_ (room for every slot)
-            labelList usedSlots_;
-            label nUsed_;
-
-            //- Contact ends of this substep: end 0 is zero, then nEnd_ - 1
-            //  ends written by the contacts in contact
-            DynamicList<contactEnd> ends_;
-            label nEnd_;
+            //- The contacts' sums per owned particle, in the order of the
+            //  pairs' keys: for each particle in the order of the partners'
+            //  keys (reset when summed)
+            List<contactEnd> acc_;
 
             //- Mobile particles in reach of a wall now or at the substep's
             //  start (found at the drift), in storage order
@@ -338,12 +337,12 @@ private:
             DynamicList<contactEnd> wallEnds_;
 
             //- Rebuild scratch (kept, so that rebuilds do not allocate):
-            //  row keys and references, fill positions, sort order, and
-            //  one buffer per type for reordering
-            DynamicList<label> rowKey_;
-            DynamicList<label> rowRef_;
-            labelList rowFill_;
+            //  pair counts, sort order, and one buffer per type for
+            //  reordering
+            labelList pairStart_;
+            DynamicList<label> pairScratch_;
             labelList order_;
+            List<sortKey> scratchK_;
             List<vector> scratchV_;
             List<scalar> scratchS_;
             List<label> scratchL_;
@@ -422,7 +421,11 @@ private:
         //- Send particles to the processors owning their centres
         void migrate();
 
-        //- Order the owned particles by linked cell, then by id
+        //- The cell of the global key grid holding a point
+        labelVector keyCell(const point& p) const;
+
+        //- Set the keys; order the owned particles by key (by cell of the
+        //  key grid, then by id)
         void sortSpatially();
 
         //- Choose the ghosts; exchange what they keep until the rebuild

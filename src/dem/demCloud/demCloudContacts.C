@@ -4,21 +4,21 @@
     Two passes per substep:
 
     1. pairForces: the pairs of the neighbour lists (owned pairs once,
-       ghost pairs from the owned side) and the wall candidates.  A cheap
-       test (squared distances, no branch), in chunks of pairs, drops the
-       pairs out of reach of contact now and at the substep's start, with a
-       margin of round-off over the exact test.  For the others the contact
-       law (inlined for linearSpringDashpot: the loop is a template on the
-       law) gives the force, and each contact writes its force, torque and
-       damping rates on each mobile end to a contact end (an owned pair: F
-       on i, -F on j, exactly what j would compute), referenced from the
-       end's slot in its particle's row;
-    2. sumForces: each mobile particle sums the ends of its row, which lists
-       the partners in the order of their keys (ids and periodic images),
-       then its walls: the same sums, in the same order, as one particle
-       computing each of its contacts itself, whatever the decomposition
-       and the storage order.  The kicks and the next drift follow in the
-       same pass.
+       ghost pairs from the owned side), in the order of the pairs' keys
+       (the smaller key of the ends, then the larger), and the wall
+       candidates.  A cheap test (squared distances, no branch), in chunks
+       of pairs, drops the pairs out of reach of contact now and at the
+       substep's start, with a margin of round-off over the exact test.
+       For the others the contact law (inlined for linearSpringDashpot: the
+       loop is a template on the law) gives the force, and each contact
+       adds its force, torque and damping rates to the sums of its mobile
+       owned ends (an owned pair: F on i, -F on j, exactly what j would
+       compute).  In that order each particle's sum takes its partners in
+       the order of their keys: the same sums, in the same order, as one
+       particle computing each of its contacts itself, whatever the
+       decomposition;
+    2. sumForces: each mobile particle takes its sum, then adds its walls;
+       the kicks and the next drift follow in the same pass.
 \*---------------------------------------------------------------------------*/
 
 #include "demCloud.H"
@@ -141,18 +141,13 @@ void Foam::demCloud::pairForces
         elasticEnergy_ = 0;
     }
 
-    // The damping rates in cs_ are the previous substep's until sumForces
-    for (label k = 0; k < nUsed_; ++k)
-    {
-        slotEnd_[usedSlots_[k]] = 0;
-    }
-    label nUsed = 0;
-    label e = 1;
-
-    // A contact: its force on the first body to the ends of its mobile
-    // particles (on j: -F, and n x F unchanged)
+    // A contact: its force F on the first particle, torque and damping
+    // rates added to the sums of its mobile owned ends (on j: -F, and
+    // n x F unchanged), in the order of the pairs' keys
     auto add = [&]
     (
+        const label i,
+        const label j,
         const pairData& d,
         const scalar gap,
         const vector& n,
@@ -161,17 +156,25 @@ void Foam::demCloud::pairForces
     {
         const bool now = gap < range;
         const vector G(n ^ F);
-        if (d.slotI >= 0)
+        if (d.toI)
         {
-            setEnd(ends_[e], F, d.ri*G, now, d.cn, d.ct, d.invMi);
-            slotEnd_[d.slotI] = e++;
-            usedSlots_[nUsed++] = d.slotI;
+            contactEnd e;
+            setEnd(e, F, d.ri*G, now, d.cn, d.ct, d.invMi);
+            scalar* a = acc_[i].v;
+            for (label k = 0; k < 8; ++k)
+            {
+                a[k] += e.v[k];
+            }
         }
-        if (d.slotJ >= 0)
+        if (d.toJ)
         {
-            setEnd(ends_[e], -F, d.rj*G, now, d.cn, d.ct, d.invMj);
-            slotEnd_[d.slotJ] = e++;
-            usedSlots_[nUsed++] = d.slotJ;
+            contactEnd e;
+            setEnd(e, -F, d.rj*G, now, d.cn, d.ct, d.invMj);
+            scalar* a = acc_[j].v;
+            for (label k = 0; k < 8; ++k)
+            {
+                a[k] += e.v[k];
+            }
         }
         if (diagnose && now)
         {
@@ -181,13 +184,103 @@ void Foam::demCloud::pairForces
         }
     };
 
-    // Pairs in chunks: a test of squared distances without branches keeps
-    // the pairs within reach now or at the substep's start, whose
-    // contacts follow while their data are in cache
+    // The contact of owned pair p, if the surfaces are within the force
+    // range now or at the substep's start
+    auto ownedPair = [&](const label p)
+    {
+        const label i = pairI_[p];
+        const label j = pairJ_[p];
+        const pairData& d = pairData_[p];
+        const vector r(x_[j] - x_[i]);
+        const vector rOld(r - dt*(U_[j] - U_[i]));
+        const scalar dist = mag(r);
+        const scalar gap = dist - (d.ri + d.rj);
+        const scalar gapOld = oldGap(rOld, d, gap, range);
+        if (gap >= range && gapOld >= range)
+        {
+            return;
+        }
+        const contactState& ci = cs_[i];
+        const contactState& cj = cs_[j];
+        const vector n((1/dist)*r);
+        const vector F
+        (
+            law.pairForce
+            (
+                gap,
+                gapOld,
+                n,
+                ci.Up - cj.Up + ((d.ri*ci.omegaP + d.rj*cj.omegaP) ^ n),
+                d.mEff,
+                d.cn,
+                d.ct,
+                dampingScale(dt*(ci.dampN + cj.dampN)),
+                dampingScale(dt*(ci.dampT + cj.dampT))
+            )
+        );
+        add(i, j, d, gap, n, F);
+    };
+
+    // Likewise ghost pair p, from its owned end
+    auto ghostPair = [&](const label p)
+    {
+        const label i = ghostPairI_[p];
+        const label g = ghostPairG_[p];
+        const pairData& d = ghostPairData_[p];
+        const vector r(gX_[g] - x_[i]);
+        const vector rOld(r - dt*(gUh_[g] - U_[i]));
+        const scalar dist = mag(r);
+        const scalar gap = dist - (d.ri + d.rj);
+        const scalar gapOld = oldGap(rOld, d, gap, range);
+        if (gap >= range && gapOld >= range)
+        {
+            return;
+        }
+        const contactState& ci = cs_[i];
+        const contactState& cg = gCs_[g];
+        const vector n((1/dist)*r);
+        const vector F
+        (
+            law.pairForce
+            (
+                gap,
+                gapOld,
+                n,
+                ci.Up - cg.Up + ((d.ri*ci.omegaP + d.rj*cg.omegaP) ^ n),
+                d.mEff,
+                d.cn,
+                d.ct,
+                dampingScale(dt*(ci.dampN + cg.dampN)),
+                dampingScale(dt*(ci.dampT + cg.dampT))
+            )
+        );
+        add(i, -1, d, gap, n, F);
+    };
+
+    // The ghost pairs within reach (a test of squared distances without
+    // branches: within the force range now or at the substep's start, with
+    // a margin of round-off over the exact test)
+    const label nGhostPairs = ghostPairG_.size();
+    DynamicList<label>& gCand = ghostCandidates_;
+    gCand.setSize(nGhostPairs);
+    label nGc = 0;
+    for (label p = 0; p < nGhostPairs; ++p)
+    {
+        const label i = ghostPairI_[p];
+        const label g = ghostPairG_[p];
+        const vector r(gX_[g] - x_[i]);
+        const vector rOld(r - dt*(gUh_[g] - U_[i]));
+        gCand[nGc] = p;
+        nGc +=
+            (magSqr(r) < ghostPairLim2_[p])
+          | (magSqr(rOld) < ghostPairLim2_[p]);
+    }
+    label gNext = 0;
+
+    // The owned pairs in chunks, likewise tested, and their contacts while
+    // their data are in cache, merged with the ghost pairs in key order
     const label chunk = 512;
     label cand[chunk];
-
-    // Owned pairs, each once
     const label nPairs = pairJ_.size();
     for (label p0 = 0; p0 < nPairs; p0 += chunk)
     {
@@ -205,95 +298,28 @@ void Foam::demCloud::pairForces
         for (label k = 0; k < nc; ++k)
         {
             const label p = cand[k];
-            const label i = pairI_[p];
-            const label j = pairJ_[p];
-            const pairData& d = pairData_[p];
-            const vector r(x_[j] - x_[i]);
-            const vector rOld(r - dt*(U_[j] - U_[i]));
-            const scalar dist = mag(r);
-            const scalar gap = dist - (d.ri + d.rj);
-            const scalar gapOld = oldGap(rOld, d, gap, range);
-            if (gap >= range && gapOld >= range)
-            {
-                continue;
-            }
-            const contactState& ci = cs_[i];
-            const contactState& cj = cs_[j];
-            const vector n((1/dist)*r);
-            const vector F
+            const sortKey a = key_[pairI_[p]];
+            while
             (
-                law.pairForce
-                (
-                    gap,
-                    gapOld,
-                    n,
-                    ci.Up - cj.Up + ((d.ri*ci.omegaP + d.rj*cj.omegaP) ^ n),
-                    d.mEff,
-                    d.cn,
-                    d.ct,
-                    dampingScale(dt*(ci.dampN + cj.dampN)),
-                    dampingScale(dt*(ci.dampT + cj.dampT))
+                gNext < nGc
+             && (
+                    ghostPairKeyMin_[gCand[gNext]] < a
+                 || (
+                        ghostPairKeyMin_[gCand[gNext]] == a
+                     && ghostPairKeyMax_[gCand[gNext]] < key_[pairJ_[p]]
+                    )
                 )
-            );
-            add(d, gap, n, F);
+            )
+            {
+                ghostPair(gCand[gNext++]);
+            }
+            ownedPair(p);
         }
     }
-
-    // Ghost pairs, from the owned side
-    const label nGhostPairs = ghostPairG_.size();
-    for (label p0 = 0; p0 < nGhostPairs; p0 += chunk)
+    while (gNext < nGc)
     {
-        const label p1 = min(p0 + chunk, nGhostPairs);
-        label nc = 0;
-        for (label p = p0; p < p1; ++p)
-        {
-            const label i = ghostPairI_[p];
-            const label g = ghostPairG_[p];
-            const vector r(gX_[g] - x_[i]);
-            const vector rOld(r - dt*(gUh_[g] - U_[i]));
-            cand[nc] = p;
-            nc +=
-                (magSqr(r) < ghostPairLim2_[p])
-              | (magSqr(rOld) < ghostPairLim2_[p]);
-        }
-        for (label k = 0; k < nc; ++k)
-        {
-            const label p = cand[k];
-            const label i = ghostPairI_[p];
-            const label g = ghostPairG_[p];
-            const pairData& d = ghostPairData_[p];
-            const vector r(gX_[g] - x_[i]);
-            const vector rOld(r - dt*(gUh_[g] - U_[i]));
-            const scalar dist = mag(r);
-            const scalar gap = dist - (d.ri + d.rj);
-            const scalar gapOld = oldGap(rOld, d, gap, range);
-            if (gap >= range && gapOld >= range)
-            {
-                continue;
-            }
-            const contactState& ci = cs_[i];
-            const contactState& cg = gCs_[g];
-            const vector n((1/dist)*r);
-            const vector F
-            (
-                law.pairForce
-                (
-                    gap,
-                    gapOld,
-                    n,
-                    ci.Up - cg.Up + ((d.ri*ci.omegaP + d.rj*cg.omegaP) ^ n),
-                    d.mEff,
-                    d.cn,
-                    d.ct,
-                    dampingScale(dt*(ci.dampN + cg.dampN)),
-                    dampingScale(dt*(ci.dampT + cg.dampT))
-                )
-            );
-            add(d, gap, n, F);
-        }
+        ghostPair(gCand[gNext++]);
     }
-    nUsed_ = nUsed;
-    nEnd_ = e;
 
     // Walls: the domain bounds of non-periodic directions, in the order
     // of the particles and per particle of the walls
@@ -409,16 +435,15 @@ void Foam::demCloud::sumForces(const scalar dt, const stage what)
         vector T;
         if (sum)
         {
-            // Partners in the order of their keys (end 0 of the pairs not
-            // in contact is zero: adding it leaves the sum as skipping it
-            // would), then the walls
-            scalar a[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-            for (label s = rowStart_[i]; s < rowStart_[i + 1]; ++s)
+            // The partners (summed in the order of their keys), then the
+            // walls
+            scalar a[8];
             {
-                const scalar* v = ends_[slotEnd_[s]].v;
+                scalar* v = acc_[i].v;
                 for (label k = 0; k < 8; ++k)
                 {
-                    a[k] += v[k];
+                    a[k] = v[k];
+                    v[k] = 0;
                 }
             }
             for (; w < nWall && wallP_[w] == i; ++w)

@@ -45,12 +45,6 @@ namespace
 
     //- Number of scalars per ghost refreshed every substep
     const Foam::label nGhostData = 14;
-
-    //- Sort key of a partner: its id and periodic image (-1, 0, 1 per axis)
-    label imageKey(const label id, const labelVector& s)
-    {
-        return 27*id + (s.x() + 1) + 3*(s.y() + 1) + 9*(s.z() + 1);
-    }
 }
 
 
@@ -152,26 +146,70 @@ void Foam::demCloud::migrate()
 }
 
 
+Foam::labelVector Foam::demCloud::keyCell(const point& p) const
+{
+    labelVector c;
+    for (direction d = 0; d < 3; ++d)
+    {
+        const scalar s = (p[d] - lo_[d])/keyCellSize_[d];
+        c[d] = label(std::floor(max(scalar(0), min(s, keyCells_[d] - 0.5))));
+    }
+    return c;
+}
+
+
 void Foam::demCloud::sortSpatially()
 {
-    // By linked cell (all owned centres lie in this processor's box now),
-    // then by id: the order depends on the state only.  (The cells in
-    // lexicographic order: the partners of a particle then come in a few
-    // streams through memory, which the hardware prefetches; a Z-order
-    // was slower.)
-    cells_->sort(x_, UList<point>());
+    // Keys from the cells of the global key grid (the same in serial and
+    // in parallel: every sum then has the same order), and the owned
+    // particles in key order: by cell (lexicographic, so that a particle's
+    // partners come in a few streams through memory, which the hardware
+    // prefetches; a Z-order was slower), then by id.  All owned centres
+    // lie in this processor's box now, so their cells in [keyLo_, keyHi_].
+    const labelVector n(keyHi_ - keyLo_ + labelVector::one);
+    const label nCells = n.x()*n.y()*n.z();
+    labelList& start = pairStart_;
+    start.setSize(nCells + 1);
+    start = 0;
+    key_.setSize(size());
+    DynamicList<label>& cell = pairScratch_;
+    cell.setSize(size());
+    forAll(x_, i)
+    {
+        const labelVector c(keyCell(x_[i]));
+        const labelVector l(c - keyLo_);
+        cell[i] = l.x() + n.x()*(l.y() + n.y()*l.z());
+        const sortKey global =
+            c.x()
+          + sortKey(keyCells_.x())*(c.y() + sortKey(keyCells_.y())*c.z());
+        key_[i] = (global << 32) | (sortKey(27)*sortKey(id_[i]) + 13);
+        ++start[cell[i] + 1];
+    }
+    for (label c = 0; c < nCells; ++c)
+    {
+        start[c + 1] += start[c];
+    }
+
+    // Counting sort by cell, then insertion by key within each cell (a
+    // cell holds a few particles)
     labelList& order = order_;
     order.setSize(size());
-    label n = 0;
-    for (label c = 0; c < cells_->nCells(); ++c)
+    forAll(x_, i)
     {
-        const label b = n;
-        for (label k = cells_->cellBegin(c); k < cells_->cellEnd(c); ++k)
+        order[start[cell[i]]++] = i;
+    }
+    for (label c = nCells; c > 0; --c)
+    {
+        start[c] = start[c - 1];
+    }
+    start[0] = 0;
+    for (label c = 0; c < nCells; ++c)
+    {
+        for (label k = start[c] + 1; k < start[c + 1]; ++k)
         {
-            // Insertion sort by id: a cell holds a few particles
-            const label i = cells_->sorted(k);
-            label m = n++;
-            while (m > b && id_[order[m - 1]] > id_[i])
+            const label i = order[k];
+            label m = k;
+            while (m > start[c] && key_[order[m - 1]] > key_[i])
             {
                 order[m] = order[m - 1];
                 --m;
@@ -246,14 +284,22 @@ void Foam::demCloud::selectGhosts()
     // What stays fixed until the next rebuild: keys, diameters, flags.
     // Ghosts in processor order, this processor's own periodic images at
     // its place.
-    auto keys = [&](const label proci)
+    // A ghost's key: its particle's, with the image (sent as two halves)
+    auto key = [&](const label proci, const label k)
     {
-        labelList k(sendIdx_[proci].size());
-        forAll(k, n)
+        const labelVector& s = sendImage_[proci][k];
+        const label code = (s.x() + 1) + 3*(s.y() + 1) + 9*(s.z() + 1);
+        return key_[sendIdx_[proci][k]] - 13 + code;
+    };
+    auto keyHalves = [&](const label proci, const bool high)
+    {
+        labelList h(sendIdx_[proci].size());
+        forAll(h, k)
         {
-            k[n] = imageKey(id_[sendIdx_[proci][n]], sendImage_[proci][n]);
+            const sortKey v = key(proci, k);
+            h[k] = label(high ? v >> 32 : v & 0xffffffffu);
         }
-        return k;
+        return h;
     };
 
     PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
@@ -265,7 +311,8 @@ void Foam::demCloud::selectGhosts()
             if (proci != me && sendIdx_[proci].size())
             {
                 UOPstream os(proci, pBufs);
-                os  << keys(proci) << scalarField(d_, sendIdx_[proci])
+                os  << keyHalves(proci, true) << keyHalves(proci, false)
+                    << scalarField(d_, sendIdx_[proci])
                     << boolList(UIndirectList<bool>(fixed_, sendIdx_[proci]));
             }
         }
@@ -282,9 +329,10 @@ void Foam::demCloud::selectGhosts()
         ghostStart_[proci] = gKey_.size();
         if (proci == me)
         {
-            gKey_.append(keys(me));
-            for (const label i : sendIdx_[me])
+            forAll(sendIdx_[me], k)
             {
+                const label i = sendIdx_[me][k];
+                gKey_.append(key(me, k));
                 gD.append(d_[i]);
                 gFixed_.append(fixed_[i]);
             }
@@ -292,7 +340,15 @@ void Foam::demCloud::selectGhosts()
         else if (recvSizes[proci])
         {
             UIPstream is(proci, pBufs);
-            gKey_.append(labelList(is));
+            const labelList high(is), low(is);
+            forAll(high, k)
+            {
+                gKey_.append
+                (
+                    (sortKey(std::uint32_t(high[k])) << 32)
+                  | sortKey(std::uint32_t(low[k]))
+                );
+            }
             gD.append(scalarField(is));
             gFixed_.append(boolList(is));
         }
@@ -428,23 +484,22 @@ void Foam::demCloud::buildLists()
     cells_->sort(x_, gX_);
     const scalar reach = contact_->range() + skin_;
 
-    // Pairs within reach: owned pairs once (j > i), ghosts from the owned
-    // mobile side
-    DynamicList<label>& pairJ = pairJ_;
+    // Pairs within reach: owned pairs once (found in the cells after the
+    // own and after i in its own; the other end finds the rest), ghosts
+    // from the owned mobile side in every neighbour cell
+    DynamicList<label>& pairA = pairI_;
+    DynamicList<label>& pairB = pairJ_;
+    DynamicList<label>& ghostI = ghostPairI_;
     DynamicList<label>& ghostG = ghostPairG_;
-    pairJ.clear();
+    pairA.clear();
+    pairB.clear();
+    ghostI.clear();
     ghostG.clear();
-    pairStart_.setSize(nOwn + 1);
-    ghostPairStart_.setSize(nOwn + 1);
     forAll(x_, i)
     {
-        pairStart_[i] = pairJ.size();
-        ghostPairStart_[i] = ghostG.size();
         const point& xi = x_[i];
         const scalar ri = radius_[i];
         const bool fi = fixed_[i];
-        // Owned partners in the cells after i's own and after i in its
-        // own (the others find i), ghosts in every neighbour cell
         const label ci = cells_->cellOfPoint(i);
         for (const label c : cells_->neighbours(ci))
         {
@@ -462,7 +517,8 @@ void Foam::demCloud::buildLists()
                      && magSqr(x_[q] - xi) < sqr(ri + radius_[q] + reach)
                     )
                     {
-                        pairJ.append(q);
+                        pairA.append(min(i, q));
+                        pairB.append(max(i, q));
                     }
                 }
                 else if
@@ -472,41 +528,100 @@ void Foam::demCloud::buildLists()
                   < sqr(ri + gRadius_[q - nOwn] + reach)
                 )
                 {
+                    ghostI.append(i);
                     ghostG.append(q - nOwn);
                 }
             }
         }
     }
-    pairStart_[nOwn] = pairJ.size();
-    ghostPairStart_[nOwn] = ghostG.size();
 
-    // Flat lists with each pair's squared reach of contact, the exact test
-    // (|r| - (r_i + r_j) < Delta_c) widened by a margin of round-off
-    const scalar range = contact_->range();
-    const scalar margin = 1 + 1e-10;
-    pairI_.setSize(pairJ.size());
-    pairLim2_.setSize(pairJ.size());
-    ghostPairI_.setSize(ghostG.size());
-    ghostPairLim2_.setSize(ghostG.size());
-    forAll(x_, i)
+    // Owned pairs in key order: by the first end (storage order is key
+    // order), then by the second (counting sort, insertion in the rows)
+    const label nPairs = pairA.size();
+    labelList& start = pairStart_;
+    start.setSize(nOwn + 1);
+    start = 0;
+    for (label p = 0; p < nPairs; ++p)
     {
-        for (label p = pairStart_[i]; p < pairStart_[i + 1]; ++p)
+        ++start[pairA[p] + 1];
+    }
+    for (label i = 0; i < nOwn; ++i)
+    {
+        start[i + 1] += start[i];
+    }
+    DynamicList<label>& second = pairScratch_;
+    second.setSize(nPairs);
+    for (label p = 0; p < nPairs; ++p)
+    {
+        second[start[pairA[p]]++] = pairB[p];
+    }
+    for (label i = nOwn; i > 0; --i)
+    {
+        start[i] = start[i - 1];
+    }
+    start[0] = 0;
+    for (label i = 0; i < nOwn; ++i)
+    {
+        for (label k = start[i]; k < start[i + 1]; ++k)
         {
-            pairI_[p] = i;
-            pairLim2_[p] = sqr(radius_[i] + radius_[pairJ[p]] + range)*margin;
-        }
-        for (label p = ghostPairStart_[i]; p < ghostPairStart_[i + 1]; ++p)
-        {
-            ghostPairI_[p] = i;
-            ghostPairLim2_[p] =
-                sqr(radius_[i] + gRadius_[ghostG[p]] + range)*margin;
+            pairA[k] = i;
+            const label j = second[k];
+            label m = k;
+            while (m > start[i] && pairB[m - 1] > j)
+            {
+                pairB[m] = pairB[m - 1];
+                --m;
+            }
+            pairB[m] = j;
         }
     }
-    candidates_.setCapacity(max(pairJ.size(), ghostG.size()));
 
-    // Effective masses: the moving particle's against a fixed partner
-    pairData_.setSize(pairJ.size());
-    ghostPairData_.setSize(ghostG.size());
+    // Ghost pairs in the order of their keys
+    const label nGhostPairs = ghostG.size();
+    ghostPairKeyMin_.setSize(nGhostPairs);
+    ghostPairKeyMax_.setSize(nGhostPairs);
+    {
+        labelList& order = order_;
+        order = identity(nGhostPairs);
+        List<sortKey> kMin(nGhostPairs), kMax(nGhostPairs);
+        for (label p = 0; p < nGhostPairs; ++p)
+        {
+            const sortKey a = key_[ghostI[p]];
+            const sortKey b = gKey_[ghostG[p]];
+            kMin[p] = min(a, b);
+            kMax[p] = max(a, b);
+        }
+        std::sort
+        (
+            order.begin(),
+            order.end(),
+            [&](const label a, const label b)
+            {
+                return kMin[a] < kMin[b] || (kMin[a] == kMin[b] && kMax[a] < kMax[b]);
+            }
+        );
+        labelList sortedI(nGhostPairs), sortedG(nGhostPairs);
+        forAll(order, k)
+        {
+            sortedI[k] = ghostI[order[k]];
+            sortedG[k] = ghostG[order[k]];
+            ghostPairKeyMin_[k] = kMin[order[k]];
+            ghostPairKeyMax_[k] = kMax[order[k]];
+        }
+        ghostI = sortedI;
+        ghostG = sortedG;
+    }
+
+    // Each pair's squared reach of contact, the exact test
+    // (|r| - (r_i + r_j) < Delta_c) widened by a margin of round-off, and
+    // the rest of its data
+    const scalar range = contact_->range();
+    const scalar margin = 1 + 1e-10;
+    pairLim2_.setSize(nPairs);
+    pairData_.setSize(nPairs);
+    ghostPairLim2_.setSize(nGhostPairs);
+    ghostPairData_.setSize(nGhostPairs);
+    ghostCandidates_.setCapacity(max(ghostCandidates_.capacity(), nGhostPairs));
 
     // The dashpots of the last effective mass (few distinct values)
     scalar mLast = -1, cnLast = 0, ctLast = 0;
@@ -520,15 +635,17 @@ void Foam::demCloud::buildLists()
         d.cn = cnLast;
         d.ct = ctLast;
     };
-    forAll(pairJ_, p)
+
+    for (label p = 0; p < nPairs; ++p)
     {
-        const label i = pairI_[p];
-        const label j = pairJ_[p];
+        const label i = pairA[p];
+        const label j = pairB[p];
         const scalar mi = mass_[i];
         const scalar mj = mass_[j];
+        pairLim2_[p] = sqr(radius_[i] + radius_[j] + range)*margin;
         pairData& d = pairData_[p];
-        d.slotI = -1;
-        d.slotJ = -1;
+        d.toI = !fixed_[i];
+        d.toJ = !fixed_[j];
         d.mEff = fixed_[i] ? mj : fixed_[j] ? mi : mi*mj/(mi + mj);
         damping(d);
         d.ri = radius_[i];
@@ -537,15 +654,16 @@ void Foam::demCloud::buildLists()
         d.invMj = invMass_[j];
         d.share = 1;
     }
-    forAll(ghostPairG_, p)
+    for (label p = 0; p < nGhostPairs; ++p)
     {
-        const label i = ghostPairI_[p];
-        const label g = ghostPairG_[p];
+        const label i = ghostI[p];
+        const label g = ghostG[p];
         const scalar mi = mass_[i];
         const scalar mg = gMass_[g];
+        ghostPairLim2_[p] = sqr(radius_[i] + gRadius_[g] + range)*margin;
         pairData& d = ghostPairData_[p];
-        d.slotI = -1;
-        d.slotJ = -1;
+        d.toI = true;
+        d.toJ = false;
         d.mEff = gFixed_[g] ? mi : mi*mg/(mi + mg);
         damping(d);
         d.ri = radius_[i];
@@ -556,106 +674,15 @@ void Foam::demCloud::buildLists()
         d.share = gFixed_[g] ? 1 : 0.5;
     }
 
-    // Rows of the mobile particles: count, then fill with (key, ref);
-    // ref 2p (end i of pair p), 2p + 1 (end j), -1 - k (ghost pair k)
-    rowStart_.setSize(nOwn + 1);
-    rowStart_ = 0;
-    forAll(x_, i)
+    // No contact sums yet
+    acc_.setSize(nOwn);
+    for (contactEnd& a : acc_)
     {
-        for (label p = pairStart_[i]; p < pairStart_[i + 1]; ++p)
+        for (scalar& v : a.v)
         {
-            rowStart_[i + 1] += !fixed_[i];
-            rowStart_[pairJ_[p] + 1] += !fixed_[pairJ_[p]];
-        }
-        rowStart_[i + 1] += ghostPairStart_[i + 1] - ghostPairStart_[i];
-    }
-    for (label i = 0; i < nOwn; ++i)
-    {
-        rowStart_[i + 1] += rowStart_[i];
-    }
-    const label nSlots = rowStart_[nOwn];
-    DynamicList<label>& rowKey = rowKey_;
-    DynamicList<label>& rowRef = rowRef_;
-    rowKey.setSize(nSlots);
-    rowRef.setSize(nSlots);
-    labelList& fill = rowFill_;
-    fill = SubList<label>(rowStart_, nOwn);
-    forAll(x_, i)
-    {
-        for (label p = pairStart_[i]; p < pairStart_[i + 1]; ++p)
-        {
-            const label j = pairJ_[p];
-            if (!fixed_[i])
-            {
-                const label e = fill[i]++;
-                rowKey[e] = key_[j];
-                rowRef[e] = 2*p;
-            }
-            if (!fixed_[j])
-            {
-                const label e = fill[j]++;
-                rowKey[e] = key_[i];
-                rowRef[e] = 2*p + 1;
-            }
-        }
-        for (label k = ghostPairStart_[i]; k < ghostPairStart_[i + 1]; ++k)
-        {
-            const label e = fill[i]++;
-            rowKey[e] = gKey_[ghostPairG_[k]];
-            rowRef[e] = -1 - k;
+            v = 0;
         }
     }
-
-    // Partners in the order of their keys: the force sums then do not
-    // depend on the decomposition or on the storage order
-    forAll(x_, i)
-    {
-        const label b = rowStart_[i];
-        const label e = rowStart_[i + 1];
-        for (label s = b + 1; s < e; ++s)
-        {
-            const label key = rowKey[s];
-            const label ref = rowRef[s];
-            label m = s;
-            while (m > b && rowKey[m - 1] > key)
-            {
-                rowKey[m] = rowKey[m - 1];
-                rowRef[m] = rowRef[m - 1];
-                --m;
-            }
-            rowKey[m] = key;
-            rowRef[m] = ref;
-        }
-        for (label s = b; s < e; ++s)
-        {
-            const label ref = rowRef[s];
-            if (ref < 0)
-            {
-                ghostPairData_[-1 - ref].slotI = s;
-            }
-            else if (ref % 2)
-            {
-                pairData_[ref/2].slotJ = s;
-            }
-            else
-            {
-                pairData_[ref/2].slotI = s;
-            }
-        }
-    }
-
-    // No contacts yet: every slot on end 0, which is zero; room for an end
-    // per slot
-    slotEnd_.setSize(nSlots);
-    slotEnd_ = 0;
-    usedSlots_.setSize(nSlots);
-    nUsed_ = 0;
-    ends_.setSize(nSlots + 1);
-    for (scalar& v : ends_[0].v)
-    {
-        v = 0;
-    }
-    nEnd_ = 1;
 }
 
 
