@@ -59,6 +59,7 @@ import os
 import platform
 import random
 import re
+import resource
 import shutil
 import statistics
 import subprocess
@@ -292,9 +293,12 @@ def timed_run(code, case, ranks, steps, label, L):
         out = log + ".stdout"
     env = dict(os.environ, PWD=os.path.abspath(case))
     with open(out or log, "w") as f:
+        r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
         start = time.monotonic()
         rc = subprocess.call(cmd, cwd=case, env=env, stdout=f, stderr=subprocess.STDOUT)
         wall = time.monotonic() - start
+        r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        timed_run.cpu = (r1.ru_utime + r1.ru_stime) - (r0.ru_utime + r0.ru_stime)
     with open(log) as f:
         text = f.read()
     if code == "demFoam":
@@ -427,15 +431,19 @@ def main():
                 for code in CODES:
                     case = setups[n]["cases"][(code, ranks)]
                     ws, _, _ = timed_run(code, case, ranks, short, "short.%d" % rep, L)
+                    cs = timed_run.cpu
                     wl, _, text = timed_run(code, case, ranks, steps, "long.%d" % rep, L)
+                    cl = timed_run.cpu
                     rate = n * (steps - short) / (wl - ws)
                     est.setdefault((n, ranks, code), []).append(rate)
                     final[(n, ranks, code)] = (liggghts_final(text) if code == "LIGGGHTS"
                                                else dem_final(text))
                     runs.append({"code": code, "particles": n, "ranks": ranks,
                                  "repetition": rep,
-                                 "short run": {"steps": short, "wall": fig(ws, "s")},
-                                 "long run": {"steps": steps, "wall": fig(wl, "s")},
+                                 "short run": {"steps": short, "wall": fig(ws, "s"),
+                                               "cpu (all ranks)": fig(cs, "s")},
+                                 "long run": {"steps": steps, "wall": fig(wl, "s"),
+                                              "cpu (all ranks)": fig(cl, "s")},
                                  "particle-steps per second": fig(rate, "1/s")})
                     print("  rep %d  n %6d  %-8s %d rank%s  %7.2f s - %7.2f s -> %.4g "
                           "particle-steps/s" % (rep, n, code, ranks, "s" if ranks > 1 else " ",
@@ -538,9 +546,10 @@ def main():
             "DEM steps per particle-particle contact": contact_time(MASS / 2, CN_PP) / DT,
             "demFoam nSubSteps / deltaT": "%d / %g s" % (NSUB, NSUB * DT),
             "neighbour skin": fig(SKIN, "m (demFoam: D/10 built in, lists rebuilt when a "
-                                        "particle moved half the skin and at the end of "
-                                        "every deltaT; LIGGGHTS: neighbor 0.1 bin, "
-                                        "neigh_modify delay 0 every 1 check yes)"),
+                                        "particle moved half the skin (and before a state "
+                                        "is written, never during these runs); LIGGGHTS: "
+                                        "neighbor 0.1 bin, neigh_modify delay 0 every 1 "
+                                        "check yes)"),
             "initial positions": "one file for both (demFoam initialParticles file, "
                                  "LIGGGHTS read_data): jittered cubic lattice, spacing %g, "
                                  "jitter +-%g per axis, %d layers from y = %g, random "
@@ -579,7 +588,9 @@ def main():
             "ranks); particle-steps per second = N (%d - %d) / (wall of the %d-step run - "
             "wall of the %d-step run), both from the same initial state, removing "
             "start-up; median over %d repetitions; runs interleaved (repetition, size, "
-            "ranks, code)" % (steps, short, steps, short, reps)),
+            "ranks, code); each run also records its CPU time (all ranks; a wall time "
+            "well above cpu / ranks means the machine was busy)"
+            % (steps, short, steps, short, reps)),
         "baseline": BASELINE,
         "results": results,
         "ratio demFoam / LIGGGHTS, particle-steps per second": ratios,

@@ -62,7 +62,7 @@ int main(int argc, char *argv[])
         runTime.printExecutionTime(Info);
     }
 
-    dem.writeTiming(Info);
+    dem.writeTiming(Pout);
 
     Info<< "End\n" << endl;
 

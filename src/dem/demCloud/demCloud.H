@@ -24,19 +24,22 @@ Description
     0.9/(dt (rate_i + rate_j)), with rate_i the sum over particle i's
     contacts at the previous substep of c_n/m_i (normal) or 3.5 c_t/m_i
     (tangential, rotation included).  Resolved contacts (a binary
-    collision at >= 10 substeps) are not affected.
+    collision at >= 10 substeps) are not affected (src/dem/README.md).
 
     The state is a structure of arrays.  Each processor owns the particles
-    whose centres lie in its box of the grid and holds ghost copies of the
-    particles within reach of its box: other processors' particles and
-    periodic images.  Contacts are found through neighbour lists (linked
-    cells of size >= largest diameter + Delta_c + skin, skin = a tenth of
-    the largest diameter), rebuilt at the end of every step and whenever a
-    particle has moved half the skin; a rebuild wraps positions into the
-    domain, migrates particles to their new owner and chooses the ghosts,
-    which are refreshed at every substep.  The force on a particle sums its
-    contacts in the order of the partners' ids, so serial and parallel runs
-    agree to the last bit.
+    whose centres lie in its box of the grid (at the last rebuild) and
+    holds ghost copies of the particles within reach of its box: other
+    processors' particles and periodic images.  Contacts are found through
+    neighbour lists (linked cells of size >= largest diameter + Delta_c +
+    skin, skin = a tenth of the largest diameter), rebuilt whenever a
+    particle has moved half the skin and before the state is written; a
+    rebuild wraps positions into the domain, migrates particles to their
+    new owner, sorts them by key and chooses the ghosts, which are
+    refreshed at every substep.  Owned pairs are evaluated once (-F on the
+    partner), in the order of the pairs' keys, so that the force on a
+    particle sums its contacts in the order of the partners' keys (cell of
+    a global grid at the last rebuild, id, periodic image): serial and
+    parallel runs agree to the last bit, and a restart continues exactly.
 
     The state is read from and written to <time>/lagrangian/<cloudName>/
     as an OpenFOAM cloud (positions and coordinates for ParaView and
@@ -90,7 +93,8 @@ Usage
     In a solver:
     \verbatim
     demCloud dem(mesh);             // or demCloud dem(mesh, "beads")
-    dem.fExt() = ...;               // hydrodynamic force [N] per particle
+    dem.externalForce() = ...;      // hydrodynamic force [N] per particle,
+    dem.externalTorque() = ...;     // torque [N m], in the order of id()
     dem.evolve(runTime.deltaTValue());
     runTime.write();
     dem.write();                    // at write times
@@ -353,10 +357,8 @@ private:
             vectorField xBuild_;
 
             //- Bound of the largest displacement since the build (the sum
-            //  over the substeps of dt times the largest speed), and the
-            //  largest squared speed of the last drift
+            //  over the substeps of dt times the largest speed)
             scalar moveBound_;
-            scalar maxSpeed2_;
 
             //- Largest radius of all particles
             scalar rMax_;

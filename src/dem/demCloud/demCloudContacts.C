@@ -280,6 +280,7 @@ void Foam::demCloud::pairForces
     // The owned pairs in chunks, likewise tested, and their contacts while
     // their data are in cache, merged with the ghost pairs in key order
     const label chunk = 512;
+    const label prefetchAhead = 8;
     label cand[chunk];
     const label nPairs = pairJ_.size();
     for (label p0 = 0; p0 < nPairs; p0 += chunk)
@@ -297,6 +298,13 @@ void Foam::demCloud::pairForces
         }
         for (label k = 0; k < nc; ++k)
         {
+            // What a contact a few ahead will need of its far end
+            if (k + prefetchAhead < nc)
+            {
+                const label q = pairJ_[cand[k + prefetchAhead]];
+                __builtin_prefetch(&cs_[q]);
+                __builtin_prefetch(&acc_[q]);
+            }
             const label p = cand[k];
             const sortKey a = key_[pairI_[p]];
             while
@@ -510,7 +518,6 @@ void Foam::demCloud::sumForces(const scalar dt, const stage what)
 
     if (drift)
     {
-        maxSpeed2_ = maxSpeed2;
         moveBound_ += dt*std::sqrt(maxSpeed2);
     }
 }
