@@ -307,6 +307,8 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     tExtZero_(true),
     dt_(0),
     moveBound_(0),
+    localMaxSpeed_(0),
+    maxSpeed_(0),
     rMax_(0),
     wallLo_(Zero),
     wallHi_(Zero),

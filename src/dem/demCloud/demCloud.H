@@ -303,12 +303,12 @@ private:
         // Neighbour lists, valid while no particle moved half the skin
 
             //- Pairs of owned particles (i < j in storage, which is key
-            //  order), each once, in the order of their keys; pairLim2_
-            //  their squared reach of contact (r_i + r_j + Delta_c)^2 with a
-            //  margin of round-off
+            //  order), each once, in the order of their keys; pairCut_
+            //  their reach of contact r_i + r_j + Delta_c with a margin of
+            //  round-off
             DynamicList<label> pairI_;
             DynamicList<label> pairJ_;
-            DynamicField<scalar> pairLim2_;
+            DynamicField<scalar> pairCut_;
 
             //- The rest of each pair's data
             DynamicList<pairData> pairData_;
@@ -317,7 +317,7 @@ private:
             //  of their keys (ghostPairKey_)
             DynamicList<label> ghostPairI_;
             DynamicList<label> ghostPairG_;
-            DynamicField<scalar> ghostPairLim2_;
+            DynamicField<scalar> ghostPairCut_;
             DynamicList<pairData> ghostPairData_;
             DynamicList<sortKey> ghostPairKeyMin_;
             DynamicList<sortKey> ghostPairKeyMax_;
@@ -359,6 +359,11 @@ private:
             //- Bound of the largest displacement since the build (the sum
             //  over the substeps of dt times the largest speed)
             scalar moveBound_;
+
+            //- The largest speed after the last drift: of this processor's
+            //  particles, and of all (listsValid)
+            scalar localMaxSpeed_;
+            scalar maxSpeed_;
 
             //- Largest radius of all particles
             scalar rMax_;
@@ -443,6 +448,7 @@ private:
         void rebuild();
 
         //- Has no particle moved more than half the skin since the build?
+        //  (Also sets maxSpeed_)
         bool listsValid();
 
         //- Contact forces and torques at the current positions, without

@@ -6,9 +6,10 @@
     1. pairForces: the pairs of the neighbour lists (owned pairs once,
        ghost pairs from the owned side), in the order of the pairs' keys
        (the smaller key of the ends, then the larger), and the wall
-       candidates.  A cheap test (squared distances, no branch), in chunks
-       of pairs, drops the pairs out of reach of contact now and at the
-       substep's start, with a margin of round-off over the exact test.
+       candidates.  A cheap test (squared distance now, no branch), in
+       chunks of pairs, drops the pairs out of reach of contact now and at
+       the substep's start: over the substep the surfaces moved apart by at
+       most 2 dt times the largest speed, and a margin covers round-off.
        For the others the contact law (inlined for linearSpringDashpot: the
        loop is a template on the law) gives the force, and each contact
        adds its force, torque and damping rates to the sums of its mobile
@@ -257,9 +258,14 @@ void Foam::demCloud::pairForces
         add(i, -1, d, gap, n, F);
     };
 
+    // The surfaces were at the substep's start at most the relative
+    // displacement dt |U_j - U_i| <= 2 dt maxSpeed_ farther from each other
+    // than now: a pair within reach then is within that slack now
+    const scalar slack = 2*dt*maxSpeed_;
+
     // The ghost pairs within reach (a test of squared distances without
-    // branches: within the force range now or at the substep's start, with
-    // a margin of round-off over the exact test)
+    // branches, with the slack and a margin of round-off over the exact
+    // test of contact now or at the substep's start)
     const label nGhostPairs = ghostPairG_.size();
     DynamicList<label>& gCand = ghostCandidates_;
     gCand.setSize(nGhostPairs);
@@ -268,12 +274,8 @@ void Foam::demCloud::pairForces
     {
         const label i = ghostPairI_[p];
         const label g = ghostPairG_[p];
-        const vector r(gX_[g] - x_[i]);
-        const vector rOld(r - dt*(gUh_[g] - U_[i]));
         gCand[nGc] = p;
-        nGc +=
-            (magSqr(r) < ghostPairLim2_[p])
-          | (magSqr(rOld) < ghostPairLim2_[p]);
+        nGc += magSqr(gX_[g] - x_[i]) < sqr(ghostPairCut_[p] + slack);
     }
     label gNext = 0;
 
@@ -289,12 +291,8 @@ void Foam::demCloud::pairForces
         label nc = 0;
         for (label p = p0; p < p1; ++p)
         {
-            const label i = pairI_[p];
-            const label j = pairJ_[p];
-            const vector r(x_[j] - x_[i]);
-            const vector rOld(r - dt*(U_[j] - U_[i]));
             cand[nc] = p;
-            nc += (magSqr(r) < pairLim2_[p]) | (magSqr(rOld) < pairLim2_[p]);
+            nc += magSqr(x_[pairJ_[p]] - x_[pairI_[p]]) < sqr(pairCut_[p] + slack);
         }
         for (label k = 0; k < nc; ++k)
         {
@@ -518,7 +516,8 @@ void Foam::demCloud::sumForces(const scalar dt, const stage what)
 
     if (drift)
     {
-        moveBound_ += dt*std::sqrt(maxSpeed2);
+        localMaxSpeed_ = std::sqrt(maxSpeed2);
+        moveBound_ += dt*localMaxSpeed_;
     }
 }
 

@@ -5,6 +5,7 @@
 
 #include "demCloud.H"
 #include "PstreamBuffers.H"
+#include "vector2D.H"
 #include <algorithm>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -612,14 +613,13 @@ void Foam::demCloud::buildLists()
         ghostG = sortedG;
     }
 
-    // Each pair's squared reach of contact, the exact test
-    // (|r| - (r_i + r_j) < Delta_c) widened by a margin of round-off, and
-    // the rest of its data
+    // Each pair's reach of contact, the exact test (|r| - (r_i + r_j) <
+    // Delta_c) widened by a margin of round-off, and the rest of its data
     const scalar range = contact_->range();
     const scalar margin = 1 + 1e-10;
-    pairLim2_.setSize(nPairs);
+    pairCut_.setSize(nPairs);
     pairData_.setSize(nPairs);
-    ghostPairLim2_.setSize(nGhostPairs);
+    ghostPairCut_.setSize(nGhostPairs);
     ghostPairData_.setSize(nGhostPairs);
     ghostCandidates_.setCapacity(max(ghostCandidates_.capacity(), nGhostPairs));
 
@@ -642,7 +642,7 @@ void Foam::demCloud::buildLists()
         const label j = pairB[p];
         const scalar mi = mass_[i];
         const scalar mj = mass_[j];
-        pairLim2_[p] = sqr(radius_[i] + radius_[j] + range)*margin;
+        pairCut_[p] = (radius_[i] + radius_[j] + range)*margin;
         pairData& d = pairData_[p];
         d.toI = !fixed_[i];
         d.toJ = !fixed_[j];
@@ -660,7 +660,7 @@ void Foam::demCloud::buildLists()
         const label g = ghostG[p];
         const scalar mi = mass_[i];
         const scalar mg = gMass_[g];
-        ghostPairLim2_[p] = sqr(radius_[i] + gRadius_[g] + range)*margin;
+        ghostPairCut_[p] = (radius_[i] + gRadius_[g] + range)*margin;
         pairData& d = ghostPairData_[p];
         d.toI = true;
         d.toJ = false;
@@ -741,7 +741,12 @@ bool Foam::demCloud::listsValid()
             moveBound_ = std::sqrt(maxMove2);
         }
     }
-    return returnReduce(valid, andOp<bool>());
+
+    // One reduction for both: the largest speed, and any invalid list
+    vector2D v(localMaxSpeed_, valid ? 0 : 1);
+    reduce(v, maxOp<vector2D>());
+    maxSpeed_ = v.x();
+    return v.y() == 0;
 }
 
 
