@@ -423,7 +423,7 @@ private:
         label ownerOf(const point& p) const;
 
         //- Periodic image s (-1, 0, 1 per axis) of particle i
-        point image(const label i, const labelVector& s) const;
+        inline point image(const label i, const labelVector& s) const;
 
         //- Send particles to the processors owning their centres
         void migrate();

@@ -5,7 +5,6 @@
 
 #include "demCloud.H"
 #include "PstreamBuffers.H"
-#include "vector2D.H"
 #include <algorithm>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -50,17 +49,6 @@ namespace
 
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
-
-Foam::point Foam::demCloud::image(const label i, const labelVector& s) const
-{
-    point q(x_[i]);
-    for (direction d = 0; d < 3; ++d)
-    {
-        q[d] += s[d]*(hi_[d] - lo_[d]);
-    }
-    return q;
-}
-
 
 void Foam::demCloud::migrate()
 {
@@ -742,11 +730,19 @@ bool Foam::demCloud::listsValid()
         }
     }
 
-    // One reduction for both: the largest speed, and any invalid list
-    vector2D v(localMaxSpeed_, valid ? 0 : 1);
-    reduce(v, maxOp<vector2D>());
-    maxSpeed_ = v.x();
-    return v.y() == 0;
+    // One reduction (a scalar minimum: MPI's own) for both the largest
+    // speed and any invalid list; a second one for the speed in the rare
+    // case of a rebuild
+    scalar w = valid ? -localMaxSpeed_ : -VGREAT;
+    reduce(w, minOp<scalar>());
+    valid = w > -VGREAT;
+    if (!valid)
+    {
+        w = -localMaxSpeed_;
+        reduce(w, minOp<scalar>());
+    }
+    maxSpeed_ = -w;
+    return valid;
 }
 
 

@@ -104,6 +104,21 @@ inline Foam::vectorField& Foam::demCloud::tExt()
 }
 
 
+inline Foam::point Foam::demCloud::image
+(
+    const label i,
+    const labelVector& s
+) const
+{
+    point q(x_[i]);
+    for (direction d = 0; d < 3; ++d)
+    {
+        q[d] += s[d]*(hi_[d] - lo_[d]);
+    }
+    return q;
+}
+
+
 inline Foam::scalar Foam::demCloud::mass(const label i) const
 {
     return rhoP_*constant::mathematical::pi/6*pow3(d_[i]);
