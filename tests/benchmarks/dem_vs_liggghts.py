@@ -449,7 +449,7 @@ def main():
                           "particle-steps/s" % (rep, n, code, ranks, "s" if ranks > 1 else " ",
                                                 wl, ws, rate), flush=True)
 
-    results, ratios = {}, {}
+    results, ratios, best = {}, {}, {}
     for (n, ranks, code), rates in sorted(est.items()):
         med = statistics.median(rates)
         r = {"particles": n, "ranks": ranks,
@@ -457,7 +457,8 @@ def main():
              "particle-steps per second per core": fig(med / ranks, "1/s"),
              "time per particle-step": fig(1e9 / med, "ns"),
              "per repetition particle-steps per second": fig(rates, "1/s"),
-             "spread over repetitions (max - min)": fig(max(rates) - min(rates), "1/s")}
+             "spread over repetitions (max - min)": fig(max(rates) - min(rates), "1/s"),
+             "best repetition particle-steps per second": fig(max(rates), "1/s")}
         r["state at the end of the last long run"] = final[(n, ranks, code)]
         results.setdefault(code, {})["%d particles, %d ranks" % (n, ranks)] = r
     for n in sizes:
@@ -467,6 +468,11 @@ def main():
             b = results["LIGGGHTS"][k]["particle-steps per second"]["value"]
             ratios[k] = fig(a / b, "1 (demFoam / LIGGGHTS particle-steps per second; "
                                    "equal core counts, so also per core)")
+            best[k] = fig(results["demFoam"][k]["best repetition particle-steps per second"]
+                          ["value"]
+                          / results["LIGGGHTS"][k]["best repetition particle-steps per second"]
+                          ["value"], "1 (ratio of the best repetitions: less sensitive to "
+                                     "a busy machine, which only slows runs down)")
     speedup = {}
     if len(ranks_list) > 1:
         r0, r1 = ranks_list[0], ranks_list[-1]
@@ -594,6 +600,7 @@ def main():
         "baseline": BASELINE,
         "results": results,
         "ratio demFoam / LIGGGHTS, particle-steps per second": ratios,
+        "ratio of the best repetitions (for information)": best,
         "goal: demFoam >= 2 x LIGGGHTS per core": goal,
         "parallel speed-up": speedup,
         "same dynamics check (end of the last long run, total kinetic energy)": check,
@@ -616,7 +623,8 @@ def main():
                     code, n, ranks, r["particle-steps per second"]["value"],
                     r["particle-steps per second per core"]["value"]))
     for k, v in ratios.items():
-        print("demFoam/LIGGGHTS %s: %.3f" % (k, v["value"]))
+        print("demFoam/LIGGGHTS %s: %.3f (best repetitions %.3f)"
+              % (k, v["value"], best[k]["value"]))
     print("written %s (%.0f s)" % (os.path.relpath(output, fc.PROJECT),
                                    time.monotonic() - t_start))
 
