@@ -260,21 +260,37 @@ void Foam::demCloud::writeTiming(Ostream& os) const
 
 void Foam::demCloud::report(const label nSub) const
 {
-    label nFixed = 0;
-    forAll(fixed_, i)
+    // One pass and two reductions for the whole summary
+    // (the same terms as kineticEnergy(), potentialEnergy() and
+    // weightTimesDiameter())
+    List<scalar> sums(7, Zero);
+    forAll(x_, i)
     {
-        nFixed += fixed_[i];
+        const vector W(weight(i));
+        sums[1] += fixed_[i];
+        sums[2] += 0.5*(mass(i)*magSqr(U_[i]) + inertia(i)*magSqr(omega_[i]));
+        sums[3] -= W & x_[i];
+        if (!fixed_[i])
+        {
+            sums[4] += mag(W)*d_[i];
+        }
     }
-    const scalar K = kineticEnergy();
-    const scalar WD = weightTimesDiameter();
+    sums[0] = size();
+    sums[5] = nContacts_;
+    sums[6] = elasticEnergy_;
+    Pstream::listCombineGather(sums, plusEqOp<scalar>());
+    Pstream::listCombineScatter(sums);
+    scalar overlap = -maxOverlap_;
+    reduce(overlap, minOp<scalar>());
 
-    Info<< "DEM: " << nParticles() << " particles ("
-        << returnReduce(nFixed, sumOp<label>()) << " fixed), " << nSub
-        << " substeps, " << label(returnReduce(nContacts_, sumOp<scalar>()) + 0.5)
-        << " contacts, max overlap/Delta_c "
-        << maxOverlap()/contact_->range() << nl
-        << "DEM energy: kinetic " << K << " elastic " << elasticEnergy()
-        << " potential " << potentialEnergy() << " kinetic/(weight D) "
+    const scalar K = sums[2];
+    const scalar WD = sums[4];
+    Info<< "DEM: " << label(sums[0]) << " particles (" << label(sums[1])
+        << " fixed), " << nSub << " substeps, " << label(sums[5] + 0.5)
+        << " contacts, max overlap/Delta_c " << -overlap/contact_->range()
+        << nl
+        << "DEM energy: kinetic " << K << " elastic " << sums[6]
+        << " potential " << sums[3] << " kinetic/(weight D) "
         << (WD > 0 ? K/WD : 0) << nl
         << "DEM lists: " << nRebuilds_ << " builds" << endl;
 }
