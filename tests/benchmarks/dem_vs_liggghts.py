@@ -53,10 +53,8 @@ tests/work/benchmarks/ only.  Work folders: tests/work/benchmarks/.
 """
 import argparse
 import datetime
-import json
 import math
 import os
-import platform
 import random
 import re
 import resource
@@ -69,7 +67,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "lib"))
 import foamcase as fc  # noqa: E402
-from benchutil import fig, git_commit, cpu_model  # noqa: E402,F401
+from benchutil import fig, git_commit, machine, write_json  # noqa: E402
 
 BENCH_WORK = os.path.join(fc.WORK, "benchmarks")
 RESULTS = os.path.join(fc.PROJECT, "tests", "results")
@@ -515,10 +513,7 @@ def main():
         "not run": ({"sizes": not_run, "reason": "left out of this invocation "
                      "(--sizes); the full configuration includes them"} if not_run else None),
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-        "machine": {"cpu_count": os.cpu_count(), "cpu model": cpu_model(),
-                    "platform": platform.platform(),
-                    "load average (1, 5, 15 min) at the start": load_before,
-                    "load average (1, 5, 15 min) at the end": os.getloadavg()},
+        "machine": machine(load_before),
         "project commit": git_commit(),
         "binaries": {"demFoam": shutil.which("demFoam"),
                      "LIGGGHTS": shutil.which(liggghts_binary()),
@@ -609,10 +604,7 @@ def main():
         "work folder": os.path.relpath(BENCH_WORK, fc.PROJECT),
         "benchmark wall time": fig(round(time.monotonic() - t_start, 1), "s"),
     }
-    os.makedirs(os.path.dirname(os.path.abspath(output)), exist_ok=True)
-    with open(output, "w") as f:
-        json.dump(report, f, indent=2)
-        f.write("\n")
+    write_json(output, report)
 
     print("\n%-9s %8s %5s %16s %16s" % ("code", "N", "ranks", "p-steps/s", "p-steps/s/core"))
     for code in CODES:

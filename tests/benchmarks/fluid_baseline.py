@@ -29,10 +29,8 @@ under tests/work/benchmarks/ only.  Work folders: tests/work/benchmarks/.
 """
 import argparse
 import datetime
-import json
 import math
 import os
-import platform
 import re
 import shutil
 import statistics
@@ -43,7 +41,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "lib"))
 import foamcase as fc  # noqa: E402
-from benchutil import fig, git_commit, cpu_model  # noqa: E402,F401
+from benchutil import fig, git_commit, machine, write_json  # noqa: E402
 
 BENCH_WORK = os.path.join(fc.WORK, "benchmarks")
 RESULTS = os.path.join(fc.PROJECT, "tests", "results")
@@ -461,10 +459,7 @@ def main():
                      "v1912 pimpleFoam" % (name, IBM_OPERATORS, IBM_P_SOLVER),
         "configuration": "full" if full else tag,
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-        "machine": {"cpu_count": os.cpu_count(), "cpu model": cpu_model(),
-                    "platform": platform.platform(),
-                    "load average (1, 5, 15 min) at the start": load_before,
-                    "load average (1, 5, 15 min) at the end": os.getloadavg()},
+        "machine": machine(load_before),
         "project commit": git_commit(),
         "solver binaries": {s: shutil.which(s) for s in SOLVERS},
         "OpenFOAM": "Debian's OpenFOAM v1912 packages (pimpleFoam, blockMesh, "
@@ -505,10 +500,7 @@ def main():
         "work folder": os.path.relpath(root, fc.PROJECT),
         "benchmark wall time": fig(round(time.monotonic() - t_start, 1), "s"),
     }
-    os.makedirs(os.path.dirname(os.path.abspath(output)), exist_ok=True)
-    with open(output, "w") as f:
-        json.dump(report, f, indent=2)
-        f.write("\n")
+    write_json(output, report)
 
     print("\n%-11s %5s %14s %18s %18s" % ("solver", "ranks", "s/step", "ns/cell-step",
                                            "ns/(cell-step/rank)"))

@@ -15,7 +15,6 @@ Usage (after '. etc/bashrc', on an otherwise idle machine):
 """
 import argparse
 import datetime
-import json
 import os
 import re
 import shutil
@@ -26,7 +25,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "lib"))
 import foamcase as fc  # noqa: E402
-from benchutil import fig, git_commit, cpu_model  # noqa: E402,F401
+from benchutil import fig, git_commit, machine, write_json  # noqa: E402
 
 TOL = 1e-6
 ENTRIES = {
@@ -98,9 +97,7 @@ def main():
     report = {
         "benchmark": "pressure solver: FFT vs GAMG vs GAMG-preconditioned CG",
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-        "machine": {"cpu_count": os.cpu_count(), "cpu model": cpu_model(),
-                    "load average (1, 5, 15 min) at the start": load_before,
-                    "load average (1, 5, 15 min) at the end": os.getloadavg()},
+        "machine": machine(load_before),
         "project commit": git_commit(),
         "case": {"mesh": list(n), "cells": cells, "domain": list(L),
                  "boundaries": "cyclic x and z, zeroGradient walls in y, reference cell 0",
@@ -114,8 +111,7 @@ def main():
     }
     out = (os.path.join(fc.WORK, "benchmarks", "pressure-solver-quick.json") if args.quick
            else os.path.join(fc.PROJECT, "tests", "results", "pressure-solver.json"))
-    with open(out, "w") as f:
-        json.dump(report, f, indent=2)
+    write_json(out, report)
     for ranks in ("1 ranks", "2 ranks"):
         r = results[ranks]
         print("%s: FFT %.1f ns/cell, GAMG %.1f (x%.0f), GAMG-PCG %.1f (x%.0f)" % (

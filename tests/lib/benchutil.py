@@ -1,4 +1,5 @@
 """Helpers shared by the benchmarks: figures with units, and what was run on."""
+import json
 import os
 import platform
 import subprocess
@@ -27,3 +28,18 @@ def cpu_model():
     except OSError:
         pass
     return platform.processor() or None
+
+
+def machine(load_before):
+    """Core count, CPU, platform and the load average at start and end."""
+    return {"cpu_count": os.cpu_count(), "cpu model": cpu_model(),
+            "platform": platform.platform(),
+            "load average (1, 5, 15 min) at the start": load_before,
+            "load average (1, 5, 15 min) at the end": os.getloadavg()}
+
+
+def write_json(path, report):
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with open(path, "w") as f:
+        json.dump(report, f, indent=2)
+        f.write("\n")

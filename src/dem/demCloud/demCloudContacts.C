@@ -185,15 +185,21 @@ void Foam::demCloud::pairForces
         }
     };
 
-    // The contact of owned pair p, if the surfaces are within the force
-    // range now or at the substep's start
-    auto ownedPair = [&](const label p)
+    // The contact of owned particle i with partner j (-1: a ghost) at
+    // xj, Uj, if the surfaces are within the force range now or at the
+    // substep's start
+    auto contact = [&]
+    (
+        const label i,
+        const label j,
+        const vector& xj,
+        const vector& Uj,
+        const contactState& cj,
+        const pairData& d
+    )
     {
-        const label i = pairI_[p];
-        const label j = pairJ_[p];
-        const pairData& d = pairData_[p];
-        const vector r(x_[j] - x_[i]);
-        const vector rOld(r - dt*(U_[j] - U_[i]));
+        const vector r(xj - x_[i]);
+        const vector rOld(r - dt*(Uj - U_[i]));
         const scalar dist = mag(r);
         const scalar gap = dist - (d.ri + d.rj);
         const scalar gapOld = oldGap(rOld, d, gap, range);
@@ -202,7 +208,6 @@ void Foam::demCloud::pairForces
             return;
         }
         const contactState& ci = cs_[i];
-        const contactState& cj = cs_[j];
         const vector n((1/dist)*r);
         const vector F
         (
@@ -221,41 +226,15 @@ void Foam::demCloud::pairForces
         );
         add(i, j, d, gap, n, F);
     };
-
-    // Likewise ghost pair p, from its owned end
+    auto ownedPair = [&](const label p)
+    {
+        const label j = pairJ_[p];
+        contact(pairI_[p], j, x_[j], U_[j], cs_[j], pairData_[p]);
+    };
     auto ghostPair = [&](const label p)
     {
-        const label i = ghostPairI_[p];
         const label g = ghostPairG_[p];
-        const pairData& d = ghostPairData_[p];
-        const vector r(gX_[g] - x_[i]);
-        const vector rOld(r - dt*(gUh_[g] - U_[i]));
-        const scalar dist = mag(r);
-        const scalar gap = dist - (d.ri + d.rj);
-        const scalar gapOld = oldGap(rOld, d, gap, range);
-        if (gap >= range && gapOld >= range)
-        {
-            return;
-        }
-        const contactState& ci = cs_[i];
-        const contactState& cg = gCs_[g];
-        const vector n((1/dist)*r);
-        const vector F
-        (
-            law.pairForce
-            (
-                gap,
-                gapOld,
-                n,
-                ci.Up - cg.Up + ((d.ri*ci.omegaP + d.rj*cg.omegaP) ^ n),
-                d.mEff,
-                d.cn,
-                d.ct,
-                dampingScale(dt*(ci.dampN + cg.dampN)),
-                dampingScale(dt*(ci.dampT + cg.dampT))
-            )
-        );
-        add(i, -1, d, gap, n, F);
+        contact(ghostPairI_[p], -1, gX_[g], gUh_[g], gCs_[g], ghostPairData_[p]);
     };
 
     // The surfaces were at the substep's start at most the relative
