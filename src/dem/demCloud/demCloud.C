@@ -3,7 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demCloud.H"
-#include "demInput.H"
+#include "checkedInput.H"
 #include "initialParticles.H"
 #include <chrono>
 
@@ -19,7 +19,7 @@ namespace Foam
 
 void Foam::demCloud::readDict()
 {
-    demInput::checkKeywords
+    checkedInput::checkKeywords
     (
         dict_,
         {
@@ -29,9 +29,9 @@ void Foam::demCloud::readDict()
             "initialParticles", "settle"
         }
     );
-    const scalar inf = demInput::inf;
-    rhoP_ = demInput::get<scalar>(dict_, "rhoP", 0, inf, true);
-    rhoF_ = demInput::get<scalar>(dict_, "rhoF", 0, inf);
+    const scalar inf = checkedInput::inf;
+    rhoP_ = checkedInput::get<scalar>(dict_, "rhoP", 0, inf, true);
+    rhoF_ = checkedInput::get<scalar>(dict_, "rhoF", 0, inf);
     if (!dict_.found("g", keyType::LITERAL))
     {
         FatalIOErrorInFunction(dict_)
@@ -39,10 +39,10 @@ void Foam::demCloud::readDict()
             << " missing in dictionary " << dict_.name() << exit(FatalIOError);
     }
     g_ = dict_.get<vector>("g");
-    buoyancy_ = demInput::getSwitch(dict_, "buoyancy");
-    holdAll_ = demInput::getSwitchOrDefault(dict_, "holdAll", false);
+    buoyancy_ = checkedInput::getSwitch(dict_, "buoyancy");
+    holdAll_ = checkedInput::getSwitchOrDefault(dict_, "holdAll", false);
     substepsPerContact_ =
-        demInput::getOrDefault<scalar>(dict_, "substepsPerContact", 10, 1, inf);
+        checkedInput::getOrDefault<scalar>(dict_, "substepsPerContact", 10, 1, inf);
 
     // auto, or a count
     const std::string allowed("auto or an integer in [1, inf)");

@@ -3,7 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "initialParticles.H"
-#include "demInput.H"
+#include "checkedInput.H"
 #include "linkedCells.H"
 #include "Random.H"
 
@@ -31,7 +31,7 @@ inline Foam::vector Foam::initialParticles::separation
 void Foam::initialParticles::setDiameters(const dictionary& coeffs)
 {
     const label n =
-        demInput::get<label>(coeffs, "nParticles", 1, labelMax);
+        checkedInput::get<label>(coeffs, "nParticles", 1, labelMax);
     const scalarList diameters(coeffs.get<scalarList>("diameters"));
     scalarList fractions(diameters.size(), 1.0);
     coeffs.readIfPresent("fractions", fractions);
@@ -45,13 +45,13 @@ void Foam::initialParticles::setDiameters(const dictionary& coeffs)
     }
     forAll(diameters, k)
     {
-        demInput::checkRange<scalar>
+        checkedInput::checkRange<scalar>
         (
-            coeffs, "diameters", diameters[k], 0, demInput::inf, true
+            coeffs, "diameters", diameters[k], 0, checkedInput::inf, true
         );
-        demInput::checkRange<scalar>
+        checkedInput::checkRange<scalar>
         (
-            coeffs, "fractions", fractions[k], 0, demInput::inf, true
+            coeffs, "fractions", fractions[k], 0, checkedInput::inf, true
         );
     }
 
@@ -98,11 +98,11 @@ void Foam::initialParticles::place
     const point boxMin(coeffs.getOrDefault<point>("boxMin", lo_));
     const point boxMax(coeffs.getOrDefault<point>("boxMax", hi_));
     const scalar minGap =
-        demInput::getOrDefault<scalar>(coeffs, "minGap", range, 0, demInput::inf);
+        checkedInput::getOrDefault<scalar>(coeffs, "minGap", range, 0, checkedInput::inf);
     const label seed =
-        demInput::getOrDefault<label>(coeffs, "seed", 0, 0, labelMax);
+        checkedInput::getOrDefault<label>(coeffs, "seed", 0, 0, labelMax);
     const label maxAttempts =
-        demInput::getOrDefault<label>(coeffs, "maxAttempts", 10000, 1, labelMax);
+        checkedInput::getOrDefault<label>(coeffs, "maxAttempts", 10000, 1, labelMax);
 
     // Centres are drawn from [a, a + span] per direction
     const scalar dMax = max(d_);
@@ -246,7 +246,7 @@ Foam::initialParticles::initialParticles
     lo_(grid.origin()),
     hi_(grid.origin() + cmptMultiply(grid.spacing(), vector(grid.nCells())))
 {
-    demInput::checkKeywords
+    checkedInput::checkKeywords
     (
         dict,
         {"type", "fixedBelow", "randomCoeffs", "fileCoeffs"}
@@ -277,7 +277,7 @@ Foam::initialParticles::initialParticles
     }
     else
     {
-        demInput::checkKeywords
+        checkedInput::checkKeywords
         (
             coeffs,
             {

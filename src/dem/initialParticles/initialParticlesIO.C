@@ -3,7 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "initialParticles.H"
-#include "demInput.H"
+#include "checkedInput.H"
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -17,7 +17,7 @@ void Foam::initialParticles::readFile
     const fileName& caseDir
 )
 {
-    demInput::checkKeywords(coeffs, {"file"});
+    checkedInput::checkKeywords(coeffs, {"file"});
     fileName name(coeffs.get<fileName>("file"));
     name.expand();
     if (!name.isAbsolute())

@@ -3,7 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "settleControl.H"
-#include "demInput.H"
+#include "checkedInput.H"
 #include "IOdictionary.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
@@ -44,15 +44,15 @@ Foam::settleControl::settleControl(const demCloud& dem, const fvMesh& mesh)
     if (active_)
     {
         const dictionary& dict = dem.dict().subDict("settle");
-        demInput::checkKeywords
+        checkedInput::checkKeywords
         (
             dict, {"kineticEnergyRatio", "writeBed", "bedTime"}
         );
-        ratio_ = demInput::get<scalar>
+        ratio_ = checkedInput::get<scalar>
         (
-            dict, "kineticEnergyRatio", 0, demInput::inf, true
+            dict, "kineticEnergyRatio", 0, checkedInput::inf, true
         );
-        writeBed_ = demInput::getSwitchOrDefault(dict, "writeBed", true);
+        writeBed_ = checkedInput::getSwitchOrDefault(dict, "writeBed", true);
         bedTime_ = dict.getOrDefault<scalar>("bedTime", 0);
     }
 

@@ -3,7 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "contactModel.H"
-#include "demInput.H"
+#include "checkedInput.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -25,9 +25,9 @@ Foam::contactModel::contactModel
     coeffs_(coeffs),
     range_
     (
-        demInput::getOrDefault<scalar>
+        checkedInput::getOrDefault<scalar>
         (
-            coeffs, "forceRange", ref.spacing, 0, demInput::inf, true
+            coeffs, "forceRange", ref.spacing, 0, checkedInput::inf, true
         )
     )
 {}

@@ -3,7 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "linearSpringDashpot.H"
-#include "demInput.H"
+#include "checkedInput.H"
 #include "mathematicalConstants.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -35,21 +35,21 @@ Foam::contactModels::linearSpringDashpot::linearSpringDashpot
     ct_(-1),
     muC_(0)
 {
-    demInput::checkKeywords
+    checkedInput::checkKeywords
     (
         coeffs,
         {"forceRange", "kn", "knByWeight", "epsD", "cn", "ct", "muC"}
     );
-    const scalar inf = demInput::inf;
+    const scalar inf = checkedInput::inf;
 
-    if (demInput::oneOf(coeffs, {"kn", "knByWeight"}) == "kn")
+    if (checkedInput::oneOf(coeffs, {"kn", "knByWeight"}) == "kn")
     {
-        kn_ = demInput::get<scalar>(coeffs, "kn", 0, inf, true);
+        kn_ = checkedInput::get<scalar>(coeffs, "kn", 0, inf, true);
     }
     else
     {
         const scalar r =
-            demInput::get<scalar>(coeffs, "knByWeight", 0, inf, true);
+            checkedInput::get<scalar>(coeffs, "knByWeight", 0, inf, true);
         if (!(ref.weight > 0))
         {
             FatalIOErrorInFunction(coeffs)
@@ -61,19 +61,19 @@ Foam::contactModels::linearSpringDashpot::linearSpringDashpot
         kn_ = r*ref.weight/ref.diameter;
     }
 
-    if (demInput::oneOf(coeffs, {"epsD", "cn"}) == "epsD")
+    if (checkedInput::oneOf(coeffs, {"epsD", "cn"}) == "epsD")
     {
-        epsD_ = demInput::get<scalar>(coeffs, "epsD", 0, 1, true);
+        epsD_ = checkedInput::get<scalar>(coeffs, "epsD", 0, 1, true);
         const scalar l = std::log(epsD_);
         xi_ = -l/std::sqrt(sqr(constant::mathematical::pi) + sqr(l));
     }
     else
     {
-        cn_ = demInput::get<scalar>(coeffs, "cn", 0, inf);
+        cn_ = checkedInput::get<scalar>(coeffs, "cn", 0, inf);
     }
 
-    ct_ = demInput::getOrDefault<scalar>(coeffs, "ct", -1, 0, inf);
-    muC_ = demInput::get<scalar>(coeffs, "muC", 0, inf);
+    ct_ = checkedInput::getOrDefault<scalar>(coeffs, "ct", -1, 0, inf);
+    muC_ = checkedInput::get<scalar>(coeffs, "muC", 0, inf);
 }
 
 

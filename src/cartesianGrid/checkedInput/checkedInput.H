@@ -1,31 +1,31 @@
 /*---------------------------------------------------------------------------*\
 Namespace
-    Foam::demInput
+    Foam::checkedInput
 
 Description
-    Strict dictionary reading for the DEM: every keyword of a dictionary
-    must be one the reader knows (a misspelled keyword stops instead of
-    being ignored), and a missing or out-of-range value stops with a
+    Strict dictionary reading, shared by the fluid solver and the DEM: a
+    keyword not in the allowed list stops instead of being ignored
+    (checkKeywords), and a missing or out-of-range value stops with a
     FatalIOError that names the dictionary, the keyword and the allowed
     range.  An infinite bound prints as inf.
 
 Usage
     \verbatim
-    demInput::checkKeywords(dict, {"rhoP", "rhoF", "g"});
-    const scalar rhoP = demInput::get<scalar>(dict, "rhoP", 0, demInput::inf, true);
-    const scalar eps = demInput::get<scalar>(dict, "epsD", 0, 1, true);
-    const label n = demInput::getOrDefault<label>(dict, "seed", 0, 0, labelMax);
-    const word which = demInput::oneOf(dict, {"kn", "knByWeight"});
-    const bool buoyancy = demInput::getSwitch(dict, "buoyancy");
+    checkedInput::checkKeywords(dict, {"rhoP", "rhoF", "g"});
+    const scalar rhoP = checkedInput::get<scalar>(dict, "rhoP", 0, checkedInput::inf, true);
+    const scalar eps = checkedInput::get<scalar>(dict, "epsD", 0, 1, true);
+    const label n = checkedInput::getOrDefault<label>(dict, "seed", 0, 0, labelMax);
+    const word which = checkedInput::oneOf(dict, {"kn", "knByWeight"});
+    const bool buoyancy = checkedInput::getSwitch(dict, "buoyancy");
     \endverbatim
 
 SourceFiles
-    demInput.C
+    checkedInput.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef demInput_H
-#define demInput_H
+#ifndef checkedInput_H
+#define checkedInput_H
 
 #include "dictionary.H"
 #include "wordList.H"
@@ -36,7 +36,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace demInput
+namespace checkedInput
 {
 
 //- Unbounded upper limit of a scalar range
@@ -146,7 +146,7 @@ T getOrDefault
     return get<T>(dict, key, lo, hi, openLo, openHi);
 }
 
-} // End namespace demInput
+} // End namespace checkedInput
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

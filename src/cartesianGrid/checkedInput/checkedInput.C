@@ -1,14 +1,14 @@
 /*---------------------------------------------------------------------------*\
-    demInput: strict dictionary reading
+    checkedInput: strict dictionary reading
 \*---------------------------------------------------------------------------*/
 
-#include "demInput.H"
+#include "checkedInput.H"
 #include "FlatOutput.H"
 #include "Switch.H"
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-void Foam::demInput::checkKeywords
+void Foam::checkedInput::checkKeywords
 (
     const dictionary& dict,
     const wordList& allowed
@@ -27,7 +27,7 @@ void Foam::demInput::checkKeywords
 }
 
 
-Foam::word Foam::demInput::oneOf
+Foam::word Foam::checkedInput::oneOf
 (
     const dictionary& dict,
     const wordList& choices
@@ -52,7 +52,7 @@ Foam::word Foam::demInput::oneOf
 }
 
 
-bool Foam::demInput::getSwitch(const dictionary& dict, const word& key)
+bool Foam::checkedInput::getSwitch(const dictionary& dict, const word& key)
 {
     if (!dict.found(key, keyType::LITERAL))
     {
@@ -72,7 +72,7 @@ bool Foam::demInput::getSwitch(const dictionary& dict, const word& key)
 }
 
 
-bool Foam::demInput::getSwitchOrDefault
+bool Foam::checkedInput::getSwitchOrDefault
 (
     const dictionary& dict,
     const word& key,
