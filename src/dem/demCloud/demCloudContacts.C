@@ -59,6 +59,29 @@ namespace
         e.v[7] = now ? 3.5*ct*invM : 0;
     }
 
+    //- Add an end to a sum element by element: no temporary end, whose
+    //  scalar stores the vector loads of the sum could not forward from
+    inline void addEnd
+    (
+        Foam::demCloud::contactEnd& a,
+        const Foam::vector& F,
+        const Foam::vector& T,
+        const bool now,
+        const Foam::scalar cn,
+        const Foam::scalar ct,
+        const Foam::scalar invM
+    )
+    {
+        a.v[0] += F.x();
+        a.v[1] += F.y();
+        a.v[2] += F.z();
+        a.v[3] += T.x();
+        a.v[4] += T.y();
+        a.v[5] += T.z();
+        a.v[6] += now ? cn*invM : 0;
+        a.v[7] += now ? 3.5*ct*invM : 0;
+    }
+
     //- The gap at the substep's start from the separation rOld then.
     //  Its value matters only for a contact beginning or ending within the
     //  substep (the surfaces on either side of the force range at the
@@ -159,23 +182,11 @@ void Foam::demCloud::pairForces
         const vector G(n ^ F);
         if (d.toI)
         {
-            contactEnd e;
-            setEnd(e, F, d.ri*G, now, d.cn, d.ct, d.invMi);
-            scalar* a = acc_[i].v;
-            for (label k = 0; k < 8; ++k)
-            {
-                a[k] += e.v[k];
-            }
+            addEnd(acc_[i], F, d.ri*G, now, d.cn, d.ct, d.invMi);
         }
         if (d.toJ)
         {
-            contactEnd e;
-            setEnd(e, -F, d.rj*G, now, d.cn, d.ct, d.invMj);
-            scalar* a = acc_[j].v;
-            for (label k = 0; k < 8; ++k)
-            {
-                a[k] += e.v[k];
-            }
+            addEnd(acc_[j], -F, d.rj*G, now, d.cn, d.ct, d.invMj);
         }
         if (diagnose && now)
         {
@@ -278,9 +289,11 @@ void Foam::demCloud::pairForces
             // What a contact a few ahead will need of its far end
             if (k + prefetchAhead < nc)
             {
-                const label q = pairJ_[cand[k + prefetchAhead]];
+                const label pa = cand[k + prefetchAhead];
+                const label q = pairJ_[pa];
                 __builtin_prefetch(&cs_[q]);
                 __builtin_prefetch(&acc_[q]);
+                __builtin_prefetch(&pairData_[pa]);
             }
             const label p = cand[k];
             const sortKey a = key_[pairI_[p]];
@@ -402,15 +415,34 @@ void Foam::demCloud::sumForces(const scalar dt, const stage what)
     label w = 0;
     const label nWall = wallP_.size();
 
-    forAll(x_, i)
+    // Raw views: the compiler cannot tell the stores to the fields from
+    // their own data pointers, and would reload these every particle
+    const label n = size();
+    const bool* __restrict__ fixed = fixed_.cdata();
+    contactState* __restrict__ csP = cs_.data();
+    contactEnd* __restrict__ acc = acc_.data();
+    vector* __restrict__ fc = fc_.data();
+    vector* __restrict__ tc = tc_.data();
+    const vector* __restrict__ fExtP = fExt_.cdata();
+    const vector* __restrict__ tExtP = tExt_.cdata();
+    const scalar* __restrict__ invMass = invMass_.cdata();
+    const scalar* __restrict__ invInertia = invInertia_.cdata();
+    vector* __restrict__ UP = U_.data();
+    vector* __restrict__ omegaP = omega_.data();
+    vector* __restrict__ xP = x_.data();
+    const label* __restrict__ wallP = wallP_.cdata();
+    const contactEnd* __restrict__ wallEnds = wallEnds_.cdata();
+    const vector g = gEff_;
+
+    for (label i = 0; i < n; ++i)
     {
-        contactState& cs = cs_[i];
-        if (fixed_[i])
+        contactState& cs = csP[i];
+        if (fixed[i])
         {
             if (sum)
             {
-                fc_[i] = Zero;
-                tc_[i] = Zero;
+                fc[i] = Zero;
+                tc[i] = Zero;
             }
             cs = contactState{vector::zero, vector::zero, 0, 0};
             continue;
@@ -424,16 +456,16 @@ void Foam::demCloud::sumForces(const scalar dt, const stage what)
             // walls
             scalar a[8];
             {
-                scalar* v = acc_[i].v;
+                scalar* v = acc[i].v;
                 for (label k = 0; k < 8; ++k)
                 {
                     a[k] = v[k];
                     v[k] = 0;
                 }
             }
-            for (; w < nWall && wallP_[w] == i; ++w)
+            for (; w < nWall && wallP[w] == i; ++w)
             {
-                const scalar* v = wallEnds_[w].v;
+                const scalar* v = wallEnds[w].v;
                 for (label k = 0; k < 8; ++k)
                 {
                     a[k] += v[k];
@@ -445,14 +477,14 @@ void Foam::demCloud::sumForces(const scalar dt, const stage what)
             cs.dampT = a[7];
             if (store)
             {
-                fc_[i] = F;
-                tc_[i] = T;
+                fc[i] = F;
+                tc[i] = T;
             }
         }
         else
         {
-            F = fc_[i];
-            T = tc_[i];
+            F = fc[i];
+            T = tc[i];
         }
         if (!kick)
         {
@@ -462,16 +494,16 @@ void Foam::demCloud::sumForces(const scalar dt, const stage what)
         // Velocity changes of half a substep
         if (fExt)
         {
-            F += fExt_[i];
+            F += fExtP[i];
         }
         if (tExt)
         {
-            T += tExt_[i];
+            T += tExtP[i];
         }
-        const vector dU(h*(invMass_[i]*F + gEff_));
-        const vector dW((h*invInertia_[i])*T);
-        vector& U = U_[i];
-        vector& omega = omega_[i];
+        const vector dU(h*(invMass[i]*F + g));
+        const vector dW((h*invInertia[i])*T);
+        vector& U = UP[i];
+        vector& omega = omegaP[i];
         U += dU;
         omega += dW;
         if (!drift)
@@ -483,7 +515,7 @@ void Foam::demCloud::sumForces(const scalar dt, const stage what)
             U += dU;
             omega += dW;
         }
-        x_[i] += dt*U;
+        xP[i] += dt*U;
         cs.Up = U + dU;
         cs.omegaP = omega + dW;
         maxSpeed2 = max(maxSpeed2, magSqr(U));
