@@ -81,7 +81,9 @@ KN_BY_WEIGHT = 17000.0      # k_n = 17000 W/D (the paper's stiffness)
 EPS = 0.3                   # dry restitution
 MU = 0.4                    # Coulomb friction
 DT = 1e-3                   # DEM time step (both codes)
-NSUB = 10                   # demFoam substeps per (fluid) step: deltaT = NSUB DT
+NSUB = 200                  # demFoam substeps per step, deltaT = NSUB DT: a DEM-only
+                            # run has no fluid step, so one report per 200 DEM steps
+                            # (LIGGGHTS: no thermo output)
 SKIN = 0.1                  # neighbour skin (demFoam: D/10 built in; LIGGGHTS: neighbor)
 
 # Initial cloud: jittered simple-cubic lattice of spacing S (contact diameter
@@ -561,8 +563,9 @@ def main():
             "steps of long runs": steps, "steps of short runs": short,
             "decomposition": "2 ranks split in x (demFoam decomposePar simple (2 1 1); "
                              "LIGGGHTS processors 2 1 1); 1 rank without mpirun",
-            "output": "none during the runs (demFoam writeInterval 1e8 steps; LIGGGHTS "
-                      "thermo 1e8, no dump)",
+            "output": "none during the runs (demFoam writeInterval 1e8 steps, its one-line "
+                      "cloud summary once per step of %d substeps; LIGGGHTS thermo 1e8, no "
+                      "dump)" % NSUB,
         },
         "contact laws": {
             "demFoam": "linearSpringDashpot: forceRange %g, kn %r, epsD %g, muC %g "

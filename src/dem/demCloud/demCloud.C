@@ -306,6 +306,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     fExtZero_(true),
     tExtZero_(true),
     dt_(0),
+    ghostRequests_(-1),
     moveBound_(0),
     localMaxSpeed_(0),
     maxSpeed_(0),
@@ -445,14 +446,17 @@ void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
         for (label s = 0; s < nSub; ++s)
         {
             t0 = t1;
+            // The ghost messages travel during the list check's reduction
+            sendGhosts();
             if (listsValid())
             {
-                updateGhosts();
+                receiveGhosts();
                 t1 = clock::now();
                 wallTime_[2] += seconds(t0, t1);
             }
             else
             {
+                receiveGhosts();
                 rebuild();
                 t1 = clock::now();
                 wallTime_[3] += seconds(t0, t1);

@@ -296,9 +296,11 @@ private:
             labelListList sendIdx_;
             List<List<labelVector>> sendImage_;
 
-            //- Buffers of the ghost refresh, per processor
+            //- Buffers of the ghost refresh, per processor, and the first
+            //  of its requests (-1: none pending)
             List<scalarList> ghostSend_;
             List<scalarList> ghostRecv_;
+            label ghostRequests_;
 
         // Neighbour lists, valid while no particle moved half the skin
 
@@ -438,7 +440,11 @@ private:
         //- Choose the ghosts; exchange what they keep until the rebuild
         void selectGhosts();
 
-        //- Refresh the ghosts' positions, velocities and damping rates
+        //- Refresh the ghosts' positions, velocities and damping rates:
+        //  post the messages (and copy the own periodic images), then wait
+        //  for them; or both
+        void sendGhosts();
+        void receiveGhosts();
         void updateGhosts();
 
         //- Neighbour lists of the owned particles

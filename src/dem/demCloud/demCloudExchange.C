@@ -360,12 +360,10 @@ void Foam::demCloud::selectGhosts()
 }
 
 
-void Foam::demCloud::updateGhosts()
+void Foam::demCloud::sendGhosts()
 {
-    const label me = Pstream::myProcNo();
-    const label nProcs = Pstream::nProcs();
-
     // This processor's own periodic images
+    const label me = Pstream::myProcNo();
     {
         const labelList& idx = sendIdx_[me];
         const List<labelVector>& img = sendImage_[me];
@@ -379,6 +377,7 @@ void Foam::demCloud::updateGhosts()
             gCs_[g] = cs_[i];
         }
     }
+    ghostRequests_ = -1;
     if (!Pstream::parRun())
     {
         return;
@@ -386,9 +385,10 @@ void Foam::demCloud::updateGhosts()
 
     // Other processors': one message each way, of a size both sides know
     // since the rebuild (no exchange of sizes)
+    const label nProcs = Pstream::nProcs();
     ghostRecv_.setSize(nProcs);
     ghostSend_.setSize(nProcs);
-    const label start = UPstream::nRequests();
+    ghostRequests_ = UPstream::nRequests();
     for (label proci = 0; proci < nProcs; ++proci)
     {
         const label n = ghostStart_[proci + 1] - ghostStart_[proci];
@@ -439,9 +439,20 @@ void Foam::demCloud::updateGhosts()
             buf.byteSize()
         );
     }
-    UPstream::waitRequests(start);
+}
 
-    for (label proci = 0; proci < nProcs; ++proci)
+
+void Foam::demCloud::receiveGhosts()
+{
+    if (ghostRequests_ < 0)
+    {
+        return;
+    }
+    UPstream::waitRequests(ghostRequests_);
+    ghostRequests_ = -1;
+
+    const label me = Pstream::myProcNo();
+    for (label proci = 0; proci < Pstream::nProcs(); ++proci)
     {
         const label g0 = ghostStart_[proci];
         const label g1 = ghostStart_[proci + 1];
@@ -464,6 +475,13 @@ void Foam::demCloud::updateGhosts()
             cs.dampT = *b++;
         }
     }
+}
+
+
+void Foam::demCloud::updateGhosts()
+{
+    sendGhosts();
+    receiveGhosts();
 }
 
 
