@@ -275,7 +275,15 @@ def liggghts_binary():
     return None
 
 
-def timed_run(code, case, ranks, steps, label, L):
+def pinned(cmd, ranks, core=0):
+    """1 rank: pinned to one core (both codes the same), as mpirun binds
+    rank r to core r: the cores of this VM are not equally fast."""
+    if ranks == 1 and shutil.which("taskset"):
+        return ["taskset", "-c", str(core)] + cmd
+    return cmd
+
+
+def timed_run(code, case, ranks, steps, label, L, core=0):
     if code == "demFoam":
         fc.write(case, "system/controlDict", dem_control(steps))
         cmd = ["demFoam"] if ranks == 1 else ["mpirun", "-np", str(ranks), "demFoam",
@@ -291,6 +299,7 @@ def timed_run(code, case, ranks, steps, label, L):
         if ranks > 1:
             cmd = ["mpirun", "-np", str(ranks)] + cmd
         out = log + ".stdout"
+    cmd = pinned(cmd, ranks, core)
     env = dict(os.environ, PWD=os.path.abspath(case))
     with open(out or log, "w") as f:
         r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -449,6 +458,25 @@ def main():
                           "particle-steps/s" % (rep, n, code, ranks, "s" if ranks > 1 else " ",
                                                 wl, ws, rate), flush=True)
 
+    # The cores of a VM need not be equally fast (another tenant on a
+    # core's sibling): the same 1-rank run on each core, both codes
+    core_speed = {}
+    if shutil.which("taskset"):
+        n = sizes[0]
+        for code in CODES:
+            case = setups[n]["cases"][(code, 1)] if 1 in ranks_list else None
+            if case is None:
+                break
+            walls = []
+            for core in range(os.cpu_count()):
+                w, _, _ = timed_run(code, case, 1, steps, "core%d" % core,
+                                    setups[n]["L"], core)
+                walls.append(w)
+            core_speed[code] = fig(walls, "s (wall of the %d-particle %d-step run on "
+                                          "core 0, 1, ...)" % (n, steps))
+            print("  %-8s %d particles, %d steps, on each core: %s s"
+                  % (code, n, steps, " ".join("%.2f" % w for w in walls)), flush=True)
+
     results, ratios, best = {}, {}, {}
     for (n, ranks, code), rates in sorted(est.items()):
         med = statistics.median(rates)
@@ -516,6 +544,7 @@ def main():
                      "(--sizes); the full configuration includes them"} if not_run else None),
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "machine": machine(load_before),
+        "speed of each core": core_speed or "not measured (no taskset, or no 1-rank runs)",
         "project commit": git_commit(),
         "binaries": {"demFoam": shutil.which("demFoam"),
                      "LIGGGHTS": shutil.which(liggghts_binary()),
@@ -562,7 +591,9 @@ def main():
                                     math.pi / 6 * D ** 3 / S ** 3),
             "steps of long runs": steps, "steps of short runs": short,
             "decomposition": "2 ranks split in x (demFoam decomposePar simple (2 1 1); "
-                             "LIGGGHTS processors 2 1 1); 1 rank without mpirun",
+                             "LIGGGHTS processors 2 1 1); 1 rank without mpirun, "
+                             "pinned to core 0 (taskset -c 0); 2 ranks: mpirun's "
+                             "binding, rank r on core r",
             "output": "none during the runs (demFoam writeInterval 1e8 steps, its one-line "
                       "cloud summary once per step of %d substeps; LIGGGHTS thermo 1e8, no "
                       "dump)" % NSUB,

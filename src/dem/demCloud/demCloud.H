@@ -487,6 +487,10 @@ private:
         //  drift also finds the wall candidates and the largest speed
         void sumForces(const scalar dt, const stage what);
 
+        //- sumForces of a stage, with or without walls
+        template<stage What, bool Walls>
+        void sumForces(const scalar dt);
+
         //- Is particle i possibly in reach of a wall now or at the
         //  substep's start? (wallLo_, wallHi_)
         inline bool nearWall(const label i, const scalar dt) const;

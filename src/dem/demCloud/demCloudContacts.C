@@ -393,16 +393,19 @@ void Foam::demCloud::pairForces(const scalar dt, const bool diagnose)
 }
 
 
-void Foam::demCloud::sumForces(const scalar dt, const stage what)
+template<Foam::demCloud::stage What, bool Walls>
+void Foam::demCloud::sumForces(const scalar dt)
 {
-    const bool sum = what != stage::kickDrift;
-    const bool kick = what != stage::forces;
-    const bool drift = what == stage::kickDrift || what == stage::kickKickDrift;
-    const bool twice = what == stage::kickKickDrift;
+    // The stage's steps known at compile time: a loop without their tests
+    constexpr bool sum = What != stage::kickDrift;
+    constexpr bool kick = What != stage::forces;
+    constexpr bool drift =
+        What == stage::kickDrift || What == stage::kickKickDrift;
+    constexpr bool twice = What == stage::kickKickDrift;
     // fc_ and tc_ are read at the next step's first kick (and written
     // with the state); within a step the sums go straight to the kicks
-    const bool store = what == stage::forces || what == stage::kick;
-    const bool walls = drift && wallDirs_.size();
+    constexpr bool store = What == stage::forces || What == stage::kick;
+    constexpr bool walls = drift && Walls;
     const bool fExt = !fExtZero_;
     const bool tExt = !tExtZero_;
     const scalar h = 0.5*dt;
@@ -529,6 +532,31 @@ void Foam::demCloud::sumForces(const scalar dt, const stage what)
     {
         localMaxSpeed_ = std::sqrt(maxSpeed2);
         moveBound_ += dt*localMaxSpeed_;
+    }
+}
+
+
+void Foam::demCloud::sumForces(const scalar dt, const stage what)
+{
+    const bool walls = wallDirs_.size();
+    switch (what)
+    {
+        case stage::forces:
+            sumForces<stage::forces, false>(dt);
+            break;
+        case stage::kick:
+            sumForces<stage::kick, false>(dt);
+            break;
+        case stage::kickKickDrift:
+            walls
+          ? sumForces<stage::kickKickDrift, true>(dt)
+          : sumForces<stage::kickKickDrift, false>(dt);
+            break;
+        case stage::kickDrift:
+            walls
+          ? sumForces<stage::kickDrift, true>(dt)
+          : sumForces<stage::kickDrift, false>(dt);
+            break;
     }
 }
 
