@@ -115,12 +115,12 @@ inline bool Foam::demCloud::nearWall(const label i, const scalar dt) const
 {
     // Within the largest radius plus the force range (and a margin of
     // round-off) of a wall now or at the substep's start: a superset of
-    // the particles pairForces() finds in contact with a wall.  Without
-    // walls in a direction its bounds are infinite.
+    // the particles pairForces() finds in contact with a wall.  Only the
+    // wall directions: a third of the tests in a channel.
     const point& xi = x_[i];
     const vector& Ui = U_[i];
     bool near = false;
-    for (direction d = 0; d < 3; ++d)
+    for (const label d : wallDirs_)
     {
         const scalar back = dt*mag(Ui[d]);
         near =
