@@ -120,7 +120,7 @@ def contact_time(meff, c):
 CODES = ("demFoam", "LIGGGHTS")
 BASELINE = "LIGGGHTS"
 
-FULL = {"sizes": (10000, 100000), "steps": 2400, "short_steps": 400, "reps": 3,
+FULL = {"sizes": (10000, 100000), "steps": 2400, "short_steps": 400, "reps": 5,
         "ranks": (1, 2)}
 QUICK = {"sizes": (2000,), "steps": 1000, "short_steps": 200, "reps": 3, "ranks": (1, 2)}
 
@@ -501,6 +501,16 @@ def main():
                           / results["LIGGGHTS"][k]["best repetition particle-steps per second"]
                           ["value"], "1 (ratio of the best repetitions: less sensitive to "
                                      "a busy machine, which only slows runs down)")
+    # Each repetition's two runs follow each other: their ratio sees the
+    # same state of a shared machine
+    paired = {}
+    for n in sizes:
+        for ranks in ranks_list:
+            k = "%d particles, %d ranks" % (n, ranks)
+            per_rep = [a / b for a, b in zip(est[(n, ranks, "demFoam")],
+                                             est[(n, ranks, "LIGGGHTS")])]
+            paired[k] = {"median": fig(statistics.median(per_rep), "1"),
+                         "per repetition": fig(per_rep, "1")}
     speedup = {}
     if len(ranks_list) > 1:
         r0, r1 = ranks_list[0], ranks_list[-1]
@@ -630,6 +640,7 @@ def main():
         "results": results,
         "ratio demFoam / LIGGGHTS, particle-steps per second": ratios,
         "ratio of the best repetitions (for information)": best,
+        "ratio of the two runs of each repetition (for information)": paired,
         "goal: demFoam >= 2 x LIGGGHTS per core": goal,
         "parallel speed-up": speedup,
         "same dynamics check (end of the last long run, total kinetic energy)": check,
@@ -649,8 +660,9 @@ def main():
                     code, n, ranks, r["particle-steps per second"]["value"],
                     r["particle-steps per second per core"]["value"]))
     for k, v in ratios.items():
-        print("demFoam/LIGGGHTS %s: %.3f (best repetitions %.3f)"
-              % (k, v["value"], best[k]["value"]))
+        print("demFoam/LIGGGHTS %s: %.3f (best repetitions %.3f, median of the "
+              "repetitions' ratios %.3f)"
+              % (k, v["value"], best[k]["value"], paired[k]["median"]["value"]))
     print("written %s (%.0f s)" % (os.path.relpath(output, fc.PROJECT),
                                    time.monotonic() - t_start))
 
