@@ -36,31 +36,10 @@ namespace
         return h > maxDampingNumber ? maxDampingNumber/h : 1;
     }
 
-    //- The end of a contact on a particle: force F, torque r (n x F),
-    //  damping rates cn/m, 3.5 ct/m when in contact now (else zero)
-    inline void setEnd
-    (
-        Foam::demCloud::contactEnd& e,
-        const Foam::vector& F,
-        const Foam::vector& T,
-        const bool now,
-        const Foam::scalar cn,
-        const Foam::scalar ct,
-        const Foam::scalar invM
-    )
-    {
-        e.v[0] = F.x();
-        e.v[1] = F.y();
-        e.v[2] = F.z();
-        e.v[3] = T.x();
-        e.v[4] = T.y();
-        e.v[5] = T.z();
-        e.v[6] = now ? cn*invM : 0;
-        e.v[7] = now ? 3.5*ct*invM : 0;
-    }
-
-    //- Add an end to a sum element by element: no temporary end, whose
-    //  scalar stores the vector loads of the sum could not forward from
+    //- Add the end of a contact on a particle to a sum: force F, torque
+    //  r (n x F), damping rates cn/m, 3.5 ct/m when in contact now (else
+    //  zero); element by element: no temporary end, whose scalar stores
+    //  the vector loads of the sum could not forward from
     inline void addEnd
     (
         Foam::demCloud::contactEnd& a,
@@ -359,8 +338,8 @@ void Foam::demCloud::pairForces
                 );
                 const bool now = gap < range;
                 wallP_.append(i);
-                wallEnds_.append(contactEnd());
-                setEnd
+                wallEnds_.append(contactEnd{});
+                addEnd
                 (
                     wallEnds_.last(), F, ri*(n ^ F), now, wallCn_[i],
                     wallCt_[i], invMass_[i]
