@@ -461,12 +461,10 @@ def main():
     # The cores of a VM need not be equally fast (another tenant on a
     # core's sibling): the same 1-rank run on each core, both codes
     core_speed = {}
-    if shutil.which("taskset"):
+    if shutil.which("taskset") and 1 in ranks_list:
         n = sizes[0]
         for code in CODES:
-            case = setups[n]["cases"][(code, 1)] if 1 in ranks_list else None
-            if case is None:
-                break
+            case = setups[n]["cases"][(code, 1)]
             walls = []
             for core in range(os.cpu_count()):
                 w, _, _ = timed_run(code, case, 1, steps, "core%d" % core,

@@ -642,42 +642,52 @@ void Foam::demCloud::buildLists()
         d.ct = ctLast;
     };
 
-    for (label p = 0; p < nPairs; ++p)
+    // A pair of owned particle i and partner j (radius, mass, inverse
+    // mass, fixed?); the force goes to j if toJ; share: of the count
+    auto setPair = [&]
+    (
+        pairData& d,
+        scalar& cut,
+        const label i,
+        const scalar rj,
+        const scalar mj,
+        const scalar invMj,
+        const bool fixedJ,
+        const bool toJ,
+        const scalar share
+    )
     {
-        const label i = pairA[p];
-        const label j = pairB[p];
         const scalar mi = mass_[i];
-        const scalar mj = mass_[j];
-        pairCut_[p] = (radius_[i] + radius_[j] + range)*margin;
-        pairData& d = pairData_[p];
+        cut = (radius_[i] + rj + range)*margin;
         d.toI = !fixed_[i];
-        d.toJ = !fixed_[j];
-        d.mEff = fixed_[i] ? mj : fixed_[j] ? mi : mi*mj/(mi + mj);
+        d.toJ = toJ;
+        d.mEff = fixed_[i] ? mj : fixedJ ? mi : mi*mj/(mi + mj);
         damping(d);
         d.ri = radius_[i];
-        d.rj = radius_[j];
+        d.rj = rj;
         d.invMi = invMass_[i];
-        d.invMj = invMass_[j];
-        d.share = 1;
+        d.invMj = invMj;
+        d.share = share;
+    };
+    for (label p = 0; p < nPairs; ++p)
+    {
+        const label j = pairB[p];
+        setPair
+        (
+            pairData_[p], pairCut_[p], pairA[p], radius_[j], mass_[j],
+            invMass_[j], fixed_[j], !fixed_[j], 1
+        );
     }
     for (label p = 0; p < nGhostPairs; ++p)
     {
-        const label i = ghostI[p];
+        // (i is mobile); shared with the ghost's owner unless the ghost
+        // is fixed
         const label g = ghostG[p];
-        const scalar mi = mass_[i];
-        const scalar mg = gMass_[g];
-        ghostPairCut_[p] = (radius_[i] + gRadius_[g] + range)*margin;
-        pairData& d = ghostPairData_[p];
-        d.toI = true;
-        d.toJ = false;
-        d.mEff = gFixed_[g] ? mi : mi*mg/(mi + mg);
-        damping(d);
-        d.ri = radius_[i];
-        d.rj = gRadius_[g];
-        d.invMi = invMass_[i];
-        d.invMj = 0;
-        // Shared with the ghost's owner unless the ghost is fixed
-        d.share = gFixed_[g] ? 1 : 0.5;
+        setPair
+        (
+            ghostPairData_[p], ghostPairCut_[p], ghostI[p], gRadius_[g],
+            gMass_[g], 0, gFixed_[g], false, gFixed_[g] ? 1 : 0.5
+        );
     }
 
     // No contact sums yet
