@@ -4,7 +4,6 @@ solid fraction, penetration; the bounds live in the tutorial's validate),
 both runs give the same 5000-particle bed to the last bit, and Allclean
 restores the case."""
 import os
-import shutil
 import subprocess
 import sys
 
@@ -20,8 +19,7 @@ def main():
     beds = []
     for mode in ([], ["-parallel"]):
         case = os.path.join(fc.WORK, "tutorial-bedSettle" + "".join(mode))
-        shutil.rmtree(case, ignore_errors=True)
-        shutil.copytree(SOURCE, case)
+        own = fc.copy_tutorial(SOURCE, case)
         proc = subprocess.run(["./Allrun"] + mode, cwd=case, stdout=subprocess.PIPE,
                               stderr=subprocess.STDOUT, text=True)
         print("  ./Allrun %s:\n    %s" % (" ".join(mode),
@@ -33,7 +31,7 @@ def main():
         beds.append(dc.state(case, "0") if proc.returncode == 0 else None)
         subprocess.run(["./Allclean"], cwd=case)
         left = sorted(os.listdir(case))
-        check.that(left == sorted(os.listdir(SOURCE)), "Allclean restores the case (%s)" % left)
+        check.that(left == own, "Allclean restores the case (%s)" % left)
     check.that(beds[0] is not None and beds[0] == beds[1],
                "serial and 2-rank beds identical (%d particles)" % len(beds[0] or []))
     check.done()

@@ -22,6 +22,24 @@ HEADER = """FoamFile
 """
 
 
+def copy_tutorial(source, case):
+    """Copy a tutorial's own files (those git tracks; all of them outside a
+    checkout) to case, leaving out the results of a run in the source (the
+    README's demo runs there); return their top-level names, sorted: what
+    Allclean must leave."""
+    shutil.rmtree(case, ignore_errors=True)
+    r = subprocess.run(["git", "ls-files", "."], cwd=source, stdout=subprocess.PIPE,
+                       stderr=subprocess.DEVNULL, text=True)
+    files = r.stdout.split() if r.returncode == 0 and r.stdout.strip() else None
+    if files is None:
+        shutil.copytree(source, case)
+        return sorted(os.listdir(source))
+    for f in files:
+        os.makedirs(os.path.join(case, os.path.dirname(f)), exist_ok=True)
+        shutil.copy2(os.path.join(source, f), os.path.join(case, f))
+    return sorted({f.split("/")[0] for f in files})
+
+
 def write(case, rel, body, cls="dictionary"):
     path = os.path.join(case, rel)
     os.makedirs(os.path.dirname(path), exist_ok=True)

@@ -2,7 +2,6 @@
 regression script passes: plane-averaged profile and driving gradient against
 laminar Poiseuille flow (the bounds live in the tutorial's validate)."""
 import os
-import shutil
 import subprocess
 import sys
 
@@ -16,8 +15,7 @@ def main():
     check = fc.Check("LC1channel")
     for mode in ([], ["-parallel"]):
         case = os.path.join(fc.WORK, "tutorial-LC1channel" + "".join(mode))
-        shutil.rmtree(case, ignore_errors=True)
-        shutil.copytree(SOURCE, case)
+        own = fc.copy_tutorial(SOURCE, case)
         proc = subprocess.run(["./Allrun"] + mode, cwd=case, stdout=subprocess.PIPE,
                               stderr=subprocess.STDOUT, text=True)
         print("  ./Allrun %s:\n    %s" % (" ".join(mode), proc.stdout.strip().replace("\n", "\n    ")))
@@ -27,7 +25,7 @@ def main():
                    "Allrun %s: validation.json written" % " ".join(mode))
         subprocess.run(["./Allclean"], cwd=case)
         left = sorted(os.listdir(case))
-        check.that(left == sorted(os.listdir(SOURCE)), "Allclean restores the case (%s)" % left)
+        check.that(left == own, "Allclean restores the case (%s)" % left)
     check.done()
 
 
