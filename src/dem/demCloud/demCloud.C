@@ -124,16 +124,16 @@ void Foam::demCloud::makeContactModel(const scalar dMax)
     contact_ = contactModel::New(dict_, ref);
     gEff_ = (rho/rhoP_)*g_;
     rMax_ = 0.5*dMax;
-    for (direction d = 0; d < 3; ++d)
-    {
-        const scalar reach =
-            rMax_ + contact_->range()
-          + 1e-9*(mag(lo_[d]) + mag(hi_[d]) + rMax_ + contact_->range());
-        wallLo_[d] = periodic_[d] ? -GREAT : lo_[d] + reach;
-        wallHi_[d] = periodic_[d] ? GREAT : hi_[d] - reach;
-    }
     skin_ = 0.1*dMax;
     cutoff_ = dMax + contact_->range() + skin_;
+    for (direction d = 0; d < 3; ++d)
+    {
+        // Until the next rebuild a particle moves less than half the skin
+        const scalar reach = rMax_ + contact_->range() + 0.5*skin_;
+        const scalar margin = 1e-9*(mag(lo_[d]) + mag(hi_[d]) + reach);
+        wallLo_[d] = periodic_[d] ? -GREAT : lo_[d] + reach + margin;
+        wallHi_[d] = periodic_[d] ? GREAT : hi_[d] - reach - margin;
+    }
 
     // The key grid over the domain, and its cells over this processor's box
     const label me = Pstream::myProcNo();

@@ -332,8 +332,8 @@ private:
             //  keys (reset when summed)
             List<contactEnd> acc_;
 
-            //- Mobile particles in reach of a wall now or at the substep's
-            //  start (found at the drift), in storage order
+            //- Mobile particles that may touch a wall before the next
+            //  rebuild, in storage order
             DynamicList<label> wallCandidates_;
 
             //- Wall contacts of this substep in storage order of their
@@ -370,8 +370,9 @@ private:
             //- Largest radius of all particles
             scalar rMax_;
 
-            //- A particle whose centre lies below wallLo_ or above wallHi_
-            //  may touch a wall (-inf and inf in periodic directions)
+            //- A particle whose centre lay below wallLo_ or above wallHi_
+            //  at the last rebuild may touch a wall before the next (-inf
+            //  and inf in periodic directions)
             vector wallLo_;
             vector wallHi_;
 
@@ -484,19 +485,15 @@ private:
         //- Sum each particle's contacts into fc_, tc_, dampN_, dampT_
         //  (fc_, tc_ only where they are needed later: not before a
         //  kickKickDrift), then the kicks and the drift of the stage; a
-        //  drift also finds the wall candidates and the largest speed
+        //  drift also finds the largest speed
         void sumForces(const scalar dt, const stage what);
 
-        //- sumForces of a stage, with or without walls
-        template<stage What, bool Walls>
+        //- sumForces of a stage
+        template<stage What>
         void sumForces(const scalar dt);
 
-        //- Is particle i possibly in reach of a wall now or at the
-        //  substep's start? (wallLo_, wallHi_)
-        inline bool nearWall(const label i, const scalar dt) const;
-
-        //- Find the wall candidates
-        void findWallCandidates(const scalar dt);
+        //- Find the wall candidates (wallLo_, wallHi_ at the build)
+        void findWallCandidates();
 
         //- fExtZero_ and tExtZero_
         void setExternal();

@@ -90,38 +90,26 @@ namespace
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
-inline bool Foam::demCloud::nearWall(const label i, const scalar dt) const
+void Foam::demCloud::findWallCandidates()
 {
-    // Within the largest radius plus the force range (and a margin of
-    // round-off) of a wall now or at the substep's start: a superset of
-    // the particles pairForces() finds in contact with a wall.  Only the
-    // wall directions: a third of the tests in a channel.
-    const point& xi = x_[i];
-    const vector& Ui = U_[i];
-    bool near = false;
-    for (const label d : wallDirs_)
-    {
-        const scalar back = dt*mag(Ui[d]);
-        near =
-            near
-          | (xi[d] - back < wallLo_[d])
-          | (xi[d] + back > wallHi_[d]);
-    }
-    return near;
-}
-
-
-void Foam::demCloud::findWallCandidates(const scalar dt)
-{
+    // Within the largest radius plus the force range plus half the skin
+    // (and a margin of round-off) of a wall at the build: a superset of the
+    // particles pairForces() finds in contact with a wall until the next
+    // rebuild.  Only the wall directions: a third of the tests in a channel.
     wallCandidates_.clear();
-    if (wallDirs_.size())
+    forAll(xBuild_, i)
     {
-        forAll(x_, i)
+        bool near = false;
+        for (const label d : wallDirs_)
         {
-            if (!fixed_[i] && nearWall(i, dt))
-            {
-                wallCandidates_.append(i);
-            }
+            near =
+                near
+              | (xBuild_[i][d] < wallLo_[d])
+              | (xBuild_[i][d] > wallHi_[d]);
+        }
+        if (near && !fixed_[i])
+        {
+            wallCandidates_.append(i);
         }
     }
 }
@@ -372,7 +360,7 @@ void Foam::demCloud::pairForces(const scalar dt, const bool diagnose)
 }
 
 
-template<Foam::demCloud::stage What, bool Walls>
+template<Foam::demCloud::stage What>
 void Foam::demCloud::sumForces(const scalar dt)
 {
     // The stage's steps known at compile time: a loop without their tests
@@ -384,15 +372,10 @@ void Foam::demCloud::sumForces(const scalar dt)
     // fc_ and tc_ are read at the next step's first kick (and written
     // with the state); within a step the sums go straight to the kicks
     constexpr bool store = What == stage::forces || What == stage::kick;
-    constexpr bool walls = drift && Walls;
     const bool fExt = !fExtZero_;
     const bool tExt = !tExtZero_;
     const scalar h = 0.5*dt;
 
-    if (drift)
-    {
-        wallCandidates_.clear();
-    }
     scalar maxSpeed2 = 0;
     label w = 0;
     const label nWall = wallP_.size();
@@ -501,10 +484,6 @@ void Foam::demCloud::sumForces(const scalar dt)
         cs.Up = U + dU;
         cs.omegaP = omega + dW;
         maxSpeed2 = max(maxSpeed2, magSqr(U));
-        if (walls && nearWall(i, dt))
-        {
-            wallCandidates_.append(i);
-        }
     }
 
     if (drift)
@@ -517,24 +496,19 @@ void Foam::demCloud::sumForces(const scalar dt)
 
 void Foam::demCloud::sumForces(const scalar dt, const stage what)
 {
-    const bool walls = wallDirs_.size();
     switch (what)
     {
         case stage::forces:
-            sumForces<stage::forces, false>(dt);
+            sumForces<stage::forces>(dt);
             break;
         case stage::kick:
-            sumForces<stage::kick, false>(dt);
+            sumForces<stage::kick>(dt);
             break;
         case stage::kickKickDrift:
-            walls
-          ? sumForces<stage::kickKickDrift, true>(dt)
-          : sumForces<stage::kickKickDrift, false>(dt);
+            sumForces<stage::kickKickDrift>(dt);
             break;
         case stage::kickDrift:
-            walls
-          ? sumForces<stage::kickDrift, true>(dt)
-          : sumForces<stage::kickDrift, false>(dt);
+            sumForces<stage::kickDrift>(dt);
             break;
     }
 }
@@ -542,7 +516,6 @@ void Foam::demCloud::sumForces(const scalar dt, const stage what)
 
 void Foam::demCloud::contactForces()
 {
-    findWallCandidates(0);
     pairForces(0, true);
     sumForces(0, stage::forces);
 }

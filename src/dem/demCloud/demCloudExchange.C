@@ -730,7 +730,7 @@ void Foam::demCloud::rebuild()
     buildLists();
     xBuild_ = x_;
     moveBound_ = 0;
-    findWallCandidates(dt_);
+    findWallCandidates();
     ++nRebuilds_;
 }
 
