@@ -6,7 +6,9 @@ exchange ghosts across the processor and periodic boundaries; split in y
 the falling particles migrate from the upper to the lower processor.
 After reconstructPar every field of every particle (sorted by id) equals
 the serial run exactly.  Both then restart from their last time (the
-2-rank run from its decomposed state) and stay identical.
+2-rank run from its decomposed state) and stay identical.  A serial run with
+'vectorise no' (the scalar contact loop for every pair instead of the AVX2
+kernel, where the CPU has AVX2) equals the serial run exactly too.
 """
 import os
 import sys
@@ -18,7 +20,7 @@ fc = dc.fc
 L, N, T = (8.0, 16.0, 8.0), 400, 8.0
 
 
-def case(name, decompose=None):
+def case(name, decompose=None, extra=""):
     init = """initialParticles
 {
     type random;
@@ -26,7 +28,7 @@ def case(name, decompose=None):
 }
 """ % N
     props = dc.properties("forceRange 0.1; knByWeight 17000; epsD 0.3; muC 0.4;", init,
-                          rhoP=2.5, rhoF=1.0, g=(0, -1.0, 0), buoyancy="yes")
+                          rhoP=2.5, rhoF=1.0, g=(0, -1.0, 0), buoyancy="yes", extra=extra)
     return dc.case(name, (8, 16, 8), L, props, T, 0.05, writeInterval=T, decompose=decompose)
 
 
@@ -48,6 +50,14 @@ def main():
     fc.run(serial, ["demFoam"], "demFoam")
     ref = dc.state(serial, fc.latest_time(serial))
     check.that(len(ref) == N, "serial: %d particles" % len(ref))
+
+    scalar = case("parallel-scalar", extra="vectorise no;")
+    fc.run(scalar, ["demFoam"], "demFoam")
+    avx2 = "avx2" in open("/proc/cpuinfo").read() if os.path.exists("/proc/cpuinfo") else False
+    print("  serial run with the scalar contact loop (this CPU %s AVX2)"
+          % ("has" if avx2 else "has no"))
+    check.that(dc.state(scalar, fc.latest_time(scalar)) == ref,
+               "vectorise no: identical to the serial run")
 
     for parts in ((2, 1, 1), (1, 2, 1)):
         tag = "%d%d%d" % parts

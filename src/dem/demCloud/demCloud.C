@@ -24,7 +24,7 @@ void Foam::demCloud::readDict()
         dict_,
         {
             "rhoP", "rhoF", "g", "buoyancy", "nSubSteps",
-            "substepsPerContact", "holdAll", "contactModel",
+            "substepsPerContact", "holdAll", "vectorise", "contactModel",
             contactModel::modelType(dict_) + "Coeffs",
             "initialParticles", "settle"
         }
@@ -41,6 +41,7 @@ void Foam::demCloud::readDict()
     g_ = dict_.get<vector>("g");
     buoyancy_ = checkedInput::getSwitch(dict_, "buoyancy");
     holdAll_ = checkedInput::getSwitchOrDefault(dict_, "holdAll", false);
+    vectorise_ = checkedInput::getSwitchOrDefault(dict_, "vectorise", true);
     substepsPerContact_ =
         checkedInput::getOrDefault<scalar>(dict_, "substepsPerContact", 10, 1, inf);
 
@@ -292,6 +293,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     g_(Zero),
     buoyancy_(false),
     holdAll_(false),
+    vectorise_(true),
     nSubSteps_(0),
     substepsPerContact_(10),
     lo_(grid_.origin()),

@@ -60,6 +60,8 @@ Usage
     nSubSteps       auto;           // substeps per step: auto or [1, inf)
     substepsPerContact 10;          // with auto: [1, inf), default 10
     holdAll         no;             // optional: hold every particle fixed
+    vectorise       yes;            // optional: the AVX2 contact kernel
+                                    // where the CPU has it (same results)
 
     contactModel    linearSpringDashpot;
     linearSpringDashpotCoeffs
@@ -199,6 +201,10 @@ private:
             vector g_;
             bool buoyancy_;
             bool holdAll_;
+
+            //- Contacts by the vector kernel (demCloudContactKernel.H)
+            //  where the CPU has it
+            bool vectorise_;
 
             //- Substeps per step; 0: derived from the contact duration
             label nSubSteps_;

@@ -24,6 +24,7 @@
 
 #include "demCloud.H"
 #include "linearSpringDashpot.H"
+#include "demCloudContactKernel.H"
 
 namespace
 {
@@ -84,6 +85,29 @@ namespace
             return before ? Foam::min(g, range*(1 - 1e-15)) : Foam::max(g, range);
         }
         return before ? -range : 2*range;
+    }
+
+    //- The law's coefficients for the vector kernel: the built-in law only
+    inline bool kernelLaw
+    (
+        const Foam::contactModels::linearSpringDashpot& law,
+        Foam::scalar& kn,
+        Foam::scalar& muC
+    )
+    {
+        kn = law.kn();
+        muC = law.muC();
+        return true;
+    }
+
+    inline bool kernelLaw
+    (
+        const Foam::contactModel&,
+        Foam::scalar&,
+        Foam::scalar&
+    )
+    {
+        return false;
     }
 }
 
@@ -204,15 +228,81 @@ void Foam::demCloud::pairForces
         );
         add(i, j, d, gap, n, F);
     };
+    // With the vector kernel the pairs go in fours, their sums added lane
+    // after lane in the order of the pairs (the rest: the scalar contact)
+    scalar kn = 0, muC = 0;
+    const bool batched =
+        vectorise_ && !diagnose && kernelLaw(law, kn, muC)
+     && demKernel::cpuHasAvx2();
+    demKernel::contactJob jobs[4];
+    label nJobs = 0;
+    auto flush = [&]()
+    {
+        #ifdef DEM_CONTACT_KERNEL
+        demKernel::kernelOut out;
+        demKernel::contactKernel
+        (
+            jobs, x_.cdata(), U_.cdata(), cs_.cdata(), dt, range, kn, muC, out
+        );
+        for (label l = 0; l < 4; ++l)
+        {
+            if ((out.active >> l) & 1)
+            {
+                const demKernel::contactJob& b = jobs[l];
+                const pairData& d = *b.d;
+                const bool now = (out.now >> l) & 1;
+                const vector F(out.F[0][l], out.F[1][l], out.F[2][l]);
+                if (d.toI)
+                {
+                    const vector T(out.Ti[0][l], out.Ti[1][l], out.Ti[2][l]);
+                    addEnd(acc_[b.i], F, T, now, d.cn, d.ct, d.invMi);
+                }
+                if (d.toJ)
+                {
+                    const vector T(out.Tj[0][l], out.Tj[1][l], out.Tj[2][l]);
+                    addEnd(acc_[b.j], -F, T, now, d.cn, d.ct, d.invMj);
+                }
+            }
+        }
+        #endif
+        nJobs = 0;
+    };
     auto ownedPair = [&](const label p)
     {
         const label j = pairJ_[p];
-        contact(pairI_[p], j, x_[j], U_[j], cs_[j], pairData_[p]);
+        if (batched)
+        {
+            jobs[nJobs++] =
+                {&x_[j], &U_[j], &cs_[j], &pairData_[p], pairI_[p], j};
+            if (nJobs == 4)
+            {
+                flush();
+            }
+        }
+        else
+        {
+            contact(pairI_[p], j, x_[j], U_[j], cs_[j], pairData_[p]);
+        }
     };
     auto ghostPair = [&](const label p)
     {
         const label g = ghostPairG_[p];
-        contact(ghostPairI_[p], -1, gX_[g], gUh_[g], gCs_[g], ghostPairData_[p]);
+        if (batched)
+        {
+            jobs[nJobs++] =
+            {
+                &gX_[g], &gUh_[g], &gCs_[g], &ghostPairData_[p],
+                ghostPairI_[p], -1
+            };
+            if (nJobs == 4)
+            {
+                flush();
+            }
+        }
+        else
+        {
+            contact(ghostPairI_[p], -1, gX_[g], gUh_[g], gCs_[g], ghostPairData_[p]);
+        }
     };
 
     // The surfaces were at the substep's start at most the relative
@@ -284,6 +374,11 @@ void Foam::demCloud::pairForces
     while (gNext < nGc)
     {
         ghostPair(gCand[gNext++]);
+    }
+    for (label k = 0; k < nJobs; ++k)
+    {
+        const demKernel::contactJob& b = jobs[k];
+        contact(b.i, b.j, *b.xj, *b.Uj, *b.cj, *b.d);
     }
 
     // Walls: the domain bounds of non-periodic directions, in the order

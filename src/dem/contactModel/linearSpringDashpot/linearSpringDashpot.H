@@ -216,6 +216,18 @@ public:
 
         virtual void writeInfo(Ostream& os) const;
 
+        //- Normal stiffness [N/m] and friction coefficient (for the
+        //  cloud's vector kernel)
+        scalar kn() const
+        {
+            return kn_;
+        }
+
+        scalar muC() const
+        {
+            return muC_;
+        }
+
         using contactModel::pairForce;
 
         //- The substep force of a pair with its dashpots cn, ct given
