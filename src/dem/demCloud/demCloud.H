@@ -297,6 +297,10 @@ private:
             //  periodic images at its own place); size nProcs + 1
             labelList ghostStart_;
 
+            //- Ghosts each processor sent at the selection (before only
+            //  those in ghost pairs were kept)
+            labelList nGhostsFrom_;
+
             //- Particles (and periodic images) sent as ghosts to each
             //  processor, this one included
             labelListList sendIdx_;
@@ -456,6 +460,10 @@ private:
 
         //- Neighbour lists of the owned particles
         void buildLists();
+
+        //- Keep only the ghosts in ghost pairs, here and in their
+        //  senders' lists: the refresh every substep sends no others
+        void keepUsedGhosts();
 
         //- Wrap, migrate, sort, select ghosts, build the lists
         void rebuild();

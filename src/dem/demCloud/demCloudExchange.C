@@ -343,6 +343,11 @@ void Foam::demCloud::selectGhosts()
         }
     }
     ghostStart_[nProcs] = gKey_.size();
+    nGhostsFrom_.setSize(nProcs);
+    forAll(nGhostsFrom_, proci)
+    {
+        nGhostsFrom_[proci] = ghostStart_[proci + 1] - ghostStart_[proci];
+    }
 
     // gD becomes the radii
     const label n = gKey_.size();
@@ -702,6 +707,90 @@ void Foam::demCloud::buildLists()
 }
 
 
+void Foam::demCloud::keepUsedGhosts()
+{
+    // The ghosts in some ghost pair (about half of those within reach of
+    // the box), in their order, with their state of this substep
+    const label nGhosts = gX_.size();
+    labelList newIndex(nGhosts, -1);
+    for (const label g : ghostPairG_)
+    {
+        newIndex[g] = 0;
+    }
+    const label me = Pstream::myProcNo();
+    const label nProcs = Pstream::nProcs();
+    labelListList usedK(nProcs);
+    label n = 0;
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        const label g0 = ghostStart_[proci];
+        const label g1 = ghostStart_[proci + 1];
+        ghostStart_[proci] = n;
+        DynamicList<label> k;
+        for (label g = g0; g < g1; ++g)
+        {
+            if (newIndex[g] == 0)
+            {
+                k.append(g - g0);
+                gKey_[n] = gKey_[g];
+                gRadius_[n] = gRadius_[g];
+                gMass_[n] = gMass_[g];
+                gFixed_[n] = gFixed_[g];
+                gX_[n] = gX_[g];
+                gUh_[n] = gUh_[g];
+                gCs_[n] = gCs_[g];
+                newIndex[g] = n++;
+            }
+        }
+        usedK[proci].transfer(k);
+    }
+    ghostStart_[nProcs] = n;
+    gKey_.setSize(n);
+    gRadius_.setSize(n);
+    gMass_.setSize(n);
+    gFixed_.setSize(n);
+    gX_.setSize(n);
+    gUh_.setSize(n);
+    gCs_.setSize(n);
+    for (label& g : ghostPairG_)
+    {
+        g = newIndex[g];
+    }
+
+    // Each sender keeps what its receiver uses
+    auto keep = [&](const label proci, const labelList& k)
+    {
+        sendIdx_[proci] = labelList(UIndirectList<label>(sendIdx_[proci], k));
+        sendImage_[proci] =
+            List<labelVector>(UIndirectList<labelVector>(sendImage_[proci], k));
+    };
+    keep(me, usedK[me]);
+    if (Pstream::parRun())
+    {
+        PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+        for (label proci = 0; proci < nProcs; ++proci)
+        {
+            // From every processor that sent ghosts (its block may be
+            // empty now, but it waits for the answer)
+            if (proci != me && nGhostsFrom_[proci])
+            {
+                UOPstream os(proci, pBufs);
+                os  << usedK[proci];
+            }
+        }
+        pBufs.finishedSends();
+        for (label proci = 0; proci < nProcs; ++proci)
+        {
+            if (proci != me && sendIdx_[proci].size())
+            {
+                UIPstream is(proci, pBufs);
+                keep(proci, labelList(is));
+            }
+        }
+    }
+}
+
+
 void Foam::demCloud::rebuild()
 {
     // Wrap into the domain (only here, so that images stay consistent)
@@ -728,6 +817,7 @@ void Foam::demCloud::rebuild()
     selectGhosts();
     updateGhosts();
     buildLists();
+    keepUsedGhosts();
     xBuild_ = x_;
     moveBound_ = 0;
     findWallCandidates();
