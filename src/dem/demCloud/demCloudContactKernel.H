@@ -10,8 +10,10 @@ Description
     are computed when a lane needs them.  Denominators of lanes not
     selected are replaced by 1: floating-point traps stay quiet.
 
-    The far ends come through pointers (owned or ghost); the sums are added
-    afterwards by the caller, lane after lane, in the order of the pairs.
+    The far ends come through pointers (owned or ghost).  Each contact's
+    ends are added to the sums of its mobile owned particles, lane after
+    lane in the order of the pairs, as the scalar loop adds them: the same
+    sums in the same order, eight components as two vector additions.
 
     Used only where the CPU has AVX2 (cpuHasAvx2()) and demCloud's
     'vectorise' is on; otherwise the scalar loop does every pair.
@@ -19,9 +21,7 @@ Description
 Usage
     \verbatim
     contactJob job[4] = ...;
-    kernelOut out;
-    contactKernel(job, x, U, cs, dt, range, kn, muC, out);
-    // lane l in contact now or at the substep's start: (out.active >> l) & 1
+    contactKernel(job, x, U, cs, acc, dt, range, kn, muC);
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
@@ -56,18 +56,6 @@ struct contactJob
     label j;
 };
 
-//- The kernel's results per lane: force on i, torques on i and j, and
-//  bit masks of the lanes in reach (now or at the substep's start) and in
-//  contact now
-struct kernelOut
-{
-    double F[3][4];
-    double Ti[3][4];
-    double Tj[3][4];
-    int active;
-    int now;
-};
-
 //- Does this CPU run the kernel?
 inline bool cpuHasAvx2()
 {
@@ -91,8 +79,15 @@ static_assert
 static_assert
 (
     offsetof(demCloud::pairData, rj)
- == offsetof(demCloud::pairData, cn) + 3*sizeof(double),
-    "pairData: cn, ct, ri, rj consecutive"
+ == offsetof(demCloud::pairData, cn) + 3*sizeof(double)
+ && offsetof(demCloud::pairData, invMj)
+ == offsetof(demCloud::pairData, invMi) + sizeof(double),
+    "pairData: cn, ct, ri, rj and invMi, invMj consecutive"
+);
+static_assert
+(
+    sizeof(demCloud::contactEnd) == 8*sizeof(double),
+    "contactEnd: eight doubles"
 );
 
 #define DEM_AVX2 __attribute__((target("avx2"), always_inline)) static inline
@@ -141,6 +136,27 @@ DEM_AVX2 void rows4(const double* const p[4], v4 c[4])
         _mm256_loadu_pd(p[0]), _mm256_loadu_pd(p[1]),
         _mm256_loadu_pd(p[2]), _mm256_loadu_pd(p[3]), c
     );
+}
+
+//- Columns of four rows of two doubles from p[l] (masked loads)
+DEM_AVX2 void rows2(const double* const p[4], v4 c[2])
+{
+    const __m256i m = _mm256_set_epi64x(0, 0, -1, -1);
+    v4 t[4];
+    transpose
+    (
+        _mm256_maskload_pd(p[0], m), _mm256_maskload_pd(p[1], m),
+        _mm256_maskload_pd(p[2], m), _mm256_maskload_pd(p[3], m), t
+    );
+    c[0] = t[0];
+    c[1] = t[1];
+}
+
+//- Add a contact's end (two rows of four) to a sum
+DEM_AVX2 void addEnd(double* a, const v4 lo, const v4 hi)
+{
+    _mm256_storeu_pd(a, add(_mm256_loadu_pd(a), lo));
+    _mm256_storeu_pd(a + 4, add(_mm256_loadu_pd(a + 4), hi));
 }
 
 //- Components of four vectors (masked loads: none reads past a vector)
@@ -230,8 +246,8 @@ DEM_AVX2 void law
 }
 
 
-//- The contact forces and torques of four pairs (demCloud::pairForces's
-//  contact, without the sums)
+//- The contacts of four pairs added to the sums (demCloud::pairForces's
+//  contact and add)
 __attribute__((target("avx2")))
 static void contactKernel
 (
@@ -239,11 +255,11 @@ static void contactKernel
     const vector* x,
     const vector* U,
     const demCloud::contactState* cs,
+    demCloud::contactEnd* acc,
     const double dtS,
     const double rangeS,
     const double knS,
-    const double muCS,
-    kernelOut& out
+    const double muCS
 )
 {
     const v4 dt = dup(dtS);
@@ -251,7 +267,7 @@ static void contactKernel
 
     // The ends' states, the pair's data
     v4 xi[3], Ui[3], xj[3], Uj[3];
-    v4 ci0[4], ci1[4], cj0[4], cj1[4], d[4];
+    v4 ci0[4], ci1[4], cj0[4], cj1[4], d[4], invM[2];
     {
         const vector* pxi[4];
         const vector* pUi[4];
@@ -262,6 +278,7 @@ static void contactKernel
         const double* pcj0[4];
         const double* pcj1[4];
         const double* pd[4];
+        const double* pm[4];
         for (int l = 0; l < 4; ++l)
         {
             const contactJob& b = job[l];
@@ -274,6 +291,7 @@ static void contactKernel
             pcj0[l] = b.cj->Up.cdata();
             pcj1[l] = pcj0[l] + 4;
             pd[l] = &b.d->cn;
+            pm[l] = &b.d->invMi;
         }
         rows3(pxi, xi);
         rows3(pUi, Ui);
@@ -284,6 +302,7 @@ static void contactKernel
         rows4(pcj0, cj0);
         rows4(pcj1, cj1);
         rows4(pd, d);
+        rows2(pm, invM);
     }
     const v4 cn = d[0];
     const v4 ct = d[1];
@@ -321,10 +340,8 @@ static void contactKernel
         gapOld = select(crossing, exact, gapOld);
     }
     const v4 before = lt(gapOld, range);
-    const v4 active = bor(now, before);
-    out.active = lanes(active);
-    out.now = lanes(now);
-    if (!out.active)
+    const int active = lanes(bor(now, before));
+    if (!active)
     {
         return;
     }
@@ -376,14 +393,42 @@ static void contactKernel
         }
     }
 
-    // Torques: r (n x F) on each end
+    // The ends: force, torque r (n x F), damping rates cn/m and 3.5 ct/m
+    // when in contact now, as rows per lane
     v4 G[3];
     cross(n, F, G);
-    for (int k = 0; k < 3; ++k)
+    const v4 ct35 = mul(dup(3.5), ct);
+    v4 endI0[4], endI1[4], endJ0[4], endJ1[4];
+    transpose(F[0], F[1], F[2], mul(ri, G[0]), endI0);
+    transpose
+    (
+        mul(ri, G[1]), mul(ri, G[2]),
+        select(now, mul(cn, invM[0]), zero),
+        select(now, mul(ct35, invM[0]), zero),
+        endI1
+    );
+    transpose(neg(F[0]), neg(F[1]), neg(F[2]), mul(rj, G[0]), endJ0);
+    transpose
+    (
+        mul(rj, G[1]), mul(rj, G[2]),
+        select(now, mul(cn, invM[1]), zero),
+        select(now, mul(ct35, invM[1]), zero),
+        endJ1
+    );
+    for (int l = 0; l < 4; ++l)
     {
-        _mm256_storeu_pd(out.F[k], F[k]);
-        _mm256_storeu_pd(out.Ti[k], mul(ri, G[k]));
-        _mm256_storeu_pd(out.Tj[k], mul(rj, G[k]));
+        if ((active >> l) & 1)
+        {
+            const contactJob& b = job[l];
+            if (b.d->toI)
+            {
+                addEnd(acc[b.i].v, endI0[l], endI1[l]);
+            }
+            if (b.d->toJ)
+            {
+                addEnd(acc[b.j].v, endJ0[l], endJ1[l]);
+            }
+        }
     }
 }
 

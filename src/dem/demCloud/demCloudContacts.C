@@ -239,31 +239,11 @@ void Foam::demCloud::pairForces
     auto flush = [&]()
     {
         #ifdef DEM_CONTACT_KERNEL
-        demKernel::kernelOut out;
         demKernel::contactKernel
         (
-            jobs, x_.cdata(), U_.cdata(), cs_.cdata(), dt, range, kn, muC, out
+            jobs, x_.cdata(), U_.cdata(), cs_.cdata(), acc_.data(), dt, range,
+            kn, muC
         );
-        for (label l = 0; l < 4; ++l)
-        {
-            if ((out.active >> l) & 1)
-            {
-                const demKernel::contactJob& b = jobs[l];
-                const pairData& d = *b.d;
-                const bool now = (out.now >> l) & 1;
-                const vector F(out.F[0][l], out.F[1][l], out.F[2][l]);
-                if (d.toI)
-                {
-                    const vector T(out.Ti[0][l], out.Ti[1][l], out.Ti[2][l]);
-                    addEnd(acc_[b.i], F, T, now, d.cn, d.ct, d.invMi);
-                }
-                if (d.toJ)
-                {
-                    const vector T(out.Tj[0][l], out.Tj[1][l], out.Tj[2][l]);
-                    addEnd(acc_[b.j], -F, T, now, d.cn, d.ct, d.invMj);
-                }
-            }
-        }
         #endif
         nJobs = 0;
     };
