@@ -185,6 +185,7 @@ namespace
 
 void Foam::demCloud::subset(const labelUList& keep)
 {
+    const bool keys = key_.size() == size();
     permute(id_, keep, scratchL_);
     permute(d_, keep, scratchS_);
     permute(x_, keep, scratchV_);
@@ -196,15 +197,21 @@ void Foam::demCloud::subset(const labelUList& keep)
     permute(fc_, keep, scratchV_);
     permute(tc_, keep, scratchV_);
     permute(cs_, keep, scratchC_);
-    if (key_.size() == keep.size())
+    if (keys)
     {
         permute(key_, keep, scratchK_);
     }
-    setDerived();
+    // The derived values move with their particles (cheaper than anew)
+    scalarField* derived[6] =
+        {&radius_, &mass_, &invMass_, &invInertia_, &wallCn_, &wallCt_};
+    for (scalarField* f : derived)
+    {
+        permute(*f, keep, scratchS_);
+    }
 }
 
 
-void Foam::demCloud::setDerived()
+void Foam::demCloud::setDerived(const label start)
 {
     const label n = size();
     radius_.setSize(n);
@@ -213,7 +220,7 @@ void Foam::demCloud::setDerived()
     invInertia_.setSize(n);
     wallCn_.setSize(n);
     wallCt_.setSize(n);
-    forAll(d_, i)
+    for (label i = start; i < n; ++i)
     {
         contact_->damping(mass(i), wallCn_[i], wallCt_[i]);
         radius_[i] = 0.5*d_[i];

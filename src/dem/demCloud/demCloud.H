@@ -358,6 +358,10 @@ private:
             labelList pairStart_;
             DynamicList<label> pairScratch_;
             labelList order_;
+
+            //- The particles staying here at the migration (and those
+            //  arriving), for the sort to keep
+            DynamicList<label> kept_;
             List<sortKey> scratchK_;
             List<vector> scratchV_;
             List<scalar> scratchS_;
@@ -426,8 +430,9 @@ private:
         //- Keep the particles listed (in this order)
         void subset(const labelUList& keep);
 
-        //- Radius, mass, inverse mass and inertia, weight and key
-        void setDerived();
+        //- Radius, mass, inverse mass and inertia, wall dashpots (of the
+        //  particles from start on)
+        void setDerived(const label start = 0);
 
         //- Grid cell (i,j,k) holding a point, clamped into the domain
         labelVector cellIjk(const point& p) const;
@@ -445,7 +450,7 @@ private:
         labelVector keyCell(const point& p) const;
 
         //- Set the keys; order the owned particles by key (by cell of the
-        //  key grid, then by id)
+        //  key grid, then by id), keeping only those in kept_
         void sortSpatially();
 
         //- Choose the ghosts; exchange what they keep until the rebuild

@@ -54,12 +54,14 @@ void Foam::demCloud::migrate()
 {
     if (!Pstream::parRun())
     {
+        kept_ = identity(size());
         return;
     }
     const label me = Pstream::myProcNo();
 
     List<DynamicList<label>> send(Pstream::nProcs());
-    DynamicList<label> keep(size());
+    DynamicList<label>& keep = kept_;
+    keep.clear();
     forAll(x_, i)
     {
         const label proci = ownerOf(x_[i]);
@@ -99,10 +101,8 @@ void Foam::demCloud::migrate()
     labelList recvSizes;
     pBufs.finishedSends(recvSizes);
 
-    if (keep.size() != size())
-    {
-        subset(keep);
-    }
+    // The particles leaving stay until the sort drops them
+    const label nOld = size();
 
     for (label proci = 0; proci < Pstream::nProcs(); ++proci)
     {
@@ -131,7 +131,11 @@ void Foam::demCloud::migrate()
             }
         }
     }
-    setDerived();
+    for (label i = nOld; i < size(); ++i)
+    {
+        keep.append(i);
+    }
+    setDerived(nOld);
 }
 
 
@@ -155,6 +159,7 @@ void Foam::demCloud::sortSpatially()
     // partners come in a few streams through memory, which the hardware
     // prefetches; a Z-order was slower), then by id.  All owned centres
     // lie in this processor's box now, so their cells in [keyLo_, keyHi_].
+    // Only the particles kept (kept_): the others have left.
     const labelVector n(keyHi_ - keyLo_ + labelVector::one);
     const label nCells = n.x()*n.y()*n.z();
     labelList& start = pairStart_;
@@ -163,7 +168,7 @@ void Foam::demCloud::sortSpatially()
     key_.setSize(size());
     DynamicList<label>& cell = pairScratch_;
     cell.setSize(size());
-    forAll(x_, i)
+    for (const label i : kept_)
     {
         const labelVector c(keyCell(x_[i]));
         const labelVector l(c - keyLo_);
@@ -182,8 +187,8 @@ void Foam::demCloud::sortSpatially()
     // Counting sort by cell, then insertion by key within each cell (a
     // cell holds a few particles)
     labelList& order = order_;
-    order.setSize(size());
-    forAll(x_, i)
+    order.setSize(kept_.size());
+    for (const label i : kept_)
     {
         order[start[cell[i]]++] = i;
     }
@@ -207,7 +212,7 @@ void Foam::demCloud::sortSpatially()
         }
     }
 
-    bool same = true;
+    bool same = order.size() == size();
     forAll(order, k)
     {
         same = same && order[k] == k;
