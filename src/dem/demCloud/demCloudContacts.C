@@ -11,10 +11,11 @@
        the substep's start: over the substep the surfaces moved apart by at
        most 2 dt times the largest speed, and a margin covers round-off.
        For the others the contact law (inlined for linearSpringDashpot: the
-       loop is a template on the law) gives the force, and each contact
-       adds its force, torque and damping rates to the sums of its mobile
-       owned ends (an owned pair: F on i, -F on j, exactly what j would
-       compute).  In that order each particle's sum takes its partners in
+       loop is a template on the law; with AVX2, four pairs at a time in
+       demCloudContactKernel.H, to the same bits) gives the force, and each
+       contact adds its force, torque and damping rates to the sums of its
+       mobile owned ends (an owned pair: F on i, -F on j, exactly what j
+       would compute).  In that order each particle's sum takes its partners in
        the order of their keys: the same sums, in the same order, as one
        particle computing each of its contacts itself, whatever the
        decomposition;
