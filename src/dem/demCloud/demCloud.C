@@ -366,12 +366,6 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     }
     setDerived();
 
-    const label me = Pstream::myProcNo();
-    cells_.reset
-    (
-        new linkedCells(boxLo_[me], boxHi_[me], cutoff_, FixedList<bool, 3>(false))
-    );
-
     rebuild();
     if (!restart || !contactForcesRead_)
     {

@@ -118,7 +118,6 @@ SourceFiles
 #include "IOdictionary.H"
 #include "cartesianGrid.H"
 #include "contactModel.H"
-#include "linkedCells.H"
 #include "vectorField.H"
 #include "scalarField.H"
 #include "boolList.H"
@@ -355,7 +354,7 @@ private:
             //- Rebuild scratch (kept, so that rebuilds do not allocate):
             //  pair counts, sort order, and one buffer per type for
             //  reordering
-            labelList pairStart_;
+            labelList keyCellStart_;
             DynamicList<label> pairScratch_;
             labelList order_;
 
@@ -394,7 +393,6 @@ private:
             label nRebuilds_;
 
         autoPtr<contactModel> contact_;
-        autoPtr<linkedCells> cells_;
 
         //- Were the contact forces part of the state read?
         bool contactForcesRead_;

@@ -162,7 +162,7 @@ void Foam::demCloud::sortSpatially()
     // Only the particles kept (kept_): the others have left.
     const labelVector n(keyHi_ - keyLo_ + labelVector::one);
     const label nCells = n.x()*n.y()*n.z();
-    labelList& start = pairStart_;
+    labelList& start = keyCellStart_;
     start.setSize(nCells + 1);
     start = 0;
     key_.setSize(size());
@@ -498,98 +498,116 @@ void Foam::demCloud::updateGhosts()
 void Foam::demCloud::buildLists()
 {
     const label nOwn = size();
-    cells_->sort(x_, gX_);
     const scalar reach = contact_->range() + skin_;
 
-    // Pairs within reach: owned pairs once (found in the cells after the
-    // own and after i in its own; the other end finds the rest), ghosts
-    // from the owned mobile side in every neighbour cell
+    // The owned particles are stored by cell of the key grid (cells no
+    // smaller than the reach), x fastest (sortSpatially): the particles of
+    // a row of three cells are one range of indices.  The rows of the
+    // cells (cx - 1 .. cx + 1, cy, cz) in the local key range, clipped
+    const labelVector n(keyHi_ - keyLo_ + labelVector::one);
+    const labelList& start = keyCellStart_;
+    auto row = [&]
+    (
+        const labelVector& c,
+        const label dy,
+        const label dz,
+        label& q0,
+        label& q1
+    )
+    {
+        const label y = c.y() + dy;
+        const label z = c.z() + dz;
+        q0 = q1 = 0;
+        if (y >= 0 && y < n.y() && z >= 0 && z < n.z())
+        {
+            const label first = n.x()*(y + n.y()*z);
+            q0 = start[first + max(c.x() - 1, 0)];
+            q1 = start[first + min(c.x() + 1, n.x() - 1) + 1];
+        }
+    };
+    auto localCell = [&](const point& p)
+    {
+        labelVector c(keyCell(p) - keyLo_);
+        for (direction d = 0; d < 3; ++d)
+        {
+            c[d] = max(label(0), min(c[d], n[d] - 1));
+        }
+        return c;
+    };
+
+    // Owned pairs once, from the end in the smaller cell (or first in a
+    // cell): the rest of its own cell and the next, the row above, the
+    // plane above.  Those come in increasing index, so the pairs are in
+    // key order (storage order is key order) as found.
     DynamicList<label>& pairA = pairI_;
     DynamicList<label>& pairB = pairJ_;
-    DynamicList<label>& ghostI = ghostPairI_;
-    DynamicList<label>& ghostG = ghostPairG_;
     pairA.clear();
     pairB.clear();
-    ghostI.clear();
-    ghostG.clear();
     forAll(x_, i)
     {
         const point& xi = x_[i];
         const scalar ri = radius_[i];
         const bool fi = fixed_[i];
-        const label ci = cells_->cellOfPoint(i);
-        for (const label c : cells_->neighbours(ci))
+        const labelVector c(localCell(xi));
+        auto scan = [&](const label q0, const label q1)
         {
-            const label k0 =
-                c < ci ? cells_->cellSecondBegin(c) : cells_->cellBegin(c);
-            for (label k = k0; k < cells_->cellEnd(c); ++k)
+            for (label q = q0; q < q1; ++q)
             {
-                const label q = cells_->sorted(k);
-                if (q < nOwn)
+                if
+                (
+                    !(fi && fixed_[q])
+                 && magSqr(x_[q] - xi) < sqr(ri + radius_[q] + reach)
+                )
+                {
+                    pairA.append(i);
+                    pairB.append(q);
+                }
+            }
+        };
+        const label cell = c.x() + n.x()*(c.y() + n.y()*c.z());
+        scan(i + 1, start[cell + (c.x() + 1 < n.x() ? 2 : 1)]);
+        label q0, q1;
+        row(c, 1, 0, q0, q1);
+        scan(q0, q1);
+        for (label dy = -1; dy <= 1; ++dy)
+        {
+            row(c, dy, 1, q0, q1);
+            scan(q0, q1);
+        }
+    }
+    const label nPairs = pairA.size();
+
+    // Ghost pairs from the ghost side: the owned mobile particles in the
+    // 27 cells around its cell (clamped into the local range: a ghost is
+    // within the reach of the box, so its partners lie in the edge cells)
+    DynamicList<label>& ghostI = ghostPairI_;
+    DynamicList<label>& ghostG = ghostPairG_;
+    ghostI.clear();
+    ghostG.clear();
+    forAll(gX_, g)
+    {
+        const point& xg = gX_[g];
+        const scalar rg = gRadius_[g];
+        const labelVector c(localCell(xg));
+        for (label dz = -1; dz <= 1; ++dz)
+        {
+            for (label dy = -1; dy <= 1; ++dy)
+            {
+                label q0, q1;
+                row(c, dy, dz, q0, q1);
+                for (label q = q0; q < q1; ++q)
                 {
                     if
                     (
-                        (c != ci || q > i)
-                     && !(fi && fixed_[q])
-                     && magSqr(x_[q] - xi) < sqr(ri + radius_[q] + reach)
+                        !fixed_[q]
+                     && magSqr(xg - x_[q]) < sqr(radius_[q] + rg + reach)
                     )
                     {
-                        pairA.append(min(i, q));
-                        pairB.append(max(i, q));
+                        ghostI.append(q);
+                        ghostG.append(g);
                     }
                 }
-                else if
-                (
-                    !fi
-                 && magSqr(gX_[q - nOwn] - xi)
-                  < sqr(ri + gRadius_[q - nOwn] + reach)
-                )
-                {
-                    ghostI.append(i);
-                    ghostG.append(q - nOwn);
-                }
             }
-        }
-    }
-
-    // Owned pairs in key order: by the first end (storage order is key
-    // order), then by the second (counting sort, insertion in the rows)
-    const label nPairs = pairA.size();
-    labelList& start = pairStart_;
-    start.setSize(nOwn + 1);
-    start = 0;
-    for (label p = 0; p < nPairs; ++p)
-    {
-        ++start[pairA[p] + 1];
-    }
-    for (label i = 0; i < nOwn; ++i)
-    {
-        start[i + 1] += start[i];
-    }
-    DynamicList<label>& second = pairScratch_;
-    second.setSize(nPairs);
-    for (label p = 0; p < nPairs; ++p)
-    {
-        second[start[pairA[p]]++] = pairB[p];
-    }
-    for (label i = nOwn; i > 0; --i)
-    {
-        start[i] = start[i - 1];
-    }
-    start[0] = 0;
-    for (label i = 0; i < nOwn; ++i)
-    {
-        for (label k = start[i]; k < start[i + 1]; ++k)
-        {
-            pairA[k] = i;
-            const label j = second[k];
-            label m = k;
-            while (m > start[i] && pairB[m - 1] > j)
-            {
-                pairB[m] = pairB[m - 1];
-                --m;
-            }
-            pairB[m] = j;
         }
     }
 
