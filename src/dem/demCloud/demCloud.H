@@ -30,8 +30,9 @@ Description
     whose centres lie in its box of the grid (at the last rebuild) and
     holds ghost copies of the particles within reach of its box: other
     processors' particles and periodic images.  Contacts are found through
-    neighbour lists (linked cells of size >= largest diameter + Delta_c +
-    skin, skin = a tenth of the largest diameter), rebuilt whenever a
+    neighbour lists (searched in the cells of the key grid, of size >=
+    largest diameter + Delta_c + skin, skin = a tenth of the largest
+    diameter, in which the particles are stored), rebuilt whenever a
     particle has moved half the skin and before the state is written; a
     rebuild wraps positions into the domain, migrates particles to their
     new owner, sorts them by key and chooses the ghosts, which are
@@ -225,8 +226,8 @@ private:
             //- Margin of the neighbour lists: a tenth of the largest diameter
             scalar skin_;
 
-            //- Reach of ghosts and size of the linked cells: largest
-            //  diameter + Delta_c + skin
+            //- Reach of ghosts and smallest size of the key grid's cells:
+            //  largest diameter + Delta_c + skin
             scalar cutoff_;
 
             //- The global grid of the sort keys: cells per direction and
