@@ -185,7 +185,6 @@ namespace
 
 void Foam::demCloud::subset(const labelUList& keep)
 {
-    const bool keys = key_.size() == size();
     permute(id_, keep, scratchL_);
     permute(d_, keep, scratchS_);
     permute(x_, keep, scratchV_);
@@ -197,10 +196,7 @@ void Foam::demCloud::subset(const labelUList& keep)
     permute(fc_, keep, scratchV_);
     permute(tc_, keep, scratchV_);
     permute(cs_, keep, scratchC_);
-    if (keys)
-    {
-        permute(key_, keep, scratchK_);
-    }
+    permute(key_, keep, scratchK_);
     // The derived values move with their particles (cheaper than anew)
     scalarField* derived[6] =
         {&radius_, &mass_, &invMass_, &invInertia_, &wallCn_, &wallCt_};
@@ -451,19 +447,14 @@ void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
             t0 = t1;
             // The ghost messages travel during the list check's reduction
             sendGhosts();
-            if (listsValid())
+            const bool valid = listsValid();
+            receiveGhosts();
+            if (!valid)
             {
-                receiveGhosts();
-                t1 = clock::now();
-                wallTime_[2] += seconds(t0, t1);
-            }
-            else
-            {
-                receiveGhosts();
                 rebuild();
-                t1 = clock::now();
-                wallTime_[3] += seconds(t0, t1);
             }
+            t1 = clock::now();
+            wallTime_[valid ? 2 : 3] += seconds(t0, t1);
             pairForces(dt, s + 1 == nSub);
             clock::time_point t2 = clock::now();
             sumForces(dt, s + 1 < nSub ? stage::kickKickDrift : stage::kick);

@@ -297,10 +297,6 @@ private:
             //  periodic images at its own place); size nProcs + 1
             labelList ghostStart_;
 
-            //- Ghosts each processor sent at the selection (before only
-            //  those in ghost pairs were kept)
-            labelList nGhostsFrom_;
-
             //- Particles (and periodic images) sent as ghosts to each
             //  processor, this one included
             labelListList sendIdx_;
@@ -352,16 +348,18 @@ private:
             DynamicList<label> wallP_;
             DynamicList<contactEnd> wallEnds_;
 
-            //- Rebuild scratch (kept, so that rebuilds do not allocate):
-            //  pair counts, sort order, and one buffer per type for
-            //  reordering
+            //- Where each key cell's particles start (sortSpatially; the
+            //  list search reads it)
             labelList keyCellStart_;
-            DynamicList<label> pairScratch_;
-            labelList order_;
 
             //- The particles staying here at the migration (and those
             //  arriving), for the sort to keep
             DynamicList<label> kept_;
+
+            //- Rebuild scratch (kept, so that rebuilds do not allocate):
+            //  cells, sort order, and one buffer per type for reordering
+            DynamicList<label> pairScratch_;
+            labelList order_;
             List<sortKey> scratchK_;
             List<vector> scratchV_;
             List<scalar> scratchS_;
@@ -426,7 +424,8 @@ private:
         //- Select the contact model; set the reach of contacts
         void makeContactModel(const scalar dMax);
 
-        //- Keep the particles listed (in this order)
+        //- Keep the particles listed (in this order); the keys must be
+        //  set for all
         void subset(const labelUList& keep);
 
         //- Radius, mass, inverse mass and inertia, wall dashpots (of the

@@ -248,42 +248,36 @@ void Foam::demCloud::pairForces
         #endif
         nJobs = 0;
     };
+    auto pair = [&]
+    (
+        const label i,
+        const label j,
+        const vector& xj,
+        const vector& Uj,
+        const contactState& cj,
+        const pairData& d
+    )
+    {
+        if (!batched)
+        {
+            contact(i, j, xj, Uj, cj, d);
+            return;
+        }
+        jobs[nJobs++] = {&xj, &Uj, &cj, &d, i, j};
+        if (nJobs == 4)
+        {
+            flush();
+        }
+    };
     auto ownedPair = [&](const label p)
     {
         const label j = pairJ_[p];
-        if (batched)
-        {
-            jobs[nJobs++] =
-                {&x_[j], &U_[j], &cs_[j], &pairData_[p], pairI_[p], j};
-            if (nJobs == 4)
-            {
-                flush();
-            }
-        }
-        else
-        {
-            contact(pairI_[p], j, x_[j], U_[j], cs_[j], pairData_[p]);
-        }
+        pair(pairI_[p], j, x_[j], U_[j], cs_[j], pairData_[p]);
     };
     auto ghostPair = [&](const label p)
     {
         const label g = ghostPairG_[p];
-        if (batched)
-        {
-            jobs[nJobs++] =
-            {
-                &gX_[g], &gUh_[g], &gCs_[g], &ghostPairData_[p],
-                ghostPairI_[p], -1
-            };
-            if (nJobs == 4)
-            {
-                flush();
-            }
-        }
-        else
-        {
-            contact(ghostPairI_[p], -1, gX_[g], gUh_[g], gCs_[g], ghostPairData_[p]);
-        }
+        pair(ghostPairI_[p], -1, gX_[g], gUh_[g], gCs_[g], ghostPairData_[p]);
     };
 
     // The surfaces were at the substep's start at most the relative

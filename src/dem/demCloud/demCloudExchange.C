@@ -348,11 +348,6 @@ void Foam::demCloud::selectGhosts()
         }
     }
     ghostStart_[nProcs] = gKey_.size();
-    nGhostsFrom_.setSize(nProcs);
-    forAll(nGhostsFrom_, proci)
-    {
-        nGhostsFrom_[proci] = ghostStart_[proci + 1] - ghostStart_[proci];
-    }
 
     // gD becomes the radii
     const label n = gKey_.size();
@@ -743,11 +738,13 @@ void Foam::demCloud::keepUsedGhosts()
     const label me = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
     labelListList usedK(nProcs);
+    labelList nSent(ghostStart_.size(), Zero);
     label n = 0;
     for (label proci = 0; proci < nProcs; ++proci)
     {
         const label g0 = ghostStart_[proci];
         const label g1 = ghostStart_[proci + 1];
+        nSent[proci] = g1 - g0;
         ghostStart_[proci] = n;
         DynamicList<label> k;
         for (label g = g0; g < g1; ++g)
@@ -795,7 +792,7 @@ void Foam::demCloud::keepUsedGhosts()
         {
             // From every processor that sent ghosts (its block may be
             // empty now, but it waits for the answer)
-            if (proci != me && nGhostsFrom_[proci])
+            if (proci != me && nSent[proci])
             {
                 UOPstream os(proci, pBufs);
                 os  << usedK[proci];
