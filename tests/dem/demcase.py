@@ -147,6 +147,18 @@ def log_values(case_dir, log, pattern):
     return fc.log_values(case_dir, log, pattern)
 
 
+def cpu_flags():
+    """The CPU's feature flags (/proc/cpuinfo; empty where there is none)."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("flags"):
+                    return set(line.split(":", 1)[1].split())
+    except OSError:
+        pass
+    return set()
+
+
 def sub(a, b):
     return tuple(x - y for x, y in zip(a, b))
 

@@ -35,6 +35,8 @@ CASES = [
     ("buoyancy", (CONTACT, "", ""), None, ["buoyancy", "yes or no"]),
     ("contactModel", (CONTACT, "", "contactModel hertz;"), None,
      ["hertz", "linearSpringDashpot"]),
+    ("vectorise", (CONTACT, "", "vectorise sse;"), None,
+     ["vectorise", "yes", "no", "avx2", "avx512"]),
     ("diameters", (CONTACT, RANDOM.replace("(1.0)", "(-1)"), ""), None,
      ["diameters", "(0, inf)"]),
     ("fileDiameter", (CONTACT, FILE, ""), "1 1 1 1\n3 1 1 0\n",

@@ -6,9 +6,10 @@ exchange ghosts across the processor and periodic boundaries; split in y
 the falling particles migrate from the upper to the lower processor.
 After reconstructPar every field of every particle (sorted by id) equals
 the serial run exactly.  Both then restart from their last time (the
-2-rank run from its decomposed state) and stay identical.  A serial run with
-'vectorise no' (the scalar contact loop for every pair instead of the AVX2
-kernel, where the CPU has AVX2) equals the serial run exactly too.
+2-rank run from its decomposed state) and stay identical.  Serial runs with
+each contact kernel this CPU has besides its widest (the default) equal the
+serial run exactly too: 'vectorise no' (the scalar contact loop for every
+pair) always, 'vectorise avx2' (four lanes) where the CPU has AVX-512 too.
 """
 import os
 import sys
@@ -51,13 +52,15 @@ def main():
     ref = dc.state(serial, fc.latest_time(serial))
     check.that(len(ref) == N, "serial: %d particles" % len(ref))
 
-    scalar = case("parallel-scalar", extra="vectorise no;")
-    fc.run(scalar, ["demFoam"], "demFoam")
-    avx2 = "avx2" in open("/proc/cpuinfo").read() if os.path.exists("/proc/cpuinfo") else False
-    print("  serial run with the scalar contact loop (this CPU %s AVX2)"
-          % ("has" if avx2 else "has no"))
-    check.that(dc.state(scalar, fc.latest_time(scalar)) == ref,
-               "vectorise no: identical to the serial run")
+    flags = dc.cpu_flags()
+    kernels = ["no"] + (["avx2"] if {"avx2", "avx512f", "avx512dq", "avx512vl"} <= flags else [])
+    print("  widest contact kernel of this CPU: %s"
+          % ("avx512" if "avx512f" in flags else "avx2" if "avx2" in flags else "none"))
+    for k in kernels:
+        other = case("parallel-vectorise-" + k, extra="vectorise %s;" % k)
+        fc.run(other, ["demFoam"], "demFoam")
+        check.that(dc.state(other, fc.latest_time(other)) == ref,
+                   "vectorise %s: identical to the serial run" % k)
 
     for parts in ((2, 1, 1), (1, 2, 1)):
         tag = "%d%d%d" % parts

@@ -5,6 +5,7 @@
 #include "demCloud.H"
 #include "checkedInput.H"
 #include "initialParticles.H"
+#include "demCloudContactKernel.H"
 #include <chrono>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -16,6 +17,42 @@ namespace Foam
 
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::demCloud::readVectorise()
+{
+    // yes: the widest kernel of this CPU; a named one must be there
+    typedef demKernel::isa isa;
+    const word w(dict_.getOrDefault<word>("vectorise", "yes"));
+    const wordList yes({"yes", "on", "true"}), no({"no", "off", "false"});
+    isa k = isa::none;
+    if (yes.found(w))
+    {
+        k = demKernel::widest();
+    }
+    else if (w == "avx2" || w == "avx512")
+    {
+        k = w == "avx2" ? isa::avx2 : isa::avx512;
+        if (!demKernel::cpuHas(k))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Keyword 'vectorise' in dictionary " << dict_.name()
+                << " is " << w << ", which this CPU does not have; allowed"
+                << " here: yes, no"
+                << (demKernel::cpuHas(isa::avx2) ? ", avx2" : "")
+                << exit(FatalIOError);
+        }
+    }
+    else if (!no.found(w))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Keyword 'vectorise' in dictionary " << dict_.name()
+            << " is " << w << "; allowed values are yes (the widest contact"
+            << " kernel of the CPU), no (none), avx2, avx512"
+            << exit(FatalIOError);
+    }
+    lanes_ = demKernel::lanes(k);
+}
+
 
 void Foam::demCloud::readDict()
 {
@@ -41,7 +78,7 @@ void Foam::demCloud::readDict()
     g_ = dict_.get<vector>("g");
     buoyancy_ = checkedInput::getSwitch(dict_, "buoyancy");
     holdAll_ = checkedInput::getSwitchOrDefault(dict_, "holdAll", false);
-    vectorise_ = checkedInput::getSwitchOrDefault(dict_, "vectorise", true);
+    readVectorise();
     substepsPerContact_ =
         checkedInput::getOrDefault<scalar>(dict_, "substepsPerContact", 10, 1, inf);
 
@@ -296,7 +333,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     g_(Zero),
     buoyancy_(false),
     holdAll_(false),
-    vectorise_(true),
+    lanes_(0),
     nSubSteps_(0),
     substepsPerContact_(10),
     lo_(grid_.origin()),

@@ -61,8 +61,9 @@ Usage
     nSubSteps       auto;           // substeps per step: auto or [1, inf)
     substepsPerContact 10;          // with auto: [1, inf), default 10
     holdAll         no;             // optional: hold every particle fixed
-    vectorise       yes;            // optional: the AVX2 contact kernel
-                                    // where the CPU has it (same results)
+    vectorise       yes;            // optional: the widest vector contact
+                                    // kernel of the CPU (yes), or avx512,
+                                    // avx2, no (same results with all)
 
     contactModel    linearSpringDashpot;
     linearSpringDashpotCoeffs
@@ -202,9 +203,9 @@ private:
             bool buoyancy_;
             bool holdAll_;
 
-            //- Contacts by the vector kernel (demCloudContactKernel.H)
-            //  where the CPU has it
-            bool vectorise_;
+            //- Lanes of the vector contact kernel (demCloudContactKernel.H):
+            //  8 (AVX-512), 4 (AVX2), 0 (none: the scalar loop)
+            label lanes_;
 
             //- Substeps per step; 0: derived from the contact duration
             label nSubSteps_;
@@ -414,6 +415,9 @@ private:
 
         //- Read the physics keywords
         void readDict();
+
+        //- The keyword vectorise: the lanes of the contact kernel
+        void readVectorise();
 
         //- Read the state at the start time; false if there is none
         bool readState();

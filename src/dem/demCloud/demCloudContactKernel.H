@@ -1,27 +1,31 @@
 /*---------------------------------------------------------------------------*\
 Description
-    demCloud: the contact law of linearSpringDashpot for four pairs at once
-    (AVX2, x86-64), bit for bit the arithmetic of the scalar loop
-    (demCloud::pairForces, contactModel::substepForce and
-    linearSpringDashpot::law): the same operations in the same order, each
-    correctly rounded in both, no fused multiply-add (the target is avx2
-    only), and the branches as selections of lanes.  Only the rare branches
-    (a contact beginning or ending within the substep, the damping limiter)
+    demCloud: the contact law of linearSpringDashpot for several pairs at
+    once, four with AVX2 and eight with AVX-512 (x86-64), bit for bit the
+    arithmetic of the scalar loop (demCloud::pairForces,
+    contactModel::substepForce and linearSpringDashpot::law): the same
+    operations in the same order, each correctly rounded in all, no fused
+    multiply-add (contraction is off: AVX-512 has fused instructions), and
+    the branches as selections of lanes.  Only the rare branches (a
+    contact beginning or ending within the substep, the damping limiter)
     are computed when a lane needs them.  Denominators of lanes not
     selected are replaced by 1: floating-point traps stay quiet.
 
     The far ends come through pointers (owned or ghost).  Each contact's
     ends are added to the sums of its mobile owned particles, lane after
     lane in the order of the pairs, as the scalar loop adds them: the same
-    sums in the same order, eight components as two vector additions.
+    sums in the same order, eight components at once.
 
-    Used only where the CPU has AVX2 (cpuHasAvx2()) and demCloud's
-    'vectorise' is on; otherwise the scalar loop does every pair.
+    The kernel is written once (demCloudContactKernelBody.H), for each
+    instruction set under its target.  demCloud's 'vectorise' chooses:
+    the widest the CPU has (yes), avx2, or none (the scalar loop for every
+    pair).
 
 Usage
     \verbatim
-    contactJob job[4] = ...;
-    contactKernel(job, x, U, cs, acc, dt, range, kn, muC);
+    const label L = demKernel::lanes(demKernel::widest());
+    contactJob job[L] = ...;        // L = 8: avx512, 4: avx2
+    demKernel::avx512::contactKernel(job, x, U, cs, acc, dt, range, kn, muC);
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
@@ -56,14 +60,43 @@ struct contactJob
     label j;
 };
 
+//- The kernels: none (the scalar loop), four lanes, eight lanes
+enum class isa { none, avx2, avx512 };
+
+//- Lanes of a kernel
+inline int lanes(const isa k)
+{
+    return k == isa::avx512 ? 8 : k == isa::avx2 ? 4 : 0;
+}
+
 //- Does this CPU run the kernel?
-inline bool cpuHasAvx2()
+inline bool cpuHas(const isa k)
 {
     #ifdef DEM_CONTACT_KERNEL
-    return __builtin_cpu_supports("avx2");
+    switch (k)
+    {
+        case isa::avx512:
+            return
+                __builtin_cpu_supports("avx512f")
+             && __builtin_cpu_supports("avx512dq")
+             && __builtin_cpu_supports("avx512vl");
+        case isa::avx2:
+            return __builtin_cpu_supports("avx2");
+        default:
+            return true;
+    }
     #else
-    return false;
+    return k == isa::none;
     #endif
+}
+
+//- The widest kernel of this CPU
+inline isa widest()
+{
+    return
+        cpuHas(isa::avx512) ? isa::avx512
+      : cpuHas(isa::avx2) ? isa::avx2
+      : isa::none;
 }
 
 
@@ -90,349 +123,222 @@ static_assert
     "contactEnd: eight doubles"
 );
 
-#define DEM_AVX2 __attribute__((target("avx2"), always_inline)) static inline
+#define DEM_INLINE __attribute__((always_inline)) static inline
 
-typedef __m256d v4;
+// Four lanes: AVX2, masks as vectors
+#pragma GCC push_options
+#pragma GCC target("avx2")
+#pragma GCC optimize("fp-contract=off")
+namespace avx2
+{
 
-DEM_AVX2 v4 add(v4 a, v4 b) { return _mm256_add_pd(a, b); }
-DEM_AVX2 v4 sub(v4 a, v4 b) { return _mm256_sub_pd(a, b); }
-DEM_AVX2 v4 mul(v4 a, v4 b) { return _mm256_mul_pd(a, b); }
-DEM_AVX2 v4 div(v4 a, v4 b) { return _mm256_div_pd(a, b); }
-DEM_AVX2 v4 lt(v4 a, v4 b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
-DEM_AVX2 v4 gt(v4 a, v4 b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
-DEM_AVX2 v4 bxor(v4 a, v4 b) { return _mm256_xor_pd(a, b); }
-DEM_AVX2 v4 bor(v4 a, v4 b) { return _mm256_or_pd(a, b); }
-DEM_AVX2 v4 dup(double a) { return _mm256_set1_pd(a); }
-DEM_AVX2 int lanes(v4 m) { return _mm256_movemask_pd(m); }
+typedef __m256d V;
+typedef __m256d M;
+struct Row { V lo, hi; };
+static const int L = 4;
+
+DEM_INLINE V add(V a, V b) { return _mm256_add_pd(a, b); }
+DEM_INLINE V sub(V a, V b) { return _mm256_sub_pd(a, b); }
+DEM_INLINE V mul(V a, V b) { return _mm256_mul_pd(a, b); }
+DEM_INLINE V div(V a, V b) { return _mm256_div_pd(a, b); }
+DEM_INLINE V vsqrt(V a) { return _mm256_sqrt_pd(a); }
+DEM_INLINE M lt(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
+DEM_INLINE M gt(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
+DEM_INLINE M mxor(M a, M b) { return _mm256_xor_pd(a, b); }
+DEM_INLINE M mor(M a, M b) { return _mm256_or_pd(a, b); }
+DEM_INLINE int bits(M m) { return _mm256_movemask_pd(m); }
+DEM_INLINE V dup(double a) { return _mm256_set1_pd(a); }
+DEM_INLINE V zero() { return _mm256_setzero_pd(); }
 
 //- m ? a : b per lane
-DEM_AVX2 v4 select(v4 m, v4 a, v4 b) { return _mm256_blendv_pd(b, a, m); }
+DEM_INLINE V select(M m, V a, V b) { return _mm256_blendv_pd(b, a, m); }
 
 //- (a < b) ? a : b and (a > b) ? a : b: Foam::min and Foam::max
-DEM_AVX2 v4 vmin(v4 a, v4 b) { return _mm256_min_pd(a, b); }
-DEM_AVX2 v4 vmax(v4 a, v4 b) { return _mm256_max_pd(a, b); }
+DEM_INLINE V vmin(V a, V b) { return _mm256_min_pd(a, b); }
+DEM_INLINE V vmax(V a, V b) { return _mm256_max_pd(a, b); }
 
-DEM_AVX2 v4 neg(v4 a) { return _mm256_xor_pd(a, _mm256_set1_pd(-0.0)); }
-DEM_AVX2 v4 vabs(v4 a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a); }
+DEM_INLINE V neg(V a) { return _mm256_xor_pd(a, _mm256_set1_pd(-0.0)); }
+DEM_INLINE V vabs(V a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a); }
 
 //- Columns of four rows
-DEM_AVX2 void transpose(v4 r0, v4 r1, v4 r2, v4 r3, v4 c[4])
+DEM_INLINE void transpose(V r0, V r1, V r2, V r3, V c[4])
 {
-    const v4 t0 = _mm256_unpacklo_pd(r0, r1);
-    const v4 t1 = _mm256_unpackhi_pd(r0, r1);
-    const v4 t2 = _mm256_unpacklo_pd(r2, r3);
-    const v4 t3 = _mm256_unpackhi_pd(r2, r3);
+    const V t0 = _mm256_unpacklo_pd(r0, r1);
+    const V t1 = _mm256_unpackhi_pd(r0, r1);
+    const V t2 = _mm256_unpacklo_pd(r2, r3);
+    const V t3 = _mm256_unpackhi_pd(r2, r3);
     c[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
     c[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
     c[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
     c[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
 }
 
-//- Columns of four rows of four doubles from p[l]
-DEM_AVX2 void rows4(const double* const p[4], v4 c[4])
+//- Columns of rows of n doubles from p[l] (masked: none reads past)
+template<int n>
+DEM_INLINE void rows(const double* const p[L], V c[n])
 {
-    transpose
-    (
-        _mm256_loadu_pd(p[0]), _mm256_loadu_pd(p[1]),
-        _mm256_loadu_pd(p[2]), _mm256_loadu_pd(p[3]), c
-    );
-}
-
-//- Columns of four rows of two doubles from p[l] (masked loads)
-DEM_AVX2 void rows2(const double* const p[4], v4 c[2])
-{
-    const __m256i m = _mm256_set_epi64x(0, 0, -1, -1);
-    v4 t[4];
-    transpose
-    (
-        _mm256_maskload_pd(p[0], m), _mm256_maskload_pd(p[1], m),
-        _mm256_maskload_pd(p[2], m), _mm256_maskload_pd(p[3], m), t
-    );
-    c[0] = t[0];
-    c[1] = t[1];
-}
-
-//- Add a contact's end (two rows of four) to a sum
-DEM_AVX2 void addEnd(double* a, const v4 lo, const v4 hi)
-{
-    _mm256_storeu_pd(a, add(_mm256_loadu_pd(a), lo));
-    _mm256_storeu_pd(a + 4, add(_mm256_loadu_pd(a + 4), hi));
-}
-
-//- Components of four vectors (masked loads: none reads past a vector)
-DEM_AVX2 void rows3(const vector* const p[4], v4 c[3])
-{
-    const __m256i m = _mm256_set_epi64x(0, -1, -1, -1);
-    v4 t[4];
-    transpose
-    (
-        _mm256_maskload_pd(p[0]->cdata(), m),
-        _mm256_maskload_pd(p[1]->cdata(), m),
-        _mm256_maskload_pd(p[2]->cdata(), m),
-        _mm256_maskload_pd(p[3]->cdata(), m),
-        t
-    );
-    c[0] = t[0];
-    c[1] = t[1];
-    c[2] = t[2];
-}
-
-//- a & b
-DEM_AVX2 v4 dot(const v4 a[3], const v4 b[3])
-{
-    return add(add(mul(a[0], b[0]), mul(a[1], b[1])), mul(a[2], b[2]));
-}
-
-//- a ^ b
-DEM_AVX2 void cross(const v4 a[3], const v4 b[3], v4 c[3])
-{
-    c[0] = sub(mul(a[1], b[2]), mul(a[2], b[1]));
-    c[1] = sub(mul(a[2], b[0]), mul(a[0], b[2]));
-    c[2] = sub(mul(a[0], b[1]), mul(a[1], b[0]));
-}
-
-//- dampingScale: h > 0.9 ? 0.9/h : 1
-DEM_AVX2 v4 dampingScale(v4 h)
-{
-    const v4 limit = dup(0.9);
-    const v4 over = gt(h, limit);
-    const v4 one = dup(1);
-    if (!lanes(over))
+    const __m256i m =
+        _mm256_set_epi64x(n > 3 ? -1 : 0, n > 2 ? -1 : 0, -1, -1);
+    V r[4];
+    for (int l = 0; l < L; ++l)
     {
-        return one;
+        r[l] = n == 4 ? _mm256_loadu_pd(p[l]) : _mm256_maskload_pd(p[l], m);
     }
-    return select(over, div(limit, select(over, h, one)), one);
-}
-
-//- linearSpringDashpot::law
-DEM_AVX2 void law
-(
-    const v4 kn,
-    const v4 muC,
-    const v4 c,
-    const v4 ctc,
-    const v4 overlap,
-    const v4 n[3],
-    const v4 uRel[3],
-    const v4 sn,
-    const v4 st,
-    v4 F[3]
-)
-{
-    const v4 un = dot(uRel, n);
-    const v4 fn = add(mul(kn, overlap), mul(mul(sn, c), un));
-    const v4 s = mul(neg(st), ctc);
-    v4 Ft[3];
-    for (int k = 0; k < 3; ++k)
+    V t[4];
+    transpose(r[0], r[1], r[2], r[3], t);
+    for (int k = 0; k < n; ++k)
     {
-        Ft[k] = mul(s, sub(uRel[k], mul(un, n[k])));
-    }
-    const v4 cap = mul(muC, vabs(fn));
-    const v4 ft2 = dot(Ft, Ft);
-    const v4 slide = gt(ft2, mul(cap, cap));
-    if (lanes(slide))
-    {
-        const v4 q =
-            div(cap, _mm256_sqrt_pd(select(slide, ft2, dup(1))));
-        for (int k = 0; k < 3; ++k)
-        {
-            Ft[k] = select(slide, mul(Ft[k], q), Ft[k]);
-        }
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-        F[k] = sub(Ft[k], mul(fn, n[k]));
+        c[k] = t[k];
     }
 }
 
-
-//- The contacts of four pairs added to the sums (demCloud::pairForces's
-//  contact and add)
-__attribute__((target("avx2")))
-static void contactKernel
-(
-    const contactJob job[4],
-    const vector* x,
-    const vector* U,
-    const demCloud::contactState* cs,
-    demCloud::contactEnd* acc,
-    const double dtS,
-    const double rangeS,
-    const double knS,
-    const double muCS
-)
+//- Rows of a lane's eight columns
+DEM_INLINE void toRows(const V c[8], Row r[L])
 {
-    const v4 dt = dup(dtS);
-    const v4 range = dup(rangeS);
-
-    // The ends' states, the pair's data
-    v4 xi[3], Ui[3], xj[3], Uj[3];
-    v4 ci0[4], ci1[4], cj0[4], cj1[4], d[4], invM[2];
+    V lo[4], hi[4];
+    transpose(c[0], c[1], c[2], c[3], lo);
+    transpose(c[4], c[5], c[6], c[7], hi);
+    for (int l = 0; l < L; ++l)
     {
-        const vector* pxi[4];
-        const vector* pUi[4];
-        const vector* pxj[4];
-        const vector* pUj[4];
-        const double* pci0[4];
-        const double* pci1[4];
-        const double* pcj0[4];
-        const double* pcj1[4];
-        const double* pd[4];
-        const double* pm[4];
-        for (int l = 0; l < 4; ++l)
-        {
-            const contactJob& b = job[l];
-            pxi[l] = x + b.i;
-            pUi[l] = U + b.i;
-            pxj[l] = b.xj;
-            pUj[l] = b.Uj;
-            pci0[l] = cs[b.i].Up.cdata();
-            pci1[l] = pci0[l] + 4;
-            pcj0[l] = b.cj->Up.cdata();
-            pcj1[l] = pcj0[l] + 4;
-            pd[l] = &b.d->cn;
-            pm[l] = &b.d->invMi;
-        }
-        rows3(pxi, xi);
-        rows3(pUi, Ui);
-        rows3(pxj, xj);
-        rows3(pUj, Uj);
-        rows4(pci0, ci0);
-        rows4(pci1, ci1);
-        rows4(pcj0, cj0);
-        rows4(pcj1, cj1);
-        rows4(pd, d);
-        rows2(pm, invM);
+        r[l] = Row{lo[l], hi[l]};
     }
-    const v4 cn = d[0];
-    const v4 ct = d[1];
-    const v4 ri = d[2];
-    const v4 rj = d[3];
+}
 
-    // Separation now and at the substep's start, gaps
-    v4 r[3], rOld[3];
-    for (int k = 0; k < 3; ++k)
-    {
-        r[k] = sub(xj[k], xi[k]);
-        rOld[k] = sub(r[k], mul(dt, sub(Uj[k], Ui[k])));
-    }
-    const v4 dist = _mm256_sqrt_pd(dot(r, r));
-    const v4 rs = add(ri, rj);
-    const v4 gap = sub(dist, rs);
-    const v4 now = lt(gap, range);
+//- Add a contact's end to a sum
+DEM_INLINE void addRow(double* a, const Row& r)
+{
+    _mm256_storeu_pd(a, add(_mm256_loadu_pd(a), r.lo));
+    _mm256_storeu_pd(a + 4, add(_mm256_loadu_pd(a + 4), r.hi));
+}
 
-    // oldGap
-    const v4 rOld2 = dot(rOld, rOld);
-    const v4 reach = add(rs, range);
-    const v4 beforeSq = lt(rOld2, mul(reach, reach));
-    v4 gapOld = select(beforeSq, neg(range), mul(dup(2), range));
-    const v4 crossing = bxor(beforeSq, now);
-    if (lanes(crossing))
+#include "demCloudContactKernelBody.H"
+
+} // End namespace avx2
+#pragma GCC pop_options
+
+
+// Eight lanes: AVX-512 (F, DQ, VL), masks in mask registers.  GCC 12's
+// headers pass undefined vectors as the unused operand of unmasked
+// operations, which -Wuninitialized reports (GCC bug 105593).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC push_options
+#pragma GCC target("avx2,avx512f,avx512dq,avx512vl")
+#pragma GCC optimize("fp-contract=off")
+namespace avx512
+{
+
+typedef __m512d V;
+typedef __mmask8 M;
+typedef __m512d Row;
+static const int L = 8;
+
+DEM_INLINE V add(V a, V b) { return _mm512_add_pd(a, b); }
+DEM_INLINE V sub(V a, V b) { return _mm512_sub_pd(a, b); }
+DEM_INLINE V mul(V a, V b) { return _mm512_mul_pd(a, b); }
+DEM_INLINE V div(V a, V b) { return _mm512_div_pd(a, b); }
+DEM_INLINE V vsqrt(V a) { return _mm512_sqrt_pd(a); }
+DEM_INLINE M lt(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_LT_OQ); }
+DEM_INLINE M gt(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_GT_OQ); }
+DEM_INLINE M mxor(M a, M b) { return M(a ^ b); }
+DEM_INLINE M mor(M a, M b) { return M(a | b); }
+DEM_INLINE int bits(M m) { return m; }
+DEM_INLINE V dup(double a) { return _mm512_set1_pd(a); }
+DEM_INLINE V zero() { return _mm512_setzero_pd(); }
+
+//- m ? a : b per lane
+DEM_INLINE V select(M m, V a, V b) { return _mm512_mask_blend_pd(m, b, a); }
+
+//- (a < b) ? a : b and (a > b) ? a : b: Foam::min and Foam::max
+DEM_INLINE V vmin(V a, V b) { return _mm512_min_pd(a, b); }
+DEM_INLINE V vmax(V a, V b) { return _mm512_max_pd(a, b); }
+
+DEM_INLINE V neg(V a) { return _mm512_xor_pd(a, _mm512_set1_pd(-0.0)); }
+DEM_INLINE V vabs(V a) { return _mm512_andnot_pd(_mm512_set1_pd(-0.0), a); }
+
+//- n doubles from q in a row of four (masked: none reads past)
+template<int n>
+DEM_INLINE __m256d load(const double* q)
+{
+    return n == 4 ? _mm256_loadu_pd(q) : _mm256_maskz_loadu_pd((1 << n) - 1, q);
+}
+
+//- Columns of rows of n doubles from p[l]
+template<int n>
+DEM_INLINE void rows(const double* const p[L], V c[n])
+{
+    V a[4];
+    for (int k = 0; k < 4; ++k)
     {
-        const v4 g = sub(_mm256_sqrt_pd(rOld2), rs);
-        const v4 exact =
-            select
+        // Rows k and k + 4 side by side
+        a[k] =
+            _mm512_insertf64x4
             (
-                beforeSq,
-                vmin(g, mul(range, dup(1 - 1e-15))),
-                vmax(g, range)
+                _mm512_zextpd256_pd512(load<n>(p[k])),
+                load<n>(p[k + 4]),
+                1
             );
-        gapOld = select(crossing, exact, gapOld);
     }
-    const v4 before = lt(gapOld, range);
-    const int active = lanes(bor(now, before));
-    if (!active)
+    const V t0 = _mm512_unpacklo_pd(a[0], a[1]);
+    const V t1 = _mm512_unpackhi_pd(a[0], a[1]);
+    const V t2 = _mm512_unpacklo_pd(a[2], a[3]);
+    const V t3 = _mm512_unpackhi_pd(a[2], a[3]);
+    const __m512i even = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0);
+    const __m512i odd = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
+    const V col[4] =
     {
-        return;
-    }
-
-    // Normal, relative velocity at the contact point, damping limiters
-    const v4 inv = div(dup(1), dist);
-    v4 n[3], w[3], wxn[3], uRel[3];
-    for (int k = 0; k < 3; ++k)
+        _mm512_permutex2var_pd(t0, even, t2),
+        _mm512_permutex2var_pd(t1, even, t3),
+        _mm512_permutex2var_pd(t0, odd, t2),
+        _mm512_permutex2var_pd(t1, odd, t3)
+    };
+    for (int k = 0; k < n; ++k)
     {
-        n[k] = mul(inv, r[k]);
-    }
-    // ci0: Up x, y, z, omegaP x; ci1: omegaP y, z, dampN, dampT
-    const v4 wi[3] = {ci0[3], ci1[0], ci1[1]};
-    const v4 wj[3] = {cj0[3], cj1[0], cj1[1]};
-    for (int k = 0; k < 3; ++k)
-    {
-        w[k] = add(mul(ri, wi[k]), mul(rj, wj[k]));
-    }
-    cross(w, n, wxn);
-    for (int k = 0; k < 3; ++k)
-    {
-        uRel[k] = add(sub(ci0[k], cj0[k]), wxn[k]);
-    }
-    const v4 sn = dampingScale(mul(dt, add(ci1[2], cj1[2])));
-    const v4 st = dampingScale(mul(dt, add(ci1[3], cj1[3])));
-
-    // contactModel::substepForce
-    const v4 kn = dup(knS);
-    const v4 muC = dup(muCS);
-    const v4 zero = _mm256_setzero_pd();
-    v4 F[3];
-    law(kn, muC, cn, ct, sub(range, gap), n, uRel, sn, st, F);
-    for (int k = 0; k < 3; ++k)
-    {
-        F[k] = select(now, F[k], zero);
-    }
-    const v4 change = bxor(now, before);
-    if (lanes(change))
-    {
-        const v4 one = dup(1);
-        const v4 num = select(now, sub(range, gap), sub(range, gapOld));
-        const v4 den = select(now, sub(gapOld, gap), sub(gap, gapOld));
-        const v4 part = sub(div(num, select(change, den, one)), dup(0.5));
-        v4 F0[3];
-        law(kn, muC, cn, ct, zero, n, uRel, sn, st, F0);
-        for (int k = 0; k < 3; ++k)
-        {
-            F[k] = select(change, add(F[k], mul(part, F0[k])), F[k]);
-        }
-    }
-
-    // The ends: force, torque r (n x F), damping rates cn/m and 3.5 ct/m
-    // when in contact now, as rows per lane
-    v4 G[3];
-    cross(n, F, G);
-    const v4 ct35 = mul(dup(3.5), ct);
-    v4 endI0[4], endI1[4], endJ0[4], endJ1[4];
-    transpose(F[0], F[1], F[2], mul(ri, G[0]), endI0);
-    transpose
-    (
-        mul(ri, G[1]), mul(ri, G[2]),
-        select(now, mul(cn, invM[0]), zero),
-        select(now, mul(ct35, invM[0]), zero),
-        endI1
-    );
-    transpose(neg(F[0]), neg(F[1]), neg(F[2]), mul(rj, G[0]), endJ0);
-    transpose
-    (
-        mul(rj, G[1]), mul(rj, G[2]),
-        select(now, mul(cn, invM[1]), zero),
-        select(now, mul(ct35, invM[1]), zero),
-        endJ1
-    );
-    for (int l = 0; l < 4; ++l)
-    {
-        if ((active >> l) & 1)
-        {
-            const contactJob& b = job[l];
-            if (b.d->toI)
-            {
-                addEnd(acc[b.i].v, endI0[l], endI1[l]);
-            }
-            if (b.d->toJ)
-            {
-                addEnd(acc[b.j].v, endJ0[l], endJ1[l]);
-            }
-        }
+        c[k] = col[k];
     }
 }
 
-#undef DEM_AVX2
+//- Rows of a lane's eight columns
+DEM_INLINE void toRows(const V c[8], Row r[L])
+{
+    V t[8], u[8];
+    for (int k = 0; k < 4; ++k)
+    {
+        t[2*k] = _mm512_unpacklo_pd(c[2*k], c[2*k + 1]);
+        t[2*k + 1] = _mm512_unpackhi_pd(c[2*k], c[2*k + 1]);
+    }
+    // 128-bit blocks: u[0, 1] from t[0], t[2]; u[2, 3] from t[4], t[6]; odd
+    // rows likewise from t[1, 3, 5, 7]
+    for (int o = 0; o < 2; ++o)
+    {
+        u[o] = _mm512_shuffle_f64x2(t[o], t[o + 2], 0x88);
+        u[o + 2] = _mm512_shuffle_f64x2(t[o], t[o + 2], 0xdd);
+        u[o + 4] = _mm512_shuffle_f64x2(t[o + 4], t[o + 6], 0x88);
+        u[o + 6] = _mm512_shuffle_f64x2(t[o + 4], t[o + 6], 0xdd);
+    }
+    for (int o = 0; o < 2; ++o)
+    {
+        r[o] = _mm512_shuffle_f64x2(u[o], u[o + 4], 0x88);
+        r[o + 4] = _mm512_shuffle_f64x2(u[o], u[o + 4], 0xdd);
+        r[o + 2] = _mm512_shuffle_f64x2(u[o + 2], u[o + 6], 0x88);
+        r[o + 6] = _mm512_shuffle_f64x2(u[o + 2], u[o + 6], 0xdd);
+    }
+}
+
+//- Add a contact's end to a sum
+DEM_INLINE void addRow(double* a, const Row& r)
+{
+    _mm512_storeu_pd(a, add(_mm512_loadu_pd(a), r));
+}
+
+#include "demCloudContactKernelBody.H"
+
+} // End namespace avx512
+#pragma GCC pop_options
+#pragma GCC diagnostic pop
+
+#undef DEM_INLINE
 
 #endif
 

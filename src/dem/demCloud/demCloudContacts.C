@@ -229,18 +229,18 @@ void Foam::demCloud::pairForces
         );
         add(i, j, d, gap, n, F);
     };
-    // With the vector kernel the pairs go in fours, their sums added lane
-    // after lane in the order of the pairs (the rest: the scalar contact)
+    // With a vector kernel the pairs go in batches of its lanes, their sums
+    // added lane after lane in the order of the pairs (the rest: the
+    // scalar contact)
     scalar kn = 0, muC = 0;
-    const bool batched =
-        vectorise_ && !diagnose && kernelLaw(law, kn, muC)
-     && demKernel::cpuHasAvx2();
-    demKernel::contactJob jobs[4];
+    const label nLanes =
+        !diagnose && kernelLaw(law, kn, muC) ? lanes_ : 0;
+    demKernel::contactJob jobs[8];
     label nJobs = 0;
     auto flush = [&]()
     {
         #ifdef DEM_CONTACT_KERNEL
-        demKernel::contactKernel
+        (nLanes == 8 ? demKernel::avx512::contactKernel : demKernel::avx2::contactKernel)
         (
             jobs, x_.cdata(), U_.cdata(), cs_.cdata(), acc_.data(), dt, range,
             kn, muC
@@ -258,13 +258,13 @@ void Foam::demCloud::pairForces
         const pairData& d
     )
     {
-        if (!batched)
+        if (!nLanes)
         {
             contact(i, j, xj, Uj, cj, d);
             return;
         }
         jobs[nJobs++] = {&xj, &Uj, &cj, &d, i, j};
-        if (nJobs == 4)
+        if (nJobs == nLanes)
         {
             flush();
         }
