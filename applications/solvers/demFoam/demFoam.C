@@ -31,6 +31,7 @@ Usage
 #include "fvCFD.H"
 #include "demCloud.H"
 #include "settleControl.H"
+#include "platformTuning.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -41,6 +42,8 @@ int main(int argc, char *argv[])
         "DEM-only run of a soft-sphere cloud: settles a bed of particles."
     );
     argList::addOption("cloud", "name", "Cloud name (default: particles)");
+
+    platformTuning::preferSharedMemoryCopy();
 
     #include "setRootCase.H"
     #include "createTime.H"

@@ -78,6 +78,7 @@ int main(int argc, char *argv[])
     );
 
     platformTuning::keepLargeAllocations();
+    platformTuning::preferSharedMemoryCopy();
 
     #include "postProcess.H"
 

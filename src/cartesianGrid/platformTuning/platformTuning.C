@@ -1,5 +1,5 @@
 /*---------------------------------------------------------------------------*\
-    platformTuning: allocator settings (glibc)
+    platformTuning: allocator settings (glibc), MPI transport (Open MPI)
 \*---------------------------------------------------------------------------*/
 
 #include "platformTuning.H"
@@ -19,5 +19,13 @@ void Foam::platformTuning::keepLargeAllocations()
     mallopt(M_TOP_PAD, 64 << 20);
 #endif
 }
+
+
+void Foam::platformTuning::preferSharedMemoryCopy()
+{
+    // Not overwriting: the user's choice wins
+    ::setenv("OMPI_MCA_btl_vader_single_copy_mechanism", "none", 0);
+}
+
 
 // ************************************************************************* //
