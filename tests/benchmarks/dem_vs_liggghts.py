@@ -40,6 +40,11 @@ neighbour search) cancels.  No output during the runs (write and thermo
 intervals beyond the run).  Median over the repetitions; runs interleaved
 (repetition, size, ranks, code).
 
+MPI transport (2 ranks): demFoam copies large messages through shared memory
+instead of Open MPI's single copy (platformTuning.H; 10% faster here).
+LIGGGHTS runs with the same setting and with Open MPI's default; the faster of
+the two is the baseline.
+
 Usage (after '. etc/bashrc', on an otherwise idle machine):
     python3 tests/benchmarks/dem_vs_liggghts.py           # full: ~1e4 and ~1e5
         # particles, 1 and 2 ranks, 3 repetitions -> tests/results/dem-vs-liggghts.json
@@ -119,6 +124,17 @@ def contact_time(meff, c):
 
 CODES = ("demFoam", "LIGGGHTS")
 BASELINE = "LIGGGHTS"
+
+# The MPI transport on one machine.  demFoam chooses copies through shared
+# memory instead of Open MPI's single copy (platformTuning.H); LIGGGHTS runs
+# with the same and, at 2 ranks, also with Open MPI's default: the faster of
+# the two is the baseline.
+TRANSPORT = "OMPI_MCA_btl_vader_single_copy_mechanism"
+LIGGGHTS_DEFAULT_MPI = "LIGGGHTS, Open MPI default transport"
+
+
+def codes(ranks):
+    return CODES + ((LIGGGHTS_DEFAULT_MPI,) if ranks > 1 else ())
 
 FULL = {"sizes": (10000, 100000), "steps": 2400, "short_steps": 400, "reps": 5,
         "ranks": (1, 2)}
@@ -301,6 +317,10 @@ def timed_run(code, case, ranks, steps, label, L, core=0):
         out = log + ".stdout"
     cmd = pinned(cmd, ranks, core)
     env = dict(os.environ, PWD=os.path.abspath(case))
+    if code == "LIGGGHTS":
+        env[TRANSPORT] = os.environ.get(TRANSPORT, "none")
+    elif code == LIGGGHTS_DEFAULT_MPI:
+        env.pop(TRANSPORT, None)
     with open(out or log, "w") as f:
         r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
         start = time.monotonic()
@@ -437,16 +457,16 @@ def main():
         for n in sizes:
             L = setups[n]["L"]
             for ranks in ranks_list:
-                for code in CODES:
-                    case = setups[n]["cases"][(code, ranks)]
+                for code in codes(ranks):
+                    case = setups[n]["cases"][(code if code in CODES else BASELINE, ranks)]
                     ws, _, _ = timed_run(code, case, ranks, short, "short.%d" % rep, L)
                     cs = timed_run.cpu
                     wl, _, text = timed_run(code, case, ranks, steps, "long.%d" % rep, L)
                     cl = timed_run.cpu
                     rate = n * (steps - short) / (wl - ws)
                     est.setdefault((n, ranks, code), []).append(rate)
-                    final[(n, ranks, code)] = (liggghts_final(text) if code == "LIGGGHTS"
-                                               else dem_final(text))
+                    final[(n, ranks, code)] = (dem_final(text) if code == "demFoam"
+                                               else liggghts_final(text))
                     runs.append({"code": code, "particles": n, "ranks": ranks,
                                  "repetition": rep,
                                  "short run": {"steps": short, "wall": fig(ws, "s"),
@@ -455,8 +475,10 @@ def main():
                                               "cpu (all ranks)": fig(cl, "s")},
                                  "particle-steps per second": fig(rate, "1/s")})
                     print("  rep %d  n %6d  %-8s %d rank%s  %7.2f s - %7.2f s -> %.4g "
-                          "particle-steps/s" % (rep, n, code, ranks, "s" if ranks > 1 else " ",
-                                                wl, ws, rate), flush=True)
+                          "particle-steps/s" % (rep, n, code if code in CODES else
+                                                "LIGGGHTS (Open MPI default)", ranks,
+                                                "s" if ranks > 1 else " ", wl, ws, rate),
+                          flush=True)
 
     # The cores of a VM need not be equally fast (another tenant on a
     # core's sibling): the same 1-rank run on each core, both codes
@@ -487,26 +509,36 @@ def main():
              "best repetition particle-steps per second": fig(max(rates), "1/s")}
         r["state at the end of the last long run"] = final[(n, ranks, code)]
         results.setdefault(code, {})["%d particles, %d ranks" % (n, ranks)] = r
+    # The baseline of each configuration: the faster LIGGGHTS (transport)
+    baseline_code = {}
     for n in sizes:
         for ranks in ranks_list:
             k = "%d particles, %d ranks" % (n, ranks)
+            baseline_code[k] = max((c for c in codes(ranks) if c != "demFoam"),
+                                   key=lambda c: results[c][k]["particle-steps per second"]
+                                   ["value"])
+    for n in sizes:
+        for ranks in ranks_list:
+            k = "%d particles, %d ranks" % (n, ranks)
+            them = results[baseline_code[k]][k]
             a = results["demFoam"][k]["particle-steps per second"]["value"]
-            b = results["LIGGGHTS"][k]["particle-steps per second"]["value"]
-            ratios[k] = fig(a / b, "1 (demFoam / LIGGGHTS particle-steps per second; "
-                                   "equal core counts, so also per core)")
+            b = them["particle-steps per second"]["value"]
+            ratios[k] = fig(a / b, "1 (demFoam / LIGGGHTS particle-steps per second, the "
+                                   "faster LIGGGHTS transport: %s; equal core counts, so "
+                                   "also per core)" % baseline_code[k])
             best[k] = fig(results["demFoam"][k]["best repetition particle-steps per second"]
                           ["value"]
-                          / results["LIGGGHTS"][k]["best repetition particle-steps per second"]
-                          ["value"], "1 (ratio of the best repetitions: less sensitive to "
-                                     "a busy machine, which only slows runs down)")
-    # Each repetition's two runs follow each other: their ratio sees the
-    # same state of a shared machine
+                          / them["best repetition particle-steps per second"]["value"],
+                          "1 (ratio of the best repetitions: less sensitive to a busy "
+                          "machine, which only slows runs down)")
+    # Each repetition's runs follow each other: their ratio sees the same
+    # state of a shared machine
     paired = {}
     for n in sizes:
         for ranks in ranks_list:
             k = "%d particles, %d ranks" % (n, ranks)
             per_rep = [a / b for a, b in zip(est[(n, ranks, "demFoam")],
-                                             est[(n, ranks, "LIGGGHTS")])]
+                                             est[(n, ranks, baseline_code[k])])]
             paired[k] = {"median": fig(statistics.median(per_rep), "1"),
                          "per repetition": fig(per_rep, "1")}
     speedup = {}
@@ -635,6 +667,14 @@ def main():
             "well above cpu / ranks means the machine was busy)"
             % (steps, short, steps, short, reps)),
         "baseline": BASELINE,
+        "MPI transport": "2 ranks on one machine, Open MPI's shared-memory transport "
+                         "(btl vader). demFoam sets %s=none unless it is set (copies "
+                         "through the shared segment instead of the single copy by "
+                         "process_vm_readv, platformTuning.H). LIGGGHTS runs with the same "
+                         "setting ('LIGGGHTS') and with Open MPI's default ('%s'); the "
+                         "faster of the two (median) is the baseline of each configuration"
+                         % (TRANSPORT, LIGGGHTS_DEFAULT_MPI),
+        "baseline LIGGGHTS run of each configuration": baseline_code,
         "results": results,
         "ratio demFoam / LIGGGHTS, particle-steps per second": ratios,
         "ratio of the best repetitions (for information)": best,
@@ -650,13 +690,15 @@ def main():
     write_json(output, report)
 
     print("\n%-9s %8s %5s %16s %16s" % ("code", "N", "ranks", "p-steps/s", "p-steps/s/core"))
-    for code in CODES:
+    for code in CODES + (LIGGGHTS_DEFAULT_MPI,):
         for n in sizes:
             for ranks in ranks_list:
-                r = results[code]["%d particles, %d ranks" % (n, ranks)]
-                print("%-9s %8d %5d %16.4g %16.4g" % (
-                    code, n, ranks, r["particle-steps per second"]["value"],
-                    r["particle-steps per second per core"]["value"]))
+                r = results[code].get("%d particles, %d ranks" % (n, ranks))
+                if r:
+                    print("%-9s %8d %5d %16.4g %16.4g" % (
+                        code if code in CODES else "LIGGGHTS (Open MPI default)", n, ranks,
+                        r["particle-steps per second"]["value"],
+                        r["particle-steps per second per core"]["value"]))
     for k, v in ratios.items():
         print("demFoam/LIGGGHTS %s: %.3f (best repetitions %.3f, median of the "
               "repetitions' ratios %.3f)"

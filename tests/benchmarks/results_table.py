@@ -55,8 +55,9 @@ def main():
     d = load("dem-vs-liggghts")
     if d:
         ours = d["results"]["demFoam"]
-        theirs = d["results"]["LIGGGHTS"]
+        baseline = d.get("baseline LIGGGHTS run of each configuration", {})
         for key in ours:
+            theirs = d["results"][baseline.get(key, "LIGGGHTS")]
             print("| DEM settle (`dem-vs-liggghts.json`) | %s | demFoam %.2e particle-steps/s, "
                   "LIGGGHTS %.2e | demFoam/LIGGGHTS = %.2f | %s |"
                   % (key.replace(" ranks", " rank(s)"),
