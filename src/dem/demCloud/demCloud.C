@@ -163,6 +163,7 @@ void Foam::demCloud::makeContactModel(const scalar dMax)
     gEff_ = (rho/rhoP_)*g_;
     rMax_ = 0.5*dMax;
     skin_ = 0.1*dMax;
+    candidateMargin_ = 0.1*skin_;
     cutoff_ = dMax + contact_->range() + skin_;
     for (direction d = 0; d < 3; ++d)
     {
@@ -349,6 +350,9 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     tExtZero_(true),
     dt_(0),
     ghostRequests_(-1),
+    candidatesFound_(false),
+    candidateMove_(0),
+    candidateMargin_(0),
     moveBound_(0),
     localMaxSpeed_(0),
     maxSpeed_(0),

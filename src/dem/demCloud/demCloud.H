@@ -331,8 +331,20 @@ private:
             DynamicList<sortKey> ghostPairKeyMin_;
             DynamicList<sortKey> ghostPairKeyMax_;
 
-            //- The ghost pairs within reach of contact (pairForces)
+            //- The owned and ghost pairs within reach of contact
+            //  (findCandidates): within their cut plus candidateMargin_
+            //  plus the last substep's relative displacement at the search
+            DynamicList<label> candidates_;
             DynamicList<label> ghostCandidates_;
+
+            //- Are the candidates those of the lists (false at a rebuild)?
+            bool candidatesFound_;
+
+            //- Bound of the relative displacement of any two particles
+            //  since the search (the sum of 2 dt times the largest speed),
+            //  and the margin it may use up: a tenth of the skin
+            scalar candidateMove_;
+            scalar candidateMargin_;
 
             //- The contacts' sums per owned particle, in the order of the
             //  pairs' keys: for each particle in the order of the partners'
@@ -515,6 +527,9 @@ private:
 
         //- Find the wall candidates (wallLo_, wallHi_ at the build)
         void findWallCandidates();
+
+        //- Find the pairs within their cut plus reach now
+        void findCandidates(const scalar reach);
 
         //- fExtZero_ and tExtZero_
         void setExternal();

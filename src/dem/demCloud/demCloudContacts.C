@@ -6,12 +6,16 @@
     1. pairForces: the pairs of the neighbour lists (owned pairs once,
        ghost pairs from the owned side), in the order of the pairs' keys
        (the smaller key of the ends, then the larger), and the wall
-       candidates.  A cheap test (squared distance now, no branch), in
-       chunks of pairs, drops the pairs out of reach of contact now and at
-       the substep's start: over the substep the surfaces moved apart by at
-       most 2 dt times the largest speed, and a margin covers round-off.
-       For the others the contact law (inlined for linearSpringDashpot: the
-       loop is a template on the law; with AVX2, four pairs at a time in
+       candidates.  A cheap test (squared distance, no branch) keeps the
+       candidates: the pairs within reach of contact plus a margin (a
+       tenth of the skin) plus the substep's slack (over a substep the
+       surfaces move apart by at most 2 dt times the largest speed; a
+       margin covers round-off).  They serve the following substeps until
+       the relative displacements since (bounded likewise) may have used
+       up the margin: a pair in contact now or at a substep's start is
+       among them.  For the candidates the contact law (inlined for
+       linearSpringDashpot: the loop is a template on the law; with
+       AVX-512 or AVX2, eight or four pairs at a time in
        demCloudContactKernel.H, to the same bits) gives the force, and each
        contact adds its force, torque and damping rates to the sums of its
        mobile owned ends (an owned pair: F on i, -F on j, exactly what j
@@ -137,6 +141,36 @@ void Foam::demCloud::findWallCandidates()
             wallCandidates_.append(i);
         }
     }
+}
+
+
+void Foam::demCloud::findCandidates(const scalar reach)
+{
+    // A test of squared distances without branches, with a margin of
+    // round-off over the exact test of contact (in pairCut_)
+    const label nGhostPairs = ghostPairG_.size();
+    ghostCandidates_.setSize(nGhostPairs);
+    label nGc = 0;
+    for (label p = 0; p < nGhostPairs; ++p)
+    {
+        ghostCandidates_[nGc] = p;
+        nGc +=
+            magSqr(gX_[ghostPairG_[p]] - x_[ghostPairI_[p]])
+          < sqr(ghostPairCut_[p] + reach);
+    }
+    ghostCandidates_.setSize(nGc);
+
+    const label nPairs = pairJ_.size();
+    candidates_.setSize(nPairs);
+    label nc = 0;
+    for (label p = 0; p < nPairs; ++p)
+    {
+        candidates_[nc] = p;
+        nc += magSqr(x_[pairJ_[p]] - x_[pairI_[p]]) < sqr(pairCut_[p] + reach);
+    }
+    candidates_.setSize(nc);
+    candidatesFound_ = true;
+    candidateMove_ = 0;
 }
 
 
@@ -282,69 +316,53 @@ void Foam::demCloud::pairForces
 
     // The surfaces were at the substep's start at most the relative
     // displacement dt |U_j - U_i| <= 2 dt maxSpeed_ farther from each other
-    // than now: a pair within reach then is within that slack now
+    // than now: a pair within reach then is within that slack now.  The
+    // candidates found with a margin more serve until the displacements
+    // since may have used it up.
     const scalar slack = 2*dt*maxSpeed_;
-
-    // The ghost pairs within reach (a test of squared distances without
-    // branches, with the slack and a margin of round-off over the exact
-    // test of contact now or at the substep's start)
-    const label nGhostPairs = ghostPairG_.size();
-    DynamicList<label>& gCand = ghostCandidates_;
-    gCand.setSize(nGhostPairs);
-    label nGc = 0;
-    for (label p = 0; p < nGhostPairs; ++p)
+    candidateMove_ += slack;
+    if (!candidatesFound_ || candidateMove_ > candidateMargin_)
     {
-        const label i = ghostPairI_[p];
-        const label g = ghostPairG_[p];
-        gCand[nGc] = p;
-        nGc += magSqr(gX_[g] - x_[i]) < sqr(ghostPairCut_[p] + slack);
+        findCandidates(slack + candidateMargin_);
     }
-    label gNext = 0;
 
-    // The owned pairs in chunks, likewise tested, and their contacts while
-    // their data are in cache, merged with the ghost pairs in key order
-    const label chunk = 512;
+    // The owned candidates, their contacts merged with the ghost
+    // candidates' in key order
     const label prefetchAhead = 8;
-    label cand[chunk];
-    const label nPairs = pairJ_.size();
-    for (label p0 = 0; p0 < nPairs; p0 += chunk)
+    const label* cand = candidates_.cdata();
+    const label nc = candidates_.size();
+    const label* gCand = ghostCandidates_.cdata();
+    const label nGc = ghostCandidates_.size();
+    label gNext = 0;
+    for (label k = 0; k < nc; ++k)
     {
-        const label p1 = min(p0 + chunk, nPairs);
-        label nc = 0;
-        for (label p = p0; p < p1; ++p)
+        // What a contact a few ahead will need of its far end
+        if (k + prefetchAhead < nc)
         {
-            cand[nc] = p;
-            nc += magSqr(x_[pairJ_[p]] - x_[pairI_[p]]) < sqr(pairCut_[p] + slack);
+            const label pa = cand[k + prefetchAhead];
+            const label q = pairJ_[pa];
+            __builtin_prefetch(&x_[q]);
+            __builtin_prefetch(&cs_[q]);
+            __builtin_prefetch(&acc_[q]);
+            __builtin_prefetch(&pairData_[pa]);
         }
-        for (label k = 0; k < nc; ++k)
-        {
-            // What a contact a few ahead will need of its far end
-            if (k + prefetchAhead < nc)
-            {
-                const label pa = cand[k + prefetchAhead];
-                const label q = pairJ_[pa];
-                __builtin_prefetch(&cs_[q]);
-                __builtin_prefetch(&acc_[q]);
-                __builtin_prefetch(&pairData_[pa]);
-            }
-            const label p = cand[k];
-            const sortKey a = key_[pairI_[p]];
-            while
-            (
-                gNext < nGc
-             && (
-                    ghostPairKeyMin_[gCand[gNext]] < a
-                 || (
-                        ghostPairKeyMin_[gCand[gNext]] == a
-                     && ghostPairKeyMax_[gCand[gNext]] < key_[pairJ_[p]]
-                    )
+        const label p = cand[k];
+        const sortKey a = key_[pairI_[p]];
+        while
+        (
+            gNext < nGc
+         && (
+                ghostPairKeyMin_[gCand[gNext]] < a
+             || (
+                    ghostPairKeyMin_[gCand[gNext]] == a
+                 && ghostPairKeyMax_[gCand[gNext]] < key_[pairJ_[p]]
                 )
             )
-            {
-                ghostPair(gCand[gNext++]);
-            }
-            ownedPair(p);
+        )
+        {
+            ghostPair(gCand[gNext++]);
         }
+        ownedPair(p);
     }
     while (gNext < nGc)
     {

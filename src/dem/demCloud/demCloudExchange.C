@@ -840,6 +840,7 @@ void Foam::demCloud::rebuild()
     keepUsedGhosts();
     xBuild_ = x_;
     moveBound_ = 0;
+    candidatesFound_ = false;
     findWallCandidates();
     ++nRebuilds_;
 }
