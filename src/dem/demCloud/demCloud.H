@@ -183,6 +183,20 @@ public:
         scalar share;
     };
 
+    //- A candidate pair, as the contact loop and its vector kernel take
+    //  it: the owned end i, the far end j (-1: a ghost), where the far
+    //  end's state and the pair's data are (valid until the next search
+    //  of candidates: the arrays do not move between rebuilds)
+    struct contactJob
+    {
+        const vector* xj;
+        const vector* Uj;
+        const contactState* cj;
+        const pairData* d;
+        label i;
+        label j;
+    };
+
 
 private:
 
@@ -333,9 +347,11 @@ private:
 
             //- The owned and ghost pairs within reach of contact
             //  (findCandidates): within their cut plus candidateMargin_
-            //  plus the last substep's relative displacement at the search
+            //  plus the last substep's relative displacement at the search,
+            //  merged in the order of their keys
             DynamicList<label> candidates_;
             DynamicList<label> ghostCandidates_;
+            DynamicList<contactJob> jobs_;
 
             //- Are the candidates those of the lists (false at a rebuild)?
             bool candidatesFound_;

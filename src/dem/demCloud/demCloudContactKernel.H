@@ -48,17 +48,8 @@ namespace Foam
 namespace demKernel
 {
 
-//- One pair for the kernel: the owned end i, the far end j (-1: a ghost)
-//  and where the far end's state and the pair's data are
-struct contactJob
-{
-    const vector* xj;
-    const vector* Uj;
-    const demCloud::contactState* cj;
-    const demCloud::pairData* d;
-    label i;
-    label j;
-};
+//- One pair for the kernel (demCloud::contactJob)
+typedef demCloud::contactJob contactJob;
 
 //- The kernels: none (the scalar loop), four lanes, eight lanes
 enum class isa { none, avx2, avx512 };

@@ -169,6 +169,43 @@ void Foam::demCloud::findCandidates(const scalar reach)
         nc += magSqr(x_[pairJ_[p]] - x_[pairI_[p]]) < sqr(pairCut_[p] + reach);
     }
     candidates_.setSize(nc);
+
+    // Both merged in the order of the pairs' keys
+    jobs_.clear();
+    jobs_.setCapacity(max(jobs_.capacity(), nc + nGc));
+    auto ghostJob = [&](const label p)
+    {
+        const label g = ghostPairG_[p];
+        jobs_.append
+        (
+            {&gX_[g], &gUh_[g], &gCs_[g], &ghostPairData_[p], ghostPairI_[p], -1}
+        );
+    };
+    label gNext = 0;
+    for (const label p : candidates_)
+    {
+        const sortKey a = key_[pairI_[p]];
+        while
+        (
+            gNext < nGc
+         && (
+                ghostPairKeyMin_[ghostCandidates_[gNext]] < a
+             || (
+                    ghostPairKeyMin_[ghostCandidates_[gNext]] == a
+                 && ghostPairKeyMax_[ghostCandidates_[gNext]] < key_[pairJ_[p]]
+                )
+            )
+        )
+        {
+            ghostJob(ghostCandidates_[gNext++]);
+        }
+        const label j = pairJ_[p];
+        jobs_.append({&x_[j], &U_[j], &cs_[j], &pairData_[p], pairI_[p], j});
+    }
+    while (gNext < nGc)
+    {
+        ghostJob(ghostCandidates_[gNext++]);
+    }
     candidatesFound_ = true;
     candidateMove_ = 0;
 }
@@ -263,56 +300,6 @@ void Foam::demCloud::pairForces
         );
         add(i, j, d, gap, n, F);
     };
-    // With a vector kernel the pairs go in batches of its lanes, their sums
-    // added lane after lane in the order of the pairs (the rest: the
-    // scalar contact)
-    scalar kn = 0, muC = 0;
-    const label nLanes =
-        !diagnose && kernelLaw(law, kn, muC) ? lanes_ : 0;
-    demKernel::contactJob jobs[8];
-    label nJobs = 0;
-    auto flush = [&]()
-    {
-        #ifdef DEM_CONTACT_KERNEL
-        (nLanes == 8 ? demKernel::avx512::contactKernel : demKernel::avx2::contactKernel)
-        (
-            jobs, x_.cdata(), U_.cdata(), cs_.cdata(), acc_.data(), dt, range,
-            kn, muC
-        );
-        #endif
-        nJobs = 0;
-    };
-    auto pair = [&]
-    (
-        const label i,
-        const label j,
-        const vector& xj,
-        const vector& Uj,
-        const contactState& cj,
-        const pairData& d
-    )
-    {
-        if (!nLanes)
-        {
-            contact(i, j, xj, Uj, cj, d);
-            return;
-        }
-        jobs[nJobs++] = {&xj, &Uj, &cj, &d, i, j};
-        if (nJobs == nLanes)
-        {
-            flush();
-        }
-    };
-    auto ownedPair = [&](const label p)
-    {
-        const label j = pairJ_[p];
-        pair(pairI_[p], j, x_[j], U_[j], cs_[j], pairData_[p]);
-    };
-    auto ghostPair = [&](const label p)
-    {
-        const label g = ghostPairG_[p];
-        pair(ghostPairI_[p], -1, gX_[g], gUh_[g], gCs_[g], ghostPairData_[p]);
-    };
 
     // The surfaces were at the substep's start at most the relative
     // displacement dt |U_j - U_i| <= 2 dt maxSpeed_ farther from each other
@@ -326,51 +313,44 @@ void Foam::demCloud::pairForces
         findCandidates(slack + candidateMargin_);
     }
 
-    // The owned candidates, their contacts merged with the ghost
-    // candidates' in key order
-    const label prefetchAhead = 8;
-    const label* cand = candidates_.cdata();
-    const label nc = candidates_.size();
-    const label* gCand = ghostCandidates_.cdata();
-    const label nGc = ghostCandidates_.size();
-    label gNext = 0;
-    for (label k = 0; k < nc; ++k)
+    // With a vector kernel the candidates go in batches of its lanes, their
+    // sums added lane after lane in the order of the pairs (the rest: the
+    // scalar contact), the next batch's far ends fetched meanwhile
+    scalar kn = 0, muC = 0;
+    const label nLanes =
+        !diagnose && kernelLaw(law, kn, muC) ? lanes_ : 0;
+    const contactJob* job = jobs_.cdata();
+    const label nJobs = jobs_.size();
+    label k = 0;
+    #ifdef DEM_CONTACT_KERNEL
+    if (nLanes)
     {
-        // What a contact a few ahead will need of its far end
-        if (k + prefetchAhead < nc)
+        auto kernel =
+            nLanes == 8
+          ? demKernel::avx512::contactKernel
+          : demKernel::avx2::contactKernel;
+        const contactEnd* acc = acc_.cdata();
+        for (; k + nLanes <= nJobs; k += nLanes)
         {
-            const label pa = cand[k + prefetchAhead];
-            const label q = pairJ_[pa];
-            __builtin_prefetch(&x_[q]);
-            __builtin_prefetch(&cs_[q]);
-            __builtin_prefetch(&acc_[q]);
-            __builtin_prefetch(&pairData_[pa]);
+            for (label l = k + nLanes; l < min(k + 2*nLanes, nJobs); ++l)
+            {
+                const contactJob& b = job[l];
+                __builtin_prefetch(b.xj);
+                __builtin_prefetch(b.cj);
+                __builtin_prefetch(b.d);
+                __builtin_prefetch(acc + max(b.j, label(0)));
+            }
+            kernel
+            (
+                job + k, x_.cdata(), U_.cdata(), cs_.cdata(), acc_.data(), dt,
+                range, kn, muC
+            );
         }
-        const label p = cand[k];
-        const sortKey a = key_[pairI_[p]];
-        while
-        (
-            gNext < nGc
-         && (
-                ghostPairKeyMin_[gCand[gNext]] < a
-             || (
-                    ghostPairKeyMin_[gCand[gNext]] == a
-                 && ghostPairKeyMax_[gCand[gNext]] < key_[pairJ_[p]]
-                )
-            )
-        )
-        {
-            ghostPair(gCand[gNext++]);
-        }
-        ownedPair(p);
     }
-    while (gNext < nGc)
+    #endif
+    for (; k < nJobs; ++k)
     {
-        ghostPair(gCand[gNext++]);
-    }
-    for (label k = 0; k < nJobs; ++k)
-    {
-        const demKernel::contactJob& b = jobs[k];
+        const contactJob& b = job[k];
         contact(b.i, b.j, *b.xj, *b.Uj, *b.cj, *b.d);
     }
 
