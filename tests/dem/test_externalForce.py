@@ -14,6 +14,11 @@ and the torque (k + 1) T on the particle of id k before every step.
   modulo the periods.  On 2 ranks split in x (the spheres migrate between
   the processors with their forces) the result is the serial one to the
   last bit.
+* Twelve spheres from rest on tracks of their own (along x, 1.5 apart in y
+  and z), so that the vector kicks (eight particles at once, where the CPU
+  has AVX-512) carry the external force and torque: the same analytic
+  flight, and 'vectorise no' (every particle one by one) gives the same
+  bits.
 * A sphere resting on the bottom wall under gravity and an extra downward
   external force F settles at the penetration (W + F) / k_n.
 """
@@ -67,7 +72,7 @@ def check_flight(check, tag, parts, state, F, T, t):
                "error %.1e)" % (tag, errX))
 
 
-def flight_run(name, parts, F, T, t, ranks=1, state=True):
+def flight_run(name, parts, F, T, t, ranks=1, state=True, extra=""):
     """The three spheres from a state (with U0, omega0) or from a file (at rest):
     the last time, the state then, particles per processor at the start and the
     end (2 ranks)."""
@@ -75,7 +80,7 @@ def flight_run(name, parts, F, T, t, ranks=1, state=True):
     if not state:
         init = ('initialParticles { type file; fileCoeffs { file "constant/particles.dat"; } }')
     props = dc.properties("forceRange %r; kn %r; epsD 0.3; muC 0.4;" % (DC, KN), init,
-                          rhoP=RHOP, nSubSteps=25)
+                          rhoP=RHOP, nSubSteps=25, extra=extra)
     files = None if state else {"constant/particles.dat": "".join(
         "%r %r %r %r\n" % (p["x"] + (p["d"],)) for p in parts)}
     c = dc.case("externalForce-" + name, (6, 6, 6), L, props, t, 0.01,
@@ -122,6 +127,19 @@ def free_flight(check):
                "processor %s at the start, %s at the end)" % (per[:2], per[2]))
 
 
+def tracks(check):
+    F, T, t = (1.5, 0.0, 0.0), (0.1, -0.2, 0.3), 2.0
+    parts = [dict(x=(0.5 + 0.4 * k, 1.5 + 1.5 * (k % 3), 0.75 + 1.5 * (k // 3)), d=D)
+             for k in range(12)]
+    end, state, _ = flight_run("tracks", parts, F, T, t, state=False)
+    check.that(end == "2" and len(state) == 12, "tracks: ran to t = %s with %d spheres"
+               % (end, len(state)))
+    check_flight(check, "tracks", parts, state, F, T, t)
+    scalar = flight_run("tracks-scalar", parts, F, T, t, state=False,
+                        extra="vectorise no;")[1]
+    check.that(scalar == state, "tracks: vectorise no gives the same bits")
+
+
 def resting(check):
     G, RHOF, Fy = 1.0, 1.0, 0.7
     W = (RHOP - RHOF) * math.pi / 6 * D ** 3 * G
@@ -148,6 +166,7 @@ def main():
     check.that(ok, "wmake %s" % os.path.relpath(DRIVER, fc.PROJECT))
     if ok:
         free_flight(check)
+        tracks(check)
         resting(check)
     check.done()
 

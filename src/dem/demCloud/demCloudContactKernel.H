@@ -325,6 +325,141 @@ DEM_INLINE void addRow(double* a, const Row& r)
 
 #include "demCloudContactKernelBody.H"
 
+//- Lanes from the elements of a and b given (>= 8: of b)
+DEM_INLINE V pick
+(
+    const V a, const V b,
+    int e0, int e1, int e2, int e3, int e4, int e5, int e6, int e7
+)
+{
+    return
+        _mm512_permutex2var_pd
+        (
+            a, _mm512_set_epi64(e7, e6, e5, e4, e3, e2, e1, e0), b
+        );
+}
+
+//- The components of eight consecutive vectors from p
+DEM_INLINE void loadVectors(const double* p, V c[3])
+{
+    const V A = _mm512_loadu_pd(p);
+    const V B = _mm512_loadu_pd(p + 8);
+    const V C = _mm512_loadu_pd(p + 16);
+    c[0] = pick(pick(A, B, 0, 3, 6, 9, 12, 15, 0, 0), C, 0, 1, 2, 3, 4, 5, 10, 13);
+    c[1] = pick(pick(A, B, 1, 4, 7, 10, 13, 0, 0, 0), C, 0, 1, 2, 3, 4, 8, 11, 14);
+    c[2] = pick(pick(A, B, 2, 5, 8, 11, 14, 0, 0, 0), C, 0, 1, 2, 3, 4, 9, 12, 15);
+}
+
+//- Eight consecutive vectors to p from their components
+DEM_INLINE void storeVectors(double* p, const V c[3])
+{
+    const V X = c[0], Y = c[1], Z = c[2];
+    _mm512_storeu_pd
+    (
+        p, pick(pick(X, Y, 0, 8, 0, 1, 9, 0, 2, 10), Z, 0, 1, 8, 3, 4, 9, 6, 7)
+    );
+    _mm512_storeu_pd
+    (
+        p + 8,
+        pick(pick(X, Y, 0, 3, 11, 0, 4, 12, 0, 5), Z, 10, 1, 2, 11, 4, 5, 12, 7)
+    );
+    _mm512_storeu_pd
+    (
+        p + 16,
+        pick(pick(X, Y, 13, 0, 6, 14, 0, 7, 15, 0), Z, 0, 13, 2, 3, 14, 5, 6, 15)
+    );
+}
+
+//- demCloud::sumForces<kickKickDrift> for the eight mobile particles from
+//  i, none with a wall contact: the same operations per particle.  Returns
+//  the largest squared speed of the eight.
+static inline double kickKickDrift
+(
+    const label i,
+    demCloud::contactEnd* acc,
+    demCloud::contactState* cs,
+    vector* U,
+    vector* omega,
+    vector* x,
+    const double* invMass,
+    const double* invInertia,
+    const vector* fExt,
+    const vector* tExt,
+    const double hS,
+    const double dtS,
+    const vector& g
+)
+{
+    // The sums as columns; reset
+    V a[8];
+    {
+        V r[8];
+        for (int l = 0; l < 8; ++l)
+        {
+            r[l] = _mm512_loadu_pd(acc[i + l].v);
+            _mm512_storeu_pd(acc[i + l].v, zero());
+        }
+        toRows(r, a);
+    }
+    V F[3] = {a[0], a[1], a[2]};
+    V T[3] = {a[3], a[4], a[5]};
+    if (fExt)
+    {
+        V e[3];
+        loadVectors(fExt[i].cdata(), e);
+        for (int k = 0; k < 3; ++k)
+        {
+            F[k] = add(F[k], e[k]);
+        }
+    }
+    if (tExt)
+    {
+        V e[3];
+        loadVectors(tExt[i].cdata(), e);
+        for (int k = 0; k < 3; ++k)
+        {
+            T[k] = add(T[k], e[k]);
+        }
+    }
+
+    // Half kicks of the substep's end and the next substep's start, drift
+    const V h = dup(hS);
+    const V dt = dup(dtS);
+    const V invM = _mm512_loadu_pd(invMass + i);
+    const V hI = mul(h, _mm512_loadu_pd(invInertia + i));
+    V u[3], w[3], p[3];
+    loadVectors(U[i].cdata(), u);
+    loadVectors(omega[i].cdata(), w);
+    loadVectors(x[i].cdata(), p);
+    V col[8];
+    for (int k = 0; k < 3; ++k)
+    {
+        const V dU = mul(h, add(mul(invM, F[k]), dup(g[k])));
+        const V dW = mul(hI, T[k]);
+        u[k] = add(add(u[k], dU), dU);
+        w[k] = add(add(w[k], dW), dW);
+        p[k] = add(p[k], mul(dt, u[k]));
+        col[k] = add(u[k], dU);
+        col[3 + k] = add(w[k], dW);
+    }
+    col[6] = a[6];
+    col[7] = a[7];
+    storeVectors(U[i].data(), u);
+    storeVectors(omega[i].data(), w);
+    storeVectors(x[i].data(), p);
+    V r[8];
+    toRows(col, r);
+    for (int l = 0; l < 8; ++l)
+    {
+        _mm512_storeu_pd(cs[i + l].Up.data(), r[l]);
+    }
+    return
+        _mm512_reduce_max_pd
+        (
+            add(add(mul(u[0], u[0]), mul(u[1], u[1])), mul(u[2], u[2]))
+        );
+}
+
 } // End namespace avx512
 #pragma GCC pop_options
 #pragma GCC diagnostic pop

@@ -30,6 +30,7 @@
 #include "demCloud.H"
 #include "linearSpringDashpot.H"
 #include "demCloudContactKernel.H"
+#include <cstring>
 
 namespace
 {
@@ -467,7 +468,39 @@ void Foam::demCloud::sumForces(const scalar dt)
     const contactEnd* __restrict__ wallEnds = wallEnds_.cdata();
     const vector g = gEff_;
 
-    for (label i = 0; i < n; ++i)
+    // Eight mobile particles without wall contacts at once where the
+    // AVX-512 kernel runs, the same operations; the others one by one
+    #ifdef DEM_CONTACT_KERNEL
+    const bool by8 = What == stage::kickKickDrift && lanes_ == 8;
+    #else
+    const bool by8 = false;
+    #endif
+    label i = 0;
+    while (i < n)
+    {
+    #ifdef DEM_CONTACT_KERNEL
+    if (by8 && i + 8 <= n)
+    {
+        std::uint64_t anyFixed;
+        std::memcpy(&anyFixed, fixed + i, 8);
+        if (!anyFixed && !(w < nWall && wallP[w] < i + 8))
+        {
+            maxSpeed2 = max
+            (
+                maxSpeed2,
+                demKernel::avx512::kickKickDrift
+                (
+                    i, acc, csP, UP, omegaP, xP, invMass, invInertia,
+                    fExt ? fExtP : nullptr, tExt ? tExtP : nullptr, h, dt, g
+                )
+            );
+            i += 8;
+            continue;
+        }
+    }
+    #endif
+    const label iEnd = by8 ? min(i + 8, n) : n;
+    for (; i < iEnd; ++i)
     {
         contactState& cs = csP[i];
         if (fixed[i])
@@ -552,6 +585,7 @@ void Foam::demCloud::sumForces(const scalar dt)
         cs.Up = U + dU;
         cs.omegaP = omega + dW;
         maxSpeed2 = max(maxSpeed2, magSqr(U));
+    }
     }
 
     if (drift)
