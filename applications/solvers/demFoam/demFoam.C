@@ -43,6 +43,7 @@ int main(int argc, char *argv[])
     );
     argList::addOption("cloud", "name", "Cloud name (default: particles)");
 
+    platformTuning::keepLargeAllocations();
     platformTuning::preferSharedMemoryCopy();
 
     #include "setRootCase.H"
