@@ -371,11 +371,16 @@ DEM_INLINE void storeVectors(double* p, const V c[3])
 }
 
 //- demCloud::sumForces<kickKickDrift> for the eight mobile particles from
-//  i, none with a wall contact: the same operations per particle.  Returns
-//  the largest squared speed of the eight.
+//  i: the same operations per particle.  Their wall ends are those from w
+//  on (w advances past them).  Returns the largest squared speed of the
+//  eight.
 static inline double kickKickDrift
 (
     const label i,
+    label& w,
+    const label nWall,
+    const label* wallP,
+    const demCloud::contactEnd* wallEnds,
     demCloud::contactEnd* acc,
     demCloud::contactState* cs,
     vector* U,
@@ -390,7 +395,7 @@ static inline double kickKickDrift
     const vector& g
 )
 {
-    // The sums as columns; reset
+    // The sums (the partners', then the walls') as columns; reset
     V a[8];
     {
         V r[8];
@@ -398,6 +403,10 @@ static inline double kickKickDrift
         {
             r[l] = _mm512_loadu_pd(acc[i + l].v);
             _mm512_storeu_pd(acc[i + l].v, zero());
+            for (; w < nWall && wallP[w] == i + l; ++w)
+            {
+                r[l] = add(r[l], _mm512_loadu_pd(wallEnds[w].v));
+            }
         }
         toRows(r, a);
     }
@@ -427,9 +436,9 @@ static inline double kickKickDrift
     const V dt = dup(dtS);
     const V invM = _mm512_loadu_pd(invMass + i);
     const V hI = mul(h, _mm512_loadu_pd(invInertia + i));
-    V u[3], w[3], p[3];
+    V u[3], om[3], p[3];
     loadVectors(U[i].cdata(), u);
-    loadVectors(omega[i].cdata(), w);
+    loadVectors(omega[i].cdata(), om);
     loadVectors(x[i].cdata(), p);
     V col[8];
     for (int k = 0; k < 3; ++k)
@@ -437,15 +446,15 @@ static inline double kickKickDrift
         const V dU = mul(h, add(mul(invM, F[k]), dup(g[k])));
         const V dW = mul(hI, T[k]);
         u[k] = add(add(u[k], dU), dU);
-        w[k] = add(add(w[k], dW), dW);
+        om[k] = add(add(om[k], dW), dW);
         p[k] = add(p[k], mul(dt, u[k]));
         col[k] = add(u[k], dU);
-        col[3 + k] = add(w[k], dW);
+        col[3 + k] = add(om[k], dW);
     }
     col[6] = a[6];
     col[7] = a[7];
     storeVectors(U[i].data(), u);
-    storeVectors(omega[i].data(), w);
+    storeVectors(omega[i].data(), om);
     storeVectors(x[i].data(), p);
     V r[8];
     toRows(col, r);

@@ -468,8 +468,8 @@ void Foam::demCloud::sumForces(const scalar dt)
     const contactEnd* __restrict__ wallEnds = wallEnds_.cdata();
     const vector g = gEff_;
 
-    // Eight mobile particles without wall contacts at once where the
-    // AVX-512 kernel runs, the same operations; the others one by one
+    // Eight mobile particles at once where the AVX-512 kernel runs, the
+    // same operations; the others one by one
     #ifdef DEM_CONTACT_KERNEL
     const bool by8 = What == stage::kickKickDrift && lanes_ == 8;
     #else
@@ -483,14 +483,15 @@ void Foam::demCloud::sumForces(const scalar dt)
     {
         std::uint64_t anyFixed;
         std::memcpy(&anyFixed, fixed + i, 8);
-        if (!anyFixed && !(w < nWall && wallP[w] < i + 8))
+        if (!anyFixed)
         {
             maxSpeed2 = max
             (
                 maxSpeed2,
                 demKernel::avx512::kickKickDrift
                 (
-                    i, acc, csP, UP, omegaP, xP, invMass, invInertia,
+                    i, w, nWall, wallP, wallEnds, acc, csP, UP, omegaP, xP,
+                    invMass, invInertia,
                     fExt ? fExtP : nullptr, tExt ? tExtP : nullptr, h, dt, g
                 )
             );
