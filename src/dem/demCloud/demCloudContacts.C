@@ -468,40 +468,8 @@ void Foam::demCloud::sumForces(const scalar dt)
     const contactEnd* __restrict__ wallEnds = wallEnds_.cdata();
     const vector g = gEff_;
 
-    // Eight mobile particles at once where the AVX-512 kernel runs, the
-    // same operations; the others one by one
-    #ifdef DEM_CONTACT_KERNEL
-    const bool by8 = What == stage::kickKickDrift && lanes_ == 8;
-    #else
-    const bool by8 = false;
-    #endif
-    label i = 0;
-    while (i < n)
-    {
-    #ifdef DEM_CONTACT_KERNEL
-    if (by8 && i + 8 <= n)
-    {
-        std::uint64_t anyFixed;
-        std::memcpy(&anyFixed, fixed + i, 8);
-        if (!anyFixed)
-        {
-            maxSpeed2 = max
-            (
-                maxSpeed2,
-                demKernel::avx512::kickKickDrift
-                (
-                    i, w, nWall, wallP, wallEnds, acc, csP, UP, omegaP, xP,
-                    invMass, invInertia,
-                    fExt ? fExtP : nullptr, tExt ? tExtP : nullptr, h, dt, g
-                )
-            );
-            i += 8;
-            continue;
-        }
-    }
-    #endif
-    const label iEnd = by8 ? min(i + 8, n) : n;
-    for (; i < iEnd; ++i)
+    // One particle
+    auto one = [&](const label i)
     {
         contactState& cs = csP[i];
         if (fixed[i])
@@ -512,7 +480,7 @@ void Foam::demCloud::sumForces(const scalar dt)
                 tc[i] = Zero;
             }
             cs = contactState{vector::zero, vector::zero, 0, 0};
-            continue;
+            return;
         }
 
         vector F;
@@ -555,7 +523,7 @@ void Foam::demCloud::sumForces(const scalar dt)
         }
         if (!kick)
         {
-            continue;
+            return;
         }
 
         // Velocity changes of half a substep
@@ -575,7 +543,7 @@ void Foam::demCloud::sumForces(const scalar dt)
         omega += dW;
         if (!drift)
         {
-            continue;
+            return;
         }
         if (twice)
         {
@@ -586,7 +554,43 @@ void Foam::demCloud::sumForces(const scalar dt)
         cs.Up = U + dU;
         cs.omegaP = omega + dW;
         maxSpeed2 = max(maxSpeed2, magSqr(U));
+    };
+
+    // Eight mobile particles at once where the AVX-512 kernel runs, the
+    // same operations; the others one by one
+    label i = 0;
+    #ifdef DEM_CONTACT_KERNEL
+    if (What == stage::kickKickDrift && lanes_ == 8)
+    {
+        for (; i + 8 <= n; )
+        {
+            std::uint64_t anyFixed;
+            std::memcpy(&anyFixed, fixed + i, 8);
+            if (anyFixed)
+            {
+                for (const label end = i + 8; i < end; ++i)
+                {
+                    one(i);
+                }
+                continue;
+            }
+            maxSpeed2 = max
+            (
+                maxSpeed2,
+                demKernel::avx512::kickKickDrift
+                (
+                    i, w, nWall, wallP, wallEnds, acc, csP, UP, omegaP, xP,
+                    invMass, invInertia,
+                    fExt ? fExtP : nullptr, tExt ? tExtP : nullptr, h, dt, g
+                )
+            );
+            i += 8;
+        }
     }
+    #endif
+    for (; i < n; ++i)
+    {
+        one(i);
     }
 
     if (drift)

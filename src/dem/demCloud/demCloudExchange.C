@@ -650,7 +650,6 @@ void Foam::demCloud::buildLists()
     pairData_.setSize(nPairs);
     ghostPairCut_.setSize(nGhostPairs);
     ghostPairData_.setSize(nGhostPairs);
-    ghostCandidates_.setCapacity(max(ghostCandidates_.capacity(), nGhostPairs));
 
     // The dashpots of the last effective mass (few distinct values)
     scalar mLast = -1, cnLast = 0, ctLast = 0;
