@@ -11,7 +11,7 @@ const Enum<viscousSchemeType> viscousSchemeNames
 });
 
 const bool crankNicolson =
-    viscousSchemeNames.get("viscousScheme", rk3Dict)
+    checkedInput::getEnum(rk3Dict, "viscousScheme", viscousSchemeNames)
  == viscousSchemeType::crankNicolson;
 
 Info<< "Viscous terms: " << (crankNicolson ? "Crank-Nicolson" : "explicit")
@@ -28,7 +28,7 @@ const Enum<stageOperatorsType> stageOperatorsNames
 });
 
 const bool cartesianOperators =
-    stageOperatorsNames.get("operators", rk3Dict)
+    checkedInput::getEnum(rk3Dict, "operators", stageOperatorsNames)
  == stageOperatorsType::cartesian;
 
 autoPtr<cartesianStage> cartesianOps;

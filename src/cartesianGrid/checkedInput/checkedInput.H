@@ -17,6 +17,7 @@ Usage
     const label n = checkedInput::getOrDefault<label>(dict, "seed", 0, 0, labelMax);
     const word which = checkedInput::oneOf(dict, {"kn", "knByWeight"});
     const bool buoyancy = checkedInput::getSwitch(dict, "buoyancy");
+    const auto type = checkedInput::getEnum(dict, "operators", operatorNames);
     \endverbatim
 
 SourceFiles
@@ -29,6 +30,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "wordList.H"
+#include "Enum.H"
 #include <limits>
 #include <sstream>
 
@@ -144,6 +146,30 @@ T getOrDefault
         return deflt;
     }
     return get<T>(dict, key, lo, hi, openLo, openHi);
+}
+
+//- Mandatory word of an Enum; a missing or unknown one lists the allowed
+template<class EnumType>
+EnumType getEnum
+(
+    const dictionary& dict,
+    const word& key,
+    const Enum<EnumType>& names
+)
+{
+    const bool found = dict.found(key, keyType::LITERAL);
+    const word value = found ? dict.get<word>(key, keyType::LITERAL) : word();
+    if (!found || !names.found(value))
+    {
+        std::ostringstream allowed;
+        allowed << names.sortedToc();
+        FatalIOErrorInFunction(dict)
+            << "Keyword '" << key << "' in dictionary " << dict.name()
+            << (found ? " is '" + value + "'" : word(" is missing"))
+            << "; allowed values are " << allowed.str().c_str()
+            << exit(FatalIOError);
+    }
+    return names.get(value);
 }
 
 } // End namespace checkedInput
