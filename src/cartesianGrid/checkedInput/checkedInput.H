@@ -161,12 +161,10 @@ EnumType getEnum
     const word value = found ? dict.get<word>(key, keyType::LITERAL) : word();
     if (!found || !names.found(value))
     {
-        std::ostringstream allowed;
-        allowed << names.sortedToc();
         FatalIOErrorInFunction(dict)
             << "Keyword '" << key << "' in dictionary " << dict.name()
             << (found ? " is '" + value + "'" : word(" is missing"))
-            << "; allowed values are " << allowed.str().c_str()
+            << "; allowed values are " << names.sortedToc()
             << exit(FatalIOError);
     }
     return names.get(value);
