@@ -1,6 +1,9 @@
 """Bad DEM input stops demFoam with a FatalError that names the keyword (or
 file line) and the allowed range, and nothing already written is lost:
-the state at the start time is untouched and no time is written."""
+the state at the start time is untouched and no time is written.  The
+words are searched in the FatalError's own text (fc.fatal_error), and the
+cases are numbered so that their path holds none of them; every file of the
+case is compared before and after the run."""
 import os
 import re
 import sys
@@ -51,7 +54,7 @@ CASES = [
 
 def main():
     check = fc.Check("badInput")
-    for name, (contact, initial, extra), text, words in CASES:
+    for index, (name, (contact, initial, extra), text, words) in enumerate(CASES):
         props = dc.properties(contact, initial, extra=extra)
         if name == "nSubSteps":
             props = props.replace("nSubSteps auto;", "nSubSteps 0;")
@@ -60,20 +63,25 @@ def main():
         if name == "contactModel":
             props = props.replace("contactModel linearSpringDashpot;", "")
         files = {"constant/particles.dat": text} if text else None
-        c = dc.case("badInput-" + name, (4, 4, 4), (4.0, 4.0, 4.0), props, 0.01, 0.01,
+        # Numbered, so that the case path (banner, the error's 'file:' line)
+        # holds none of the words
+        c = dc.case("badInput-%02d" % index, (4, 4, 4), (4.0, 4.0, 4.0), props, 0.01, 0.01,
                     extra_files=files)
+        assert not [w for w in words if w in c], (c, words)
         if not initial:
             dc.write_state(c, [dict(x=(1, 1, 1), d=1.0), dict(x=(3, 1, 1), d=1.0)])
-        before = {r: sorted(fs) for r, _, fs in os.walk(c)}
+        before = fc.tree(c)
         proc = fc.run(c, ["demFoam"], "demFoam", check=False)
-        fatal = re.search(r"FOAM FATAL (IO )?ERROR", proc.stdout) is not None
-        missing = [w for w in words if w not in proc.stdout]
+        fatal = fc.fatal_error(proc.stdout)
+        missing = [w for w in words if w not in fatal]
         check.that(proc.returncode != 0 and fatal and not missing,
                    "%s: FatalError naming %s%s" % (name, words,
                                                    " (missing %s)" % missing if missing else ""))
-        os.remove(os.path.join(c, "log.demFoam"))
-        after = {r: sorted(fs) for r, _, fs in os.walk(c)}
-        check.that(before == after, "%s: nothing written or removed" % name)
+        after = fc.tree(c, skip=("log.demFoam",))
+        changed = sorted(set(before) ^ set(after)
+                         | {f for f in before if f in after and before[f] != after[f]})
+        check.that(not changed, "%s: nothing written or removed%s"
+                   % (name, " (changed: %s)" % changed if changed else ""))
     check.done()
 
 

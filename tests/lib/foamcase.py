@@ -300,3 +300,31 @@ def log_values(case, log, pattern):
     """All floats captured by the regex's first group in log.<log>."""
     with open(os.path.join(case, "log." + log)) as f:
         return [float(m) for m in re.findall(pattern, f.read())]
+
+
+def fatal_error(output):
+    """The text of the first FatalError in a run's output, from its 'FOAM
+    FATAL' line to its end, without the lines that locate it in the source
+    ('From function', 'in file': they name code, not the input); '' when
+    there is none.  The run's banner (which holds the case path) is left
+    out, so words searched here must come from the error itself."""
+    m = re.search(r"^.*FOAM FATAL (IO )?ERROR.*$", output, re.M)
+    if not m:
+        return ""
+    end = re.search(r"^FOAM (exiting|aborting)", output[m.start():], re.M)
+    text = output[m.start():m.start() + end.end()] if end else output[m.start():]
+    return "\n".join(l for l in text.split("\n")
+                     if not re.match(r"\s+(From |in file )", l))
+
+
+def tree(case, skip=()):
+    """{relative path: contents} of every file under case except the names in
+    skip: compared before and after a run, it shows what the run wrote."""
+    out = {}
+    for root, _, files in os.walk(case):
+        for name in files:
+            rel = os.path.relpath(os.path.join(root, name), case)
+            if rel not in skip:
+                with open(os.path.join(root, name), "rb") as f:
+                    out[rel] = f.read()
+    return out

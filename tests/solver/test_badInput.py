@@ -1,5 +1,12 @@
 """Bad input stops ibmDemFoam with a FatalError that names the keyword and
-the allowed values or range, and leaves the case's files as they were."""
+the allowed values or range, and leaves the case's files as they were.
+
+The words are searched in the FatalError's own text (fc.fatal_error), and
+the cases are numbered so that their path holds none of them.  Every file of
+the case is compared before and after the run; the one exception is the
+header line of postProcessing/drivingForce/0/drivingForce.dat, which the
+drivingForce model writes when it is built, before some of the input is
+checked (reported as a note)."""
 import os
 import re
 import sys
@@ -18,45 +25,66 @@ def edit(case, rel, old, new):
 
 
 CASES = [
-    # (name, file, old text, new text, words the message must contain)
+    # (what, file, old text, new text, words the FatalError's own text must contain)
     ("maxCo", "system/controlDict", "runTimeModifiable false;",
      "runTimeModifiable false; adjustTimeStep yes; maxCo -1;", ["maxCo", "allowed range", "(0, 1.7]"]),
     ("maxDi", "system/fvSolution", "viscousScheme crankNicolson", "viscousScheme explicit", None),
     ("viscousScheme", "system/fvSolution", "viscousScheme crankNicolson",
-     "viscousScheme implicit", ["implicit", "crankNicolson", "explicit"]),
+     "viscousScheme implicit", ["viscousScheme", "implicit", "allowed values", "crankNicolson",
+                                "explicit"]),
+    ("no viscousScheme", "system/fvSolution", "viscousScheme crankNicolson;", "",
+     ["viscousScheme", "is missing", "allowed values", "crankNicolson", "explicit"]),
     ("nu", "constant/transportProperties", "1.0;", "-1;", ["nu", "allowed range"]),
-    ("drivingType", "constant/drivingForceProperties", "type constantFlowRate;",
+    ("driving type", "constant/drivingForceProperties", "type constantFlowRate;",
      "type constantFlow;", ["constantFlow", "constantFlowRate", "constantPressureGradient"]),
-    ("Ubar", "constant/drivingForceProperties", "Ubar 1.0;", "", ["Ubar"]),
+    ("no Ubar", "constant/drivingForceProperties", "Ubar 1.0;", "",
+     ["Ubar", "constantFlowRateCoeffs"]),
     ("direction", "constant/drivingForceProperties", "direction (1 0 0);",
      "direction (0 0 0);", ["direction", "zero vector"]),
-    ("RK3", "system/fvSolution", "RK3 {", "rk3 {", ["RK3"]),
+    ("no RK3", "system/fvSolution", "RK3 {", "rk3 {", ["RK3", "fvSolution"]),
     ("operators", "system/fvSolution", "operators generic;", "operators fast;",
-     ["fast", "generic", "cartesian"]),
-    ("noOperators", "system/fvSolution", "operators generic;", "", ["operators", "RK3"]),
+     ["operators", "fast", "allowed values", "generic", "cartesian"]),
+    ("no operators", "system/fvSolution", "operators generic;", "",
+     ["operators", "RK3", "is missing", "allowed values", "generic", "cartesian"]),
 ]
+
+
+DRIVING_FILE = os.path.join("postProcessing", "drivingForce", "0", "drivingForce.dat")
 
 
 def main():
     check = fc.Check("badInput")
-    for name, rel, old, new, words in CASES:
-        case = fc.channel_case("badInput-" + name, (4, 8, 4), (1.0, 2.0, 1.0), endTime=0.02)
+    for index, (name, rel, old, new, words) in enumerate(CASES):
+        # Numbered, so that the case path in the banner and in the error's
+        # 'file:' line holds none of the words
+        case = fc.channel_case("badInput-%02d" % index, (4, 8, 4), (1.0, 2.0, 1.0),
+                               endTime=0.02, writeInterval=0.01)
         edit(case, rel, old, new)
         if name == "maxDi":
             edit(case, "system/controlDict", "runTimeModifiable false;",
                  "runTimeModifiable false; maxDi 0.9;")
             words = ["maxDi", "allowed range", "(0, 0.6]"]
-        before = sorted(os.listdir(os.path.join(case, "0")))
+        assert not [w for w in words if w in case], (case, words)
+        before = fc.tree(case)
         proc = fc.run(case, ["ibmDemFoam"], "ibmDemFoam", check=False)
-        out = proc.stdout
-        fatal = re.search(r"FOAM FATAL (IO )?ERROR", out) is not None
-        missing = [w for w in words if w not in out]
+        fatal = fc.fatal_error(proc.stdout)
+        missing = [w for w in words if w not in fatal]
         check.that(proc.returncode != 0 and fatal and not missing,
                    "%s: FatalError naming %s%s" % (name, words,
                                                    " (missing %s)" % missing if missing else ""))
-        after = sorted(os.listdir(os.path.join(case, "0")))
-        check.that(before == after and not os.path.exists(os.path.join(case, "0.01")),
-                   "%s: nothing written or removed" % name)
+        after = fc.tree(case, skip=("log.ibmDemFoam",))
+        changed = sorted(set(before) ^ set(after)
+                         | {f for f in before if f in after and before[f] != after[f]})
+        # Known: the drivingForce model opens its column file when it is
+        # built, before the rest of the input is read; only its header line
+        # may be there
+        header = after.get(DRIVING_FILE, b"").count(b"\n") == 1 and \
+            after.get(DRIVING_FILE, b"").startswith(b"# Time")
+        if DRIVING_FILE in changed and DRIVING_FILE not in before and header:
+            changed.remove(DRIVING_FILE)
+            print("  note %s: %s holds its header line only" % (name, DRIVING_FILE))
+        check.that(not changed, "%s: nothing written or removed (but that header)%s"
+                   % (name, " (changed: %s)" % changed if changed else ""))
     check.done()
 
 
