@@ -10,7 +10,8 @@ volumes) lies in [0.55, 0.64] for the spheres as the contacts see them,
 of diameter D + Delta_c (spheres at rest keep a gap of about Delta_c, so
 the fraction of the spheres proper is (D/(D + Delta_c))^3 of that, about
 0.47, like the paper's own beds); the largest penetration is a few percent
-of Delta_c (below 5%) and at least the weight of one sphere over k_n; the
+of Delta_c (below 5%) and at least the weight of one sphere over k_n
+(every pair and every particle against the wall are measured); the
 bed is written at rest as the state of time 0; the total energy never
 rises; the same seed gives the same placement and another seed another.
 """
@@ -50,29 +51,22 @@ def slab_volume(y, r, a, b):
 
 
 def max_overlap(parts):
-    """Largest Delta_c - gap over particle pairs (binned, periodic in x and z)."""
-    cells = {}
+    """Largest Delta_c - gap over every particle pair (periodic in x and z)
+    and over the particles against the bottom wall: (pairs, wall)."""
+    pair = 0.0   # a pair too far apart in y alone has Delta_c - gap <= 0
     for i, p in enumerate(parts):
-        key = tuple(int(p["x"][k] // 1.5) for k in range(3))
-        cells.setdefault(key, []).append(i)
-    n = [int(L[0] // 1.5), 0, int(L[2] // 1.5)]
-    worst = 0.0
-    for i, p in enumerate(parts):
-        ci = tuple(int(p["x"][k] // 1.5) for k in range(3))
-        for a in (-1, 0, 1):
-            for b in (-1, 0, 1):
-                for c in (-1, 0, 1):
-                    key = ((ci[0] + a) % n[0], ci[1] + b, (ci[2] + c) % n[2])
-                    for j in cells.get(key, []):
-                        if j <= i:
-                            continue
-                        r = dc.sub(parts[j]["x"], p["x"])
-                        r = (r[0] - L[0] * round(r[0] / L[0]), r[1],
-                             r[2] - L[2] * round(r[2] / L[2]))
-                        worst = max(worst, DC - (dc.norm(r) - 0.5 * (p["d"] + parts[j]["d"])))
-    for p in parts:
-        worst = max(worst, DC - (p["x"][1] - 0.5 * p["d"]))
-    return worst
+        xi, ri = p["x"], 0.5 * p["d"]
+        for q in parts[i + 1:]:
+            dy = q["x"][1] - xi[1]
+            if abs(dy) >= DC + ri + 0.5 * q["d"]:
+                continue
+            dx = q["x"][0] - xi[0]
+            dz = q["x"][2] - xi[2]
+            dx -= L[0] * round(dx / L[0])
+            dz -= L[2] * round(dz / L[2])
+            pair = max(pair, DC - (math.sqrt(dx * dx + dy * dy + dz * dz) - ri - 0.5 * q["d"]))
+    wall = max(DC - (p["x"][1] - 0.5 * p["d"]) for p in parts)
+    return pair, wall
 
 
 def main():
@@ -119,10 +113,11 @@ def main():
     check.that(0.55 <= contact <= 0.64, "solid fraction %.3f (spheres of D + Delta_c) in"
                " [0.55, 0.64]" % contact)
 
-    worst = max_overlap(parts) / DC
+    pair, wall = (v / DC for v in max_overlap(parts))
+    worst = max(pair, wall)
     logged = dc.log_values(c, "demFoam", r"max overlap/Delta_c ([-0-9.eE+]+)")[-1]
-    print("  largest penetration %.4f Delta_c (log %.4f); one weight / k_n is %.5f Delta_c"
-          % (worst, logged, D / RATIO / DC))
+    print("  largest penetration %.4f Delta_c (pairs %.4f, wall %.4f; log %.4f); one weight"
+          " / k_n is %.5f Delta_c" % (worst, pair, wall, logged, D / RATIO / DC))
     check.that(D / RATIO / DC <= worst < 0.05,
                "largest penetration %.4f Delta_c: between weight/k_n and 5%%" % worst)
     check.that(abs(worst - logged) < 1e-6, "logged largest penetration matches the positions")
