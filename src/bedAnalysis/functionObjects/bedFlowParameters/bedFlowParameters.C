@@ -1,0 +1,273 @@
+/*---------------------------------------------------------------------------*\
+    bedFlowParameters: u_b, Re_b, u_tau, Re_tau, Theta, Ga, H/D
+\*---------------------------------------------------------------------------*/
+
+#include "bedFlowParameters.H"
+#include "checkedInput.H"
+#include "functionObjectKeywords.H"
+#include "IOdictionary.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(bedFlowParameters, 0);
+    addToRunTimeSelectionTable(functionObject, bedFlowParameters, dictionary);
+}
+}
+
+const Foam::Enum<Foam::functionObjects::bedFlowParameters::channelType>
+Foam::functionObjects::bedFlowParameters::channelTypeNames
+({
+    { channelType::closed, "closed" },
+    { channelType::open, "open" }
+});
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+    using namespace Foam;
+
+    IOdictionary constantDict(const fvMesh& mesh, const word& name)
+    {
+        return IOdictionary
+        (
+            IOobject
+            (
+                name,
+                mesh.time().constant(),
+                mesh,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE,
+                false
+            )
+        );
+    }
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::functionObjects::bedFlowParameters::planeAverages
+(
+    const volVectorField& U,
+    scalarField& u,
+    scalarField& v,
+    scalarField& uv
+) const
+{
+    const cartesianGrid& grid = solid_.grid();
+    const label ny = grid.nCells().y();
+    u.setSize(ny, Zero);
+    v.setSize(ny, Zero);
+    uv.setSize(ny, Zero);
+    forAll(U, celli)
+    {
+        const label j = grid.ijk(celli).y();
+        u[j] += U[celli].x();
+        v[j] += U[celli].y();
+        uv[j] += U[celli].x()*U[celli].y();
+    }
+    reduce(u, sumOp<scalarField>());
+    reduce(v, sumOp<scalarField>());
+    reduce(uv, sumOp<scalarField>());
+    const scalar n = grid.nCells().x()*grid.nCells().z();
+    u /= n;
+    v /= n;
+    uv /= n;
+}
+
+
+void Foam::functionObjects::bedFlowParameters::analyse()
+{
+    const scalar t = time_.value();
+    if (!file_->isNew(t))
+    {
+        Info<< type() << ' ' << name() << ": time " << time_.timeName()
+            << " already recorded" << endl;
+        return;
+    }
+
+    const particleState state(mesh_, cloudName_);
+    solid_.update(state, threshold_);
+    const scalar hb = average(solid_.bedHeight());
+
+    const cartesianGrid& grid = solid_.grid();
+    const scalar dy = grid.spacing().y();
+    const scalar y0 = grid.origin().y();
+    const label ny = grid.nCells().y();
+    const scalar hf = y0 + ny*dy - hb;
+
+    scalar D = D_;
+    if (D <= 0)
+    {
+        if (state.size() == 0)
+        {
+            FatalErrorInFunction
+                << "Function object " << name() << ": cloud " << cloudName_
+                << " has no particles at time " << time_.timeName()
+                << "; give the keyword 'D' (particle diameter, (0, inf))"
+                << exit(FatalError);
+        }
+        D = average(state.d());
+    }
+
+    const IOdictionary transport(constantDict(mesh_, "transportProperties"));
+    const scalar nu = dimensionedScalar("nu", dimViscosity, transport).value();
+    const IOdictionary cloud(constantDict(mesh_, cloudName_ + "Properties"));
+    const scalar rhoP = cloud.get<scalar>("rhoP");
+    const scalar rhoF = cloud.get<scalar>("rhoF");
+    const vector g = cloud.get<vector>("g");
+    if (!(rhoF > 0 && rhoP > rhoF))
+    {
+        FatalIOErrorInFunction(cloud)
+            << "Function object " << name() << " needs rhoF > 0 and"
+            << " rhoP > rhoF in " << cloud.name() << " (u_g, Ga, Theta);"
+            << " they are " << rhoP << " and " << rhoF << exit(FatalIOError);
+    }
+
+    // U of the registry, or as written
+    tmp<volVectorField> tU;
+    if (foundObject<volVectorField>(UName_))
+    {
+        tU.cref(lookupObject<volVectorField>(UName_));
+    }
+    else
+    {
+        tU = tmp<volVectorField>::New
+        (
+            IOobject
+            (
+                UName_, time_.timeName(), mesh_, IOobject::MUST_READ,
+                IOobject::NO_WRITE, false
+            ),
+            mesh_
+        );
+    }
+    scalarField u, v, uv;
+    planeAverages(tU(), u, v, uv);
+
+    // Total shear stress at the faces between layers, fitted by a line
+    const scalar lo = hb + fitLo_*hf;
+    const scalar hi = hb + fitHi_*hf;
+    scalar n = 0, sy = 0, st = 0, syy = 0, syt = 0;
+    for (label j = 0; j < ny - 1; ++j)
+    {
+        const scalar y = y0 + (j + 1)*dy;
+        if (y >= lo && y <= hi)
+        {
+            const scalar rs =
+                0.5*(uv[j] - u[j]*v[j] + uv[j + 1] - u[j + 1]*v[j + 1]);
+            const scalar tau = nu*(u[j + 1] - u[j])/dy - rs;
+            n += 1;
+            sy += y;
+            st += tau;
+            syy += y*y;
+            syt += y*tau;
+        }
+    }
+    if (n < 2)
+    {
+        FatalErrorInFunction
+            << "Function object " << name() << ": keyword 'fitRange' ("
+            << fitLo_ << ' ' << fitHi_ << ") of the fluid height " << hf
+            << " above the bed holds " << n << " cell faces at time "
+            << time_.timeName() << "; it needs two or more" << exit(FatalError);
+    }
+    const scalar slope = (n*syt - sy*st)/(n*syy - sy*sy);
+    const scalar tauB = (st - slope*sy)/n + slope*hb;
+    const scalar uTau = std::sqrt(max(tauB, scalar(0)));
+
+    const scalar ub = sum(u)*dy/hf;
+    const scalar H = channel_ == channelType::closed ? 0.5*hf : hf;
+    const scalar ug = std::sqrt((rhoP/rhoF - 1)*mag(g)*D);
+
+    file_->write(t, scalarList({hb, hf, ub, 2*H*ub/nu, uTau, uTau*hf/nu,
+        sqr(uTau/ug), ug*D/nu, H/D}));
+    Info<< type() << ' ' << name() << ": u_b " << ub << " u_tau " << uTau
+        << " Theta " << sqr(uTau/ug) << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::bedFlowParameters::bedFlowParameters
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    cloudName_("particles"),
+    threshold_(0.1),
+    channel_(channelType::closed),
+    fitLo_(0.2),
+    fitHi_(0.8),
+    D_(0),
+    UName_("U"),
+    solid_(mesh_)
+{
+    read(dict);
+    file_.reset(new seriesFile(runTime, name, "flowParameters",
+        "time h_b h_f u_b Re_b u_tau Re_tau Theta Ga H/D"));
+    if (!postProcess && particleState::found(mesh_, cloudName_))
+    {
+        analyse();
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::bedFlowParameters::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+    checkedInput::checkKeywords
+    (
+        dict,
+        functionObjectKeywords
+        ({"cloud", "threshold", "channel", "fitRange", "D", "U"})
+    );
+    cloudName_ = dict.getOrDefault<word>("cloud", "particles");
+    threshold_ = checkedInput::getOrDefault<scalar>
+    (
+        dict, "threshold", 0.1, 0, 1, true, true
+    );
+    channel_ = checkedInput::getEnum(dict, "channel", channelTypeNames);
+    const Pair<scalar> range
+    (
+        dict.getOrDefault<Pair<scalar>>("fitRange", Pair<scalar>(0.2, 0.8))
+    );
+    checkedInput::checkRange<scalar>(dict, "fitRange (lo)", range.first(),
+        0, 1);
+    checkedInput::checkRange<scalar>(dict, "fitRange (hi)", range.second(),
+        range.first(), 1, true);
+    fitLo_ = range.first();
+    fitHi_ = range.second();
+    D_ = checkedInput::getOrDefault<scalar>(dict, "D", 0, 0, checkedInput::inf,
+        true);
+    UName_ = dict.getOrDefault<word>("U", "U");
+    return true;
+}
+
+
+bool Foam::functionObjects::bedFlowParameters::execute()
+{
+    analyse();
+    return true;
+}
+
+
+bool Foam::functionObjects::bedFlowParameters::write()
+{
+    return true;
+}
+
+
+// ************************************************************************* //

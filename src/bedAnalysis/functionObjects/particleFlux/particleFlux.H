@@ -1,0 +1,116 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::functionObjects::particleFlux
+
+Description
+    The volumetric particle flow rate per unit span of a demCloud
+    (Kidanemariam & Uhlmann 2014, section 3): its streamwise distribution
+    q_p(x) = 1/L_z sum_i u_i A_i(x), with A_i(x) the area of sphere i's
+    section at x, averaged over each streamwise column of the grid (the
+    sphere's volume in the slab, exact and periodic), and its mean
+    <q_p>_x = sum_i V_i u_i/(L_x L_z), with the minimum and maximum over x.
+    u_i is the streamwise (x) velocity.
+
+    Like bedInterface it reads the written particle state, so it runs at
+    write times (executeControl writeTime) and over written times
+    (postProcess).
+
+    Files (postProcessing/<name>/<startTime>/):
+    \verbatim
+    flux.dat         time <q_p>_x min_x(q_p) max_x(q_p)
+    fluxProfile.dat  time q_p at each x column (centres in the header)
+    \endverbatim
+
+Usage
+    \verbatim
+    flux
+    {
+        type            particleFlux;
+        libs            ("libbedAnalysis.so");
+        executeControl  writeTime;
+        writeControl    writeTime;
+        cloud           particles;  // optional, default particles
+    }
+    \endverbatim
+
+SourceFiles
+    particleFlux.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_particleFlux_H
+#define functionObjects_particleFlux_H
+
+#include "fvMeshFunctionObject.H"
+#include "cartesianGrid.H"
+#include "seriesFile.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+class particleFlux
+:
+    public fvMeshFunctionObject
+{
+    // Private data
+
+        word cloudName_;
+        const cartesianGrid& grid_;
+        autoPtr<seriesFile> meanFile_;
+        autoPtr<seriesFile> profileFile_;
+
+
+    // Private Member Functions
+
+        void analyse();
+
+
+public:
+
+    //- Runtime type information
+    TypeName("particleFlux");
+
+
+    // Constructors
+
+        particleFlux
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+
+    //- Destructor
+    virtual ~particleFlux() = default;
+
+
+    // Member Functions
+
+        //- q_p per x column of the grid: u_x V in each slab over dx L_z
+        static scalarField profile
+        (
+            const cartesianGrid& grid,
+            const vectorField& x,
+            const scalarField& d,
+            const vectorField& U
+        );
+
+        virtual bool read(const dictionary& dict);
+        virtual bool execute();
+        virtual bool write();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
