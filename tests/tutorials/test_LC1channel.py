@@ -1,6 +1,9 @@
 """The LC1 channel tutorial (no particles) runs serial and on 2 ranks, and its
-regression script passes: plane-averaged profile and driving gradient against
-laminar Poiseuille flow (the bounds live in the tutorial's validate)."""
+regression script passes: the decay rate of the mode set at the start against
+the exact rate nu k^2 (within the discrete Laplacian's error) and against the
+exact rate of the discretised equations (within the Crank-Nicolson error),
+the plane-averaged profile and the driving gradient against laminar
+Poiseuille flow (the bounds live in the tutorial's validate)."""
 import os
 import subprocess
 import sys
