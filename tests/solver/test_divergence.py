@@ -2,12 +2,12 @@
 
 A closed channel starts from a smooth 3D field that is not divergence-free,
 so every stage's projection has real work to do.  The solver logs
-max|div(phi)|*deltaT before and after each projection; after it the
-divergence must be reduced by at least the factor the Poisson tolerance
-asks for, relative to the largest divergence the projections met (the
-solver's residual is normalised by the size of the whole problem; a margin
-of 100 covers the max norm against that L1 norm), and a looser tolerance must leave more of it
-(which shows that the figure measures the projection).
+max|div(phi)|*deltaT before and after each projection; each projection must
+reduce its own divergence by at least the factor the Poisson tolerance asks
+for (the solver's residual is normalised by the size of that solve's
+problem; a margin of 100 covers the max norm against that L1 norm), and a
+looser tolerance must leave more of it (which shows that the figure
+measures the projection).
 """
 import os
 import sys
@@ -34,17 +34,22 @@ def main():
     check = fc.Check("divergence")
     for viscous in ("crankNicolson", "explicit"):
         results = {}
-        for tol in (1e-6, 1e-12):
+        for tol in (1e-6, 1e-9):
             before, after = run(tol, viscous)
             results[tol] = after
-            ratio = max(after) / max(before)
+            ratios = [a / b for a, b in zip(after, before)]
+            worst = max(range(len(ratios)), key=lambda i: ratios[i])
             print("  %s tol %g: %d projections, max|div|*dt before %.2e..%.2e, "
-                  "after at most %.2e, reduction %.2e"
-                  % (viscous, tol, len(after), min(before), max(before), max(after), ratio))
-            check.that(len(after) == 30, "%s: 30 projections logged (10 steps x 3 stages)" % viscous)
+                  "after at most %.2e; largest after/before %.2e (projection %d)"
+                  % (viscous, tol, len(after), min(before), max(before), max(after),
+                     ratios[worst], worst + 1))
+            check.that(len(after) == 30 and len(before) == 30,
+                       "%s: 30 projections logged (10 steps x 3 stages)" % viscous)
             check.that(min(before) > 1e-8, "%s: the flux before projection is far from divergence-free" % viscous)
-            check.that(ratio < 100 * tol, "%s tol %g: divergence reduced by the tolerance" % (viscous, tol))
-        check.that(max(results[1e-6]) > 100 * max(results[1e-12]),
+            check.that(ratios[worst] < 100 * tol,
+                       "%s tol %g: each projection reduces its own divergence by the tolerance"
+                       " (worst %.1e)" % (viscous, tol, ratios[worst]))
+        check.that(max(results[1e-6]) > 100 * max(results[1e-9]),
                    "%s: looser tolerance leaves more divergence" % viscous)
     check.done()
 

@@ -1,4 +1,4 @@
-"""Serial and 2-rank parallel runs give the same velocity field (1e-8 relative).
+"""Serial and 2-rank parallel runs give the same velocity field (1e-10 relative).
 
 A closed and an open channel start from a perturbed 3D field and run 20 steps
 with tight Poisson and momentum tolerances, serial and decomposed with
@@ -38,8 +38,8 @@ def main():
             diff = max(abs(a - b) for u, v in zip(Us, Up) for a, b in zip(u, v)) / scale
             print("  %s top, simple (%s): max relative difference %.2e, wall %.1f s"
                   % (top, " ".join(map(str, parts)), diff, proc.wall))
-            check.that(len(Up) == len(Us) and diff < 1e-8,
-                       "%s top, decomposition %s matches serial to 1e-8" % (top, tag))
+            check.that(len(Up) == len(Us) and diff < 1e-10,
+                       "%s top, decomposition %s matches serial to 1e-10" % (top, tag))
             check.that("Progress: t =" in proc.stdout, "%s top, %s: progress reported" % (top, tag))
     check.done()
 
