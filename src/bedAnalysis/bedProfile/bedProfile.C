@@ -79,10 +79,13 @@ Foam::scalar Foam::bedProfile::wavelength
 )
 {
     const label n = R.size();
+    // Ties (within 1e-6 R(0), e.g. a pure harmonic of L/3) go to the
+    // smaller separation
+    const scalar tie = 1e-6*mag(R[0]);
     label best = 0;
     for (label m = 1; m <= n/2; ++m)
     {
-        if (R[m] < R[best])
+        if (R[m] < R[best] - tie)
         {
             best = m;
         }

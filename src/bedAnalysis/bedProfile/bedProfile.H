@@ -15,7 +15,8 @@ Description
     - correlation: R(m) = <f(x) g(x + m dx)>_x, m = 0 .. nx - 1;
     - wavelength: lambda_av = 2 x the separation of the global minimum of
       R_h over 0 <= r_x <= L_x/2 (refined by a parabola through the
-      minimum and its neighbours);
+      minimum and its neighbours; of minima equal to 1e-6 R_h(0), as a
+      pure harmonic of L_x/3 has, the one at the smaller separation);
     - shift: the separation |r_x| < maxShift of the maximum of the
       two-time correlation <h'(x, t0) h'(x + r_x, t1)>_x (refined by a
       parabola), which divided by t1 - t0 is the celerity.

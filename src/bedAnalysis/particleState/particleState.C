@@ -76,6 +76,16 @@ Foam::particleState::particleState(const fvMesh& mesh, const word& cloudName)
     }
 
     SortableList<label> order(id);
+    for (label i = 1; i < order.size(); ++i)
+    {
+        if (order[i] == order[i - 1])
+        {
+            FatalErrorInFunction
+                << "Particle id " << order[i] << " occurs twice in the state"
+                << " of cloud " << cloudName << " at time "
+                << mesh.time().timeName() << exit(FatalError);
+        }
+    }
     x_.setSize(x.size());
     d_.setSize(x.size());
     U_.setSize(x.size());

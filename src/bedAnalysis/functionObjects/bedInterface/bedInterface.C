@@ -86,7 +86,8 @@ void Foam::functionObjects::bedInterface::analyse()
         return;
     }
 
-    solid_.update(particleState(mesh_, cloudName_), threshold_);
+    const particleState state(mesh_, cloudName_);
+    solid_.update(state, threshold_);
     const scalarField& hb = solid_.bedHeight();
     const scalar dx = solid_.grid().spacing().x();
     const label nx = hb.size();
@@ -128,7 +129,8 @@ void Foam::functionObjects::bedInterface::analyse()
     {
         solid_.write();
     }
-    Info<< type() << ' ' << name() << ": <h_b>_x " << average(hb)
+    Info<< type() << ' ' << name() << ": " << state.size()
+        << " particles, <h_b>_x " << average(hb)
         << " rms " << rms << " lambda_av " << lambda << endl;
 }
 
