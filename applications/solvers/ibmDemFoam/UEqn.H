@@ -32,9 +32,18 @@ const volVectorField explicitTerms
 Rold = R;
 section(0);
 
-section(5);
-
+if (ibm.active())
+{
+    // u~ = u + dt (explicit terms + 2 alpha nu lap(u)) - 2 alpha dt grad(p)
+    volVectorField Ut(U + dt*explicitTerms - dtk*fvc::grad(p));
+    if (crankNicolson)
+    {
+        Ut += (2*alphak*dt*nu)*fvc::laplacian(U);
+    }
+    uTilde = Ut.primitiveField();
+}
 #include "forcing.H"
+section(5);
 
 if (crankNicolson)
 {

@@ -15,6 +15,13 @@ cartesianOps->explicitTerms
 );
 section(0);
 
+if (ibm.active())
+{
+    cartesianOps->predictor
+    (
+        p, nu.value(), stage, dt, crankNicolson, uTilde
+    );
+}
 #include "forcing.H"
 section(5);
 

@@ -81,11 +81,13 @@ volVectorField fIbm
     dimensionedVector(dimAcceleration, Zero)
 );
 
-// Wall-clock time of the parts of a stage, reported at the end
+#include "createImmersedBoundary.H"
+
+// Wall-clock time of the parts of a step, reported at the end
 const wordList sectionNames
 ({
     "explicit terms", "momentum solve", "flux and divergence",
-    "Poisson solve", "corrections", "other"
+    "Poisson solve", "corrections", "immersed-boundary forcing", "particles"
 });
 scalarList sectionTime(sectionNames.size(), Zero);
 clockTime sectionClock;

@@ -1,3 +1,12 @@
-// Immersed-boundary forcing of the stage, computed from the explicit
-// predictor u~ = u^{k-1} + dt*explicitTerms.  No immersed bodies yet:
-// fIbm stays zero and the predictor is not formed.
+// Immersed-boundary forcing of the stage: from the explicit predictor u~
+// (uTilde, formed by the stage's UEqn), fIbm drives the markers to the
+// spheres' velocity
+
+if (ibm.active())
+{
+    if (stage == 0)
+    {
+        ibm.beginStep(particles(), runTime.deltaTValue());
+    }
+    ibm.correct(uTilde, fIbm.primitiveFieldRef(), stage, runTime.deltaTValue());
+}

@@ -66,6 +66,7 @@ Usage
 #include "checkedInput.H"
 #include "clockTime.H"
 #include "platformTuning.H"
+#include "immersedBoundary.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -114,9 +115,12 @@ int main(int argc, char *argv[])
             }
         }
 
+        #include "moveParticles.H"
+
         driving->write(U);
 
         runTime.write();
+        #include "writeParticles.H"
 
         runTime.printExecutionTime(Info);
 
@@ -124,6 +128,11 @@ int main(int argc, char *argv[])
     }
 
     #include "reportTiming.H"
+    if (ibm.active())
+    {
+        ibm.writeTiming(Info);
+        particles->writeTiming(Info);
+    }
 
     Info<< "End\n" << endl;
 

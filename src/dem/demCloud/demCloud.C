@@ -63,7 +63,7 @@ void Foam::demCloud::readDict()
             "rhoP", "rhoF", "g", "buoyancy", "nSubSteps",
             "substepsPerContact", "holdAll", "vectorise", "contactModel",
             contactModel::modelType(dict_) + "Coeffs",
-            "initialParticles", "settle"
+            "initialParticles", "settle", "prescribedMotion"
         }
     );
     const scalar inf = checkedInput::inf;
@@ -79,6 +79,7 @@ void Foam::demCloud::readDict()
     buoyancy_ = checkedInput::getSwitch(dict_, "buoyancy");
     holdAll_ = checkedInput::getSwitchOrDefault(dict_, "holdAll", false);
     readVectorise();
+    readPrescribedMotion();
     substepsPerContact_ =
         checkedInput::getOrDefault<scalar>(dict_, "substepsPerContact", 10, 1, inf);
 
@@ -334,6 +335,9 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     g_(Zero),
     buoyancy_(false),
     holdAll_(false),
+    prescribed_(false),
+    prescribedU_(Zero),
+    prescribedOmega_(Zero),
     lanes_(0),
     nSubSteps_(0),
     substepsPerContact_(10),
@@ -402,6 +406,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
         cs_[i].omegaP = omega_[i];
     }
     setDerived();
+    prescribeMotion(0);
 
     rebuild();
     if (!restart || !contactForcesRead_)
@@ -429,7 +434,13 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
         Info<< "auto (" << nSubSteps(mesh.time().deltaTValue())
             << " for deltaT " << mesh.time().deltaTValue() << ")";
     }
-    Info<< (holdAll_ ? "; all particles held fixed" : "") << nl << endl;
+    Info<< (holdAll_ ? "; all particles held fixed" : "");
+    if (prescribed_)
+    {
+        Info<< "; mobile particles move with U " << prescribedU_
+            << " and omega " << prescribedOmega_;
+    }
+    Info<< nl << endl;
 }
 
 
@@ -465,7 +476,11 @@ void Foam::demCloud::evolve(const scalar deltaT)
 
 void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
 {
-    if (!holdAll_)
+    if (prescribed_ && !holdAll_)
+    {
+        prescribeMotion(deltaT);
+    }
+    else if (!holdAll_)
     {
         const scalar dt = deltaT/nSub;
         dt_ = dt;
@@ -507,6 +522,64 @@ void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
         particleSteps_ += scalar(nSub)*size();
     }
     report(holdAll_ ? 0 : nSub);
+}
+
+
+void Foam::demCloud::readPrescribedMotion()
+{
+    prescribed_ = dict_.found("prescribedMotion", keyType::LITERAL);
+    if (!prescribed_)
+    {
+        return;
+    }
+    if (!dict_.isDict("prescribedMotion"))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Keyword 'prescribedMotion' in dictionary " << dict_.name()
+            << " must be a dictionary { U (ux uy uz); omega (wx wy wz); }"
+            << exit(FatalIOError);
+    }
+    const dictionary& pm = dict_.subDict("prescribedMotion");
+    checkedInput::checkKeywords(pm, {"U", "omega"});
+    for (const word key : {"U", "omega"})
+    {
+        if (!pm.found(key, keyType::LITERAL))
+        {
+            FatalIOErrorInFunction(pm)
+                << "Keyword '" << key << "' (a vector) is missing in"
+                << " dictionary " << pm.name() << exit(FatalIOError);
+        }
+    }
+    prescribedU_ = pm.get<vector>("U");
+    prescribedOmega_ = pm.get<vector>("omega");
+}
+
+
+void Foam::demCloud::prescribeMotion(const scalar deltaT)
+{
+    if (!prescribed_ || holdAll_)
+    {
+        return;
+    }
+    forAll(x_, i)
+    {
+        if (!fixed_[i])
+        {
+            U_[i] = prescribedU_;
+            omega_[i] = prescribedOmega_;
+            cs_[i].Up = U_[i];
+            cs_[i].omegaP = omega_[i];
+            x_[i] += deltaT*U_[i];
+        }
+    }
+    if (deltaT > 0)
+    {
+        moveBound_ += deltaT*mag(prescribedU_);
+        if (moveBound_ > 0.5*skin_)
+        {
+            rebuild();
+        }
+    }
 }
 
 

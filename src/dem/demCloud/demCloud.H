@@ -61,6 +61,11 @@ Usage
     nSubSteps       auto;           // substeps per step: auto or [1, inf)
     substepsPerContact 10;          // with auto: [1, inf), default 10
     holdAll         no;             // optional: hold every particle fixed
+    prescribedMotion                // optional: every mobile particle
+    {                               // moves and turns at these rates (no
+        U       (0.1 0 0);          // forces, no contacts): immersed
+        omega   (0 0 0);            // boundaries with given motion
+    }
     vectorise       yes;            // optional: the widest vector contact
                                     // kernel of the CPU (yes), or avx512,
                                     // avx2, no (same results with all)
@@ -216,6 +221,12 @@ private:
             vector g_;
             bool buoyancy_;
             bool holdAll_;
+
+            //- Given translational and angular velocity of every mobile
+            //  particle (prescribedMotion), if prescribed_
+            bool prescribed_;
+            vector prescribedU_;
+            vector prescribedOmega_;
 
             //- Lanes of the vector contact kernel (demCloudContactKernel.H):
             //  8 (AVX-512), 4 (AVX2), 0 (none: the scalar loop)
@@ -447,6 +458,13 @@ private:
         //- The keyword vectorise: the lanes of the contact kernel
         void readVectorise();
 
+        //- The optional dictionary prescribedMotion
+        void readPrescribedMotion();
+
+        //- Set the prescribed velocities; with a step, also move the
+        //  particles by it (and rebuild the lists when needed)
+        void prescribeMotion(const scalar deltaT);
+
         //- Read the state at the start time; false if there is none
         bool readState();
 
@@ -580,6 +598,16 @@ public:
             inline const word& name() const;
             inline const dictionary& dict() const;
             inline const contactModel& contact() const;
+
+            //- Fluid density [kg/m^3]
+            inline scalar rhoF() const;
+
+            //- Is every particle held fixed (holdAll)?
+            inline bool holdAll() const;
+
+            //- Do the mobile particles move with a given velocity
+            //  (prescribedMotion)?
+            inline bool prescribed() const;
 
             //- Owned particles
             inline label size() const;

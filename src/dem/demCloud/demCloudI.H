@@ -86,6 +86,24 @@ inline const Foam::vectorField& Foam::demCloud::externalTorque() const
 }
 
 
+inline Foam::scalar Foam::demCloud::rhoF() const
+{
+    return rhoF_;
+}
+
+
+inline bool Foam::demCloud::holdAll() const
+{
+    return holdAll_;
+}
+
+
+inline bool Foam::demCloud::prescribed() const
+{
+    return prescribed_;
+}
+
+
 inline Foam::label Foam::demCloud::nRebuilds() const
 {
     return nRebuilds_;

@@ -52,6 +52,7 @@ Usage
     \verbatim
     cartesianStage ops(mesh);
     ops.explicitTerms(U, phi, gradP, nu, stage, dt, crankNicolson);
+    ops.predictor(p, nu, stage, dt, crankNicolson, uTilde);   // forcing
     ops.solveMomentum(U, p, fIbm, nu, stage, dt, crankNicolson);
     ops.fluxAndDivergence(U, dtk);
     ops.solvePressure(psi, refCell);
@@ -211,6 +212,19 @@ public:
             const label stage,
             const scalar dt,
             const bool crankNicolson
+        );
+
+        //- The explicit predictor of the immersed-boundary forcing (after
+        //  explicitTerms): u~ = u + dt (explicit terms + 2 alpha nu lap(u)
+        //  with Crank-Nicolson) - 2 alpha dt grad(p), cell values
+        void predictor
+        (
+            const volScalarField& p,
+            const scalar nu,
+            const label stage,
+            const scalar dt,
+            const bool crankNicolson,
+            vectorField& uTilde
         );
 
         //- u* from the right-hand side and the forcing, minus

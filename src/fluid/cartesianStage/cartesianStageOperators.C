@@ -181,6 +181,46 @@ void Foam::cartesianStage::explicitTerms
 }
 
 
+void Foam::cartesianStage::predictor
+(
+    const volScalarField& p,
+    const scalar nu,
+    const label stage,
+    const scalar dt,
+    const bool crankNicolson,
+    vectorField& uTilde
+)
+{
+    const scalar alpha = lowStorageRK3::alpha[stage];
+    gather(p);
+    uTilde.setSize(mesh_.nCells());
+
+    // Crank-Nicolson: rhs = u/dt + alpha nu lap(u) + explicit part, so
+    // u~ = dt (rhs + alpha nu lap(u)); explicit: rhs is u + dt explicit part
+    const scalar cLap = crankNicolson ? alpha*nu*dt : 0;
+    const scalar cRhs = crankNicolson ? dt : 1;
+    for (direction m = 0; m < 3; ++m)
+    {
+        const scalarField& u = U_[m];
+        const scalarField& rhs = rhs_[m];
+        const label s = stride_[m];
+        const scalar g = alpha*dt*rh_[m];
+        const label sx = stride_[0], sy = stride_[1], sz = stride_[2];
+        forAll(arrayIndex_, celli)
+        {
+            const label h = arrayIndex_[celli];
+            const scalar uc = u[h];
+            const scalar lap =
+                (u[h + sx] - 2*uc + u[h - sx])*rh2_[0]
+              + (u[h + sy] - 2*uc + u[h - sy])*rh2_[1]
+              + (u[h + sz] - 2*uc + u[h - sz])*rh2_[2];
+            uTilde[celli][m] =
+                cRhs*rhs[celli] + cLap*lap - g*(s_[h + s] - s_[h - s]);
+        }
+    }
+}
+
+
 void Foam::cartesianStage::solveMomentum
 (
     volVectorField& U,

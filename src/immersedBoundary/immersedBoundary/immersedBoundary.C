@@ -1,0 +1,338 @@
+#include "immersedBoundary.H"
+#include "checkedInput.H"
+#include "lowStorageRK3.H"
+#include "clockTime.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(immersedBoundary, 0);
+}
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::immersedBoundary::readDict()
+{
+    checkedInput::checkKeywords
+    (
+        dict_, {"active", "cloud", "kernel", "nPasses", "retraction"}
+    );
+    active_ = checkedInput::getSwitch(dict_, "active");
+    cloudName_ = dict_.getOrDefault<word>("cloud", "particles");
+    kernel_ = deltaKernel::New(dict_);
+    nPasses_ = checkedInput::getOrDefault<label>(dict_, "nPasses", 2, 1, 20);
+    retraction_ =
+        checkedInput::getOrDefault<scalar>(dict_, "retraction", 0, 0, 0.5);
+}
+
+
+Foam::label Foam::immersedBoundary::shapeOf(const scalar d)
+{
+    forAll(shapeD_, i)
+    {
+        if (shapeD_[i] == d)
+        {
+            return i;
+        }
+    }
+    const scalar R = 0.5*d - retraction_*h_;
+    if (R <= 0)
+    {
+        FatalErrorInFunction
+            << "A sphere of diameter " << d << " is smaller than the "
+            << "retraction (" << retraction_ << " of the spacing " << h_
+            << ", keyword 'retraction' in " << dict_.name() << ")"
+            << exit(FatalError);
+    }
+    shapeD_.append(d);
+    shapes_.append(new sphereMarkers(R, h_));
+    return shapeD_.size() - 1;
+}
+
+
+void Foam::immersedBoundary::supportRange
+(
+    const body& b,
+    labelVector& lo,
+    labelVector& hi
+) const
+{
+    const scalar reach =
+        shapes_[b.shape].radius() + mag(b.U)*dt_ + kernel_->halfWidth()*h_;
+    for (direction d = 0; d < 3; ++d)
+    {
+        const scalar s = (b.x[d] - grid_.origin()[d])/h_ - 0.5;
+        lo[d] = label(std::floor(s - reach/h_)) + 1;
+        hi[d] = label(std::floor(s + reach/h_));
+        if (!grid_.periodic(d))
+        {
+            lo[d] = max(lo[d], label(0));
+            hi[d] = min(hi[d], grid_.nCells()[d] - 1);
+        }
+    }
+}
+
+
+bool Foam::immersedBoundary::meets
+(
+    const labelVector& lo,
+    const labelVector& hi,
+    const cartesianGrid::box& bx
+) const
+{
+    for (direction d = 0; d < 3; ++d)
+    {
+        const label n = grid_.nCells()[d];
+        const label a = bx.start[d], b = bx.start[d] + bx.size[d] - 1;
+        bool any = false;
+        if (grid_.periodic(d))
+        {
+            if (hi[d] - lo[d] + 1 >= n)
+            {
+                continue;
+            }
+            for (label shift = -n; shift <= n; shift += n)
+            {
+                any = any || (lo[d] + shift <= b && hi[d] + shift >= a);
+            }
+        }
+        else
+        {
+            any = lo[d] <= b && hi[d] >= a;
+        }
+        if (!any)
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
+void Foam::immersedBoundary::setProcs(body& b) const
+{
+    labelVector lo, hi;
+    supportRange(b, lo, hi);
+    DynamicList<label> procs;
+    forAll(grid_.procBoxes(), proci)
+    {
+        if (proci == b.owner || meets(lo, hi, grid_.procBoxes()[proci]))
+        {
+            procs.append(proci);
+        }
+    }
+    b.procs.transfer(procs);
+    b.offset.setSize(b.procs.size(), -1);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::immersedBoundary::immersedBoundary(const fvMesh& mesh)
+:
+    mesh_(mesh),
+    grid_(cartesianGrid::New(mesh)),
+    dict_
+    (
+        IOobject
+        (
+            "immersedBoundaryProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::READ_IF_PRESENT,
+            IOobject::NO_WRITE
+        )
+    ),
+    active_(false),
+    cloudName_("particles"),
+    nPasses_(0),
+    retraction_(0),
+    h_(grid_.spacing().x()),
+    rCellVolume_(1/cmptProduct(grid_.spacing())),
+    dt_(0),
+    residualMax_(0),
+    residualRms_(0),
+    nMarkersOwned_(0),
+    wallTime_(Zero),
+    markerPasses_(0)
+{
+    if (!dict_.headerOk())
+    {
+        return;
+    }
+    readDict();
+    if (!active_)
+    {
+        return;
+    }
+
+    const vector& h = grid_.spacing();
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (grid_.empty(d) || mag(h[d] - h_) > 1e-6*h_)
+        {
+            FatalErrorInFunction
+                << "The immersed boundaries (" << dict_.name() << ") need"
+                << " a three-dimensional grid of cubic cells; the spacing"
+                << " is " << h << ": make the blockMesh cell counts give"
+                << " equal spacings in x, y and z" << exit(FatalError);
+        }
+    }
+
+    const cartesianGrid::box& bx = grid_.localBox();
+    cellOfBox_.setSize(cmptProduct(bx.size));
+    forAll(cellOfBox_, n)
+    {
+        const label nx = bx.size.x(), nxy = nx*bx.size.y();
+        const labelVector ijk
+        (
+            bx.start.x() + n % nx,
+            bx.start.y() + (n % nxy)/nx,
+            bx.start.z() + n/nxy
+        );
+        cellOfBox_[n] = grid_.cellLabel(ijk);
+    }
+
+    Info<< "Immersed boundaries: kernel " << kernel_->type()
+        << ", " << nPasses_ << " forcing passes per stage, retraction "
+        << retraction_ << " of the spacing, cloud " << cloudName_ << nl
+        << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::immersedBoundary::beginStep(const demCloud& cloud, const scalar dt)
+{
+    clockTime clock;
+    dt_ = dt;
+    const bool still = cloud.holdAll();
+    if (!still && !cloud.prescribed())
+    {
+        forAll(cloud.fixed(), i)
+        {
+            if (!cloud.fixed()[i])
+            {
+                FatalErrorInFunction
+                    << "Particle " << cloud.id()[i] << " of cloud "
+                    << cloud.name() << " is free to move: the immersed"
+                    << " boundaries take spheres held fixed (holdAll yes or"
+                    << " the particle's fixed flag) or moving with"
+                    << " prescribedMotion { U ...; omega ...; } in"
+                    << " constant/" << cloud.name() << "Properties"
+                    << exit(FatalError);
+            }
+        }
+    }
+
+    bodies_.clear();
+    forAll(cloud.x(), i)
+    {
+        const bool moves = !still && !cloud.fixed()[i];
+        body b;
+        b.id = cloud.id()[i];
+        b.owner = Pstream::myProcNo();
+        b.local = i;
+        b.d = cloud.d()[i];
+        b.x = cloud.x()[i];
+        b.U = moves ? cloud.U()[i] : Zero;
+        b.omega = moves ? cloud.omega()[i] : Zero;
+        b.shape = shapeOf(b.d);
+        b.start = 0;
+        b.nMarkers = shapes_[b.shape].size();
+        bodies_.append(b);
+    }
+    distribute();
+    setExchange();
+
+    force_.setSize(cloud.size());
+    torque_.setSize(cloud.size());
+    force_ = Zero;
+    torque_ = Zero;
+    wallTime_[0] += clock.elapsedTime();
+}
+
+
+void Foam::immersedBoundary::correct
+(
+    vectorField& uTilde,
+    vectorField& f,
+    const label stage,
+    const scalar dt
+)
+{
+    clockTime clock;
+    scalar tau = 0;
+    for (label k = 0; k <= stage; ++k)
+    {
+        tau += 2*lowStorageRK3::alpha[k]*dt;
+    }
+    placeMarkers(tau);
+    F_ = Zero;
+    f = Zero;
+    wallTime_[0] += clock.timeIncrement();
+
+    vectorField dF(X_.size());
+    for (label pass = 0; pass < nPasses_; ++pass)
+    {
+        interpolateAll(uTilde);
+        forAll(dF, l)
+        {
+            dF[l] = (Ud_[l] - Ui_[l])/dt;
+        }
+        F_ += dF;
+        wallTime_[1] += clock.timeIncrement();
+        spreadAll(dF, f, uTilde, dt);
+        wallTime_[2] += clock.timeIncrement();
+    }
+    markerPasses_ += scalar(nPasses_)*X_.size();
+
+    // Force and torque of the owned spheres: each stage's forcing enters
+    // the momentum with the whole dt (Uhlmann 2005), so the step's force is
+    // the sum over the stages
+    for (const body& b : bodies_)
+    {
+        if (b.local < 0)
+        {
+            continue;
+        }
+        const point xc = b.x + tau*b.U;
+        vector Fb(Zero), Tb(Zero);
+        for (label l = b.start; l < b.start + b.nMarkers; ++l)
+        {
+            Fb += dV_[l]*F_[l];
+            Tb += dV_[l]*((X_[l] - xc) ^ F_[l]);
+        }
+        force_[b.local] -= Fb;
+        torque_[b.local] -= Tb;
+    }
+
+    if (stage == lowStorageRK3::nStages - 1)
+    {
+        interpolateAll(uTilde);
+        residual();
+        wallTime_[1] += clock.timeIncrement();
+    }
+}
+
+
+void Foam::immersedBoundary::endStep(demCloud& cloud) const
+{
+    const scalar rhoF = cloud.rhoF();
+    cloud.externalForce() = rhoF*force_;
+    cloud.externalTorque() = rhoF*torque_;
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::immersedBoundary::interpolateMarkers
+(
+    const vectorField& u
+)
+{
+    interpolateAll(u);
+    return tmp<vectorField>::New(Ui_);
+}
+
+
+// ************************************************************************* //

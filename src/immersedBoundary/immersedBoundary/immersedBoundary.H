@@ -1,0 +1,367 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::immersedBoundary
+
+Description
+    Direct-forcing immersed boundaries for the spheres of a demCloud
+    (Uhlmann 2005, with the multi-direct forcing of Breugem 2012 and
+    Kempe & Froehlich 2012, and optionally Breugem's retraction of the
+    markers by r_d h into the sphere).
+
+    Each sphere carries sphereMarkers; at every Runge-Kutta stage correct()
+    takes the explicit predictor u~ of the fluid and, nPasses times,
+    interpolates it to the markers with the regularized delta kernel
+    (deltaKernel: roma3, peskin4), adds dF = (U_d - U~)/dt to the markers'
+    forces with U_d = u_c + omega_c x (X - x_c), spreads dF back to the
+    cells and updates u~ += dt df.  The forcing f of all passes goes into
+    the momentum step.  The same weights serve interpolation and spreading
+    (exact adjoints); kernel cells outside the domain (beyond a wall) are
+    left out of both.
+
+    The hydrodynamic force on a sphere is -rhoF sum_l F_l dV_l and its
+    torque -rhoF sum_l (X_l - x_c) x F_l dV_l, summed over the stages (each
+    stage's forcing enters the momentum with the whole dt); endStep() hands them to the cloud
+    (externalForce, externalTorque) and write() writes them with the cloud
+    as hydroForce and hydroTorque.  (The rate of change of the fluid
+    momentum inside the sphere is not included: it vanishes for the
+    spheres at rest or in uniform motion this class supports.)
+
+    Parallel: every processor holds the spheres whose kernel support
+    reaches its box (the cloud's owned ones plus those sent by their owners
+    once per step) and interpolates from its own cells only.  For a sphere
+    shared by several processors each sends the partial sums of its
+    markers to the others, which add them in the order of the processors;
+    then all have the same marker forces, and each spreads into its own
+    cells.  The messages go to the processors sharing spheres only, sized
+    by those spheres' markers, and need no exchange of sizes.
+
+    Spheres held fixed (holdAll, per-particle fixed) or moving with the
+    cloud's prescribedMotion; the markers are placed at each stage's end
+    time (for a moving sphere x_c + u_c tau_k).  Freely moving particles
+    (issue 12) are refused.
+
+Usage
+    constant/immersedBoundaryProperties:
+    \verbatim
+    active      yes;        // no: the fluid solver alone, bit for bit
+    cloud       particles;  // the demCloud: constant/particlesProperties
+    kernel      roma3;      // or peskin4
+    nPasses     2;          // forcing passes per stage, [1, 20]
+    retraction  0.3;        // r_d: markers on the radius R - r_d h,
+                            // [0, 0.5]; 0: on the surface
+    \endverbatim
+    In the solver (forcing.H):
+    \verbatim
+    immersedBoundary ibm(mesh);
+    ibm.beginStep(cloud, dt);                // once per step
+    ibm.correct(uTilde, fIbm, stage, dt);    // each stage
+    ibm.endStep(cloud);                      // force and torque to cloud
+    ibm.write(cloud);                        // after cloud.write()
+    \endverbatim
+
+SourceFiles
+    immersedBoundary.C
+    immersedBoundaryForcing.C
+    immersedBoundaryExchange.C
+    immersedBoundaryIO.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef immersedBoundary_H
+#define immersedBoundary_H
+
+#include "fvMesh.H"
+#include "IOdictionary.H"
+#include "cartesianGrid.H"
+#include "deltaKernel.H"
+#include "sphereMarkers.H"
+#include "demCloud.H"
+#include "PtrList.H"
+#include "DynamicField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class immersedBoundary
+{
+public:
+
+    //- A sphere as the forcing sees it this step
+    struct body
+    {
+        label id;
+        //- Processor owning it; its index in the cloud there (-1: not here)
+        label owner;
+        label local;
+        scalar d;
+        point x;
+        vector U;
+        vector omega;
+        //- Its markers: shape, first marker, count
+        label shape;
+        label start;
+        label nMarkers;
+        //- Processors its kernels reach, and its owner, in increasing
+        //  order; where its partial sums are in their buffers
+        labelList procs;
+        labelList offset;
+    };
+
+    //- Kernel cells of a marker: local box index per direction (already
+    //  times the box strides) and weight (zero outside this box or the
+    //  domain)
+    struct markerKernel
+    {
+        label idx[3][deltaKernel::maxWidth];
+        scalar w[3][deltaKernel::maxWidth];
+    };
+
+
+private:
+
+    // Private data
+
+        const fvMesh& mesh_;
+        const cartesianGrid& grid_;
+
+        //- constant/immersedBoundaryProperties (empty if absent)
+        IOdictionary dict_;
+
+        bool active_;
+        word cloudName_;
+        autoPtr<deltaKernel> kernel_;
+        label nPasses_;
+        scalar retraction_;
+
+        //- Grid spacing (cubic cells) and 1/h^3
+        scalar h_;
+        scalar rCellVolume_;
+
+        //- Cell label of each index of this processor's box
+        labelList cellOfBox_;
+
+        //- Marker shapes, one per diameter
+        DynamicList<scalar> shapeD_;
+        PtrList<sphereMarkers> shapes_;
+
+        //- This step's spheres, in the order of their ids
+        DynamicList<body> bodies_;
+
+        //- Step size of the step
+        scalar dt_;
+
+        // Markers of the stage (of all bodies, in order)
+
+            DynamicField<vector> X_;
+            DynamicField<vector> Ud_;
+            DynamicField<scalar> dV_;
+            //- Force of the stage [m/s^2] and a pass's interpolation
+            DynamicField<vector> F_;
+            DynamicField<vector> Ui_;
+            DynamicList<markerKernel> kernel3_;
+
+        // Exchange of partial sums
+
+            //- Bodies shared with each processor, in id order
+            labelListList shared_;
+            List<scalarList> sendBuf_;
+            List<scalarList> recvBuf_;
+
+        //- Hydrodynamic force [N] and torque [N m] of the step, per owned
+        //  particle of the cloud
+        vectorField force_;
+        vectorField torque_;
+
+        // Diagnostics
+
+            scalar residualMax_;
+            scalar residualRms_;
+            label nMarkersOwned_;
+            FixedList<scalar, 3> wallTime_;
+            scalar markerPasses_;
+
+
+    // Private Member Functions
+
+        //- Read and check the dictionary
+        void readDict();
+
+        //- Index of the marker shape of diameter d (made when new)
+        label shapeOf(const scalar d);
+
+        //- The range of cells the kernels of a sphere may reach this step
+        void supportRange
+        (
+            const body& b,
+            labelVector& lo,
+            labelVector& hi
+        ) const;
+
+        //- Does a range of cells (periodic directions wrap) meet a box?
+        bool meets
+        (
+            const labelVector& lo,
+            const labelVector& hi,
+            const cartesianGrid::box& bx
+        ) const;
+
+        //- Processors the body's kernels reach, and its owner
+        void setProcs(body& b) const;
+
+        //- Send the spheres to the processors they reach; sort by id
+        void distribute();
+
+        //- Buffers and offsets of the partial sums
+        void setExchange();
+
+        //- Place the markers of the stage: positions, desired velocities,
+        //  kernel cells
+        void placeMarkers(const scalar tau);
+
+        //- Kernel cells and weights of a point
+        void kernelAt(const point& X, markerKernel& k) const;
+
+        //- Interpolate u to the markers from this processor's cells (Ui_)
+        template<int N>
+        void interpolate(const vectorField& u);
+
+        //- Complete the partial sums of the shared bodies' markers
+        void exchange();
+
+        //- Spread dF into f (and dt dF into u)
+        template<int N>
+        void spread
+        (
+            const vectorField& dF,
+            vectorField& f,
+            vectorField& u,
+            const scalar dt
+        ) const;
+
+        //- spread() of the kernel's width
+        void spreadAll
+        (
+            const vectorField& dF,
+            vectorField& f,
+            vectorField& u,
+            const scalar dt
+        ) const;
+
+        //- Interpolation of the kernel's width, and exchange
+        void interpolateAll(const vectorField& u);
+
+        //- Residual U_d - U~ of the owned bodies' markers (Ui_)
+        void residual();
+
+
+public:
+
+    //- Runtime type information
+    ClassName("immersedBoundary");
+
+
+    // Constructors
+
+        //- Construct from the mesh, reading
+        //  constant/immersedBoundaryProperties if present (inactive if not)
+        explicit immersedBoundary(const fvMesh& mesh);
+
+        //- No copy construct
+        immersedBoundary(const immersedBoundary&) = delete;
+
+        //- No copy assignment
+        void operator=(const immersedBoundary&) = delete;
+
+
+    // Member Functions
+
+        // Access
+
+            bool active() const
+            {
+                return active_;
+            }
+
+            const word& cloudName() const
+            {
+                return cloudName_;
+            }
+
+            const deltaKernel& kernel() const
+            {
+                return *kernel_;
+            }
+
+            //- This step's spheres, and the markers of the last stage
+            const DynamicList<body>& bodies() const
+            {
+                return bodies_;
+            }
+
+            const DynamicField<vector>& markers() const
+            {
+                return X_;
+            }
+
+            //- The step's force and torque per owned particle
+            const vectorField& force() const
+            {
+                return force_;
+            }
+
+            const vectorField& torque() const
+            {
+                return torque_;
+            }
+
+
+        // Forcing
+
+            //- Take the cloud's spheres for a step of dt
+            void beginStep(const demCloud& cloud, const scalar dt);
+
+            //- The forcing of a stage from the predictor u~ (updated: the
+            //  predictor with the forcing); f is set
+            void correct
+            (
+                vectorField& uTilde,
+                vectorField& f,
+                const label stage,
+                const scalar dt
+            );
+
+            //- Hand the step's force and torque to the cloud
+            void endStep(demCloud& cloud) const;
+
+
+        // Kernel operations on a field (tests, diagnostics)
+
+            //- Velocity of u at the markers of the last stage
+            tmp<vectorField> interpolateMarkers(const vectorField& u);
+
+
+        // Output
+
+            //- Write hydroForce and hydroTorque with the cloud at a write
+            //  time (after cloud.write(): the cloud's order)
+            void write(const demCloud& cloud) const;
+
+            //- The forcing residual and marker count of the step
+            void report(Ostream& os) const;
+
+            //- Wall time per marker-pass by part
+            void writeTiming(Ostream& os) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

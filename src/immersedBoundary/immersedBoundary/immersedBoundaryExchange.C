@@ -1,0 +1,212 @@
+#include "immersedBoundary.H"
+#include "PstreamBuffers.H"
+#include <algorithm>
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::immersedBoundary::distribute()
+{
+    const label me = Pstream::myProcNo();
+    const label nProcs = Pstream::nProcs();
+    const label nOwned = bodies_.size();
+    for (label bi = 0; bi < nOwned; ++bi)
+    {
+        setProcs(bodies_[bi]);
+    }
+
+    if (Pstream::parRun())
+    {
+        // Each sphere to the other processors its kernels reach: the data
+        // both sides need to place its markers identically
+        const label nData = 11;
+        List<DynamicList<scalar>> out(nProcs);
+        for (label bi = 0; bi < nOwned; ++bi)
+        {
+            const body& b = bodies_[bi];
+            for (const label q : b.procs)
+            {
+                if (q == me)
+                {
+                    continue;
+                }
+                DynamicList<scalar>& o = out[q];
+                o.append(b.id);
+                o.append(b.d);
+                for (const vector* v : {&b.x, &b.U, &b.omega})
+                {
+                    o.append(v->x());
+                    o.append(v->y());
+                    o.append(v->z());
+                }
+            }
+        }
+
+        PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+        forAll(out, q)
+        {
+            if (out[q].size())
+            {
+                UOPstream os(q, pBufs);
+                os << scalarList(out[q]);
+            }
+        }
+        labelList recvSizes;
+        pBufs.finishedSends(recvSizes);
+        for (label q = 0; q < nProcs; ++q)
+        {
+            if (q == me || !recvSizes[q])
+            {
+                continue;
+            }
+            UIPstream is(q, pBufs);
+            const scalarList data(is);
+            for (label k = 0; k + nData <= data.size(); k += nData)
+            {
+                const scalar* v = &data[k];
+                body b;
+                b.id = label(v[0]);
+                b.owner = q;
+                b.local = -1;
+                b.d = v[1];
+                b.x = vector(v[2], v[3], v[4]);
+                b.U = vector(v[5], v[6], v[7]);
+                b.omega = vector(v[8], v[9], v[10]);
+                b.shape = shapeOf(b.d);
+                b.start = 0;
+                b.nMarkers = shapes_[b.shape].size();
+                setProcs(b);
+                bodies_.append(b);
+            }
+        }
+    }
+
+    // One order on every processor: markers are summed and spread in it
+    std::sort
+    (
+        bodies_.begin(),
+        bodies_.end(),
+        [](const body& a, const body& b) { return a.id < b.id; }
+    );
+}
+
+
+void Foam::immersedBoundary::setExchange()
+{
+    const label me = Pstream::myProcNo();
+    const label nProcs = Pstream::nProcs();
+    List<DynamicList<label>> shared(nProcs);
+    labelList size(nProcs, Zero);
+    forAll(bodies_, bi)
+    {
+        body& b = bodies_[bi];
+        if (b.procs.size() < 2)
+        {
+            continue;
+        }
+        forAll(b.procs, j)
+        {
+            const label q = b.procs[j];
+            if (q != me)
+            {
+                // The layout of the buffers to and from q is the same:
+                // the shared bodies in id order, three values per marker
+                shared[q].append(bi);
+                b.offset[j] = size[q];
+                size[q] += 3*b.nMarkers;
+            }
+        }
+    }
+    shared_.setSize(nProcs);
+    sendBuf_.setSize(nProcs);
+    recvBuf_.setSize(nProcs);
+    forAll(shared, q)
+    {
+        shared_[q].transfer(shared[q]);
+        sendBuf_[q].setSize(size[q]);
+        recvBuf_[q].setSize(size[q]);
+    }
+}
+
+
+void Foam::immersedBoundary::exchange()
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    const label me = Pstream::myProcNo();
+    const label start = UPstream::nRequests();
+    forAll(recvBuf_, q)
+    {
+        scalarList& buf = recvBuf_[q];
+        if (buf.size())
+        {
+            UIPstream::read
+            (
+                Pstream::commsTypes::nonBlocking,
+                q,
+                reinterpret_cast<char*>(buf.data()),
+                buf.byteSize()
+            );
+        }
+    }
+    forAll(sendBuf_, q)
+    {
+        scalarList& buf = sendBuf_[q];
+        if (buf.empty())
+        {
+            continue;
+        }
+        scalar* p = buf.data();
+        for (const label bi : shared_[q])
+        {
+            const body& b = bodies_[bi];
+            for (label l = b.start; l < b.start + b.nMarkers; ++l)
+            {
+                *p++ = Ui_[l].x();
+                *p++ = Ui_[l].y();
+                *p++ = Ui_[l].z();
+            }
+        }
+        UOPstream::write
+        (
+            Pstream::commsTypes::nonBlocking,
+            q,
+            reinterpret_cast<const char*>(buf.cdata()),
+            buf.byteSize()
+        );
+    }
+    UPstream::waitRequests(start);
+
+    // The partial sums in the order of the processors: the same total on
+    // every processor sharing the sphere
+    for (const body& b : bodies_)
+    {
+        if (b.procs.size() < 2)
+        {
+            continue;
+        }
+        for (label m = 0; m < b.nMarkers; ++m)
+        {
+            const label l = b.start + m;
+            vector sum(Zero);
+            forAll(b.procs, j)
+            {
+                const label q = b.procs[j];
+                if (q == me)
+                {
+                    sum += Ui_[l];
+                }
+                else
+                {
+                    const scalar* v = &recvBuf_[q][b.offset[j] + 3*m];
+                    sum += vector(v[0], v[1], v[2]);
+                }
+            }
+            Ui_[l] = sum;
+        }
+    }
+}
+
+
+// ************************************************************************* //
