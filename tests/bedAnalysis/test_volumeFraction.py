@@ -9,6 +9,7 @@ octant cells with V/8 when the cells contain it (D < 2 dx), and a cell
 wholly inside a sphere is 1.
 """
 import os
+import shutil
 import sys
 
 sys.path.insert(0, os.path.dirname(__file__))
@@ -102,6 +103,8 @@ def main():
                    " fills the cell across the boundary" % (p["x"],))
 
     # 2 ranks, the processor boundary at x = 2 cutting a sphere
+    shutil.rmtree(os.path.join(c, "postProcessing"))   # else: times already recorded
+    os.remove(os.path.join(c, "0", "phi_p"))
     fc.run(c, ["decomposePar", "-force"], "decomposePar")
     bc.write_decomposed_state(c, SPHERES + [NODE, BIG], L, (2, 1, 1))
     fc.run(c, ["postProcess"], "postProcess-parallel", np=2)
