@@ -159,6 +159,15 @@ def cpu_flags():
     return set()
 
 
+def widest_kernel(flags=None):
+    """The contact kernel (and kicks) 'vectorise yes' runs on this CPU, as
+    demKernel::widest() chooses: avx512 (F, DQ, VL), avx2 or no."""
+    flags = cpu_flags() if flags is None else flags
+    if {"avx512f", "avx512dq", "avx512vl"} <= flags:
+        return "avx512"
+    return "avx2" if "avx2" in flags else "no"
+
+
 def sub(a, b):
     return tuple(x - y for x, y in zip(a, b))
 

@@ -18,7 +18,8 @@ and the torque (k + 1) T on the particle of id k before every step.
   and z), so that the vector kicks (eight particles at once, where the CPU
   has AVX-512) carry the external force and torque: the same analytic
   flight, and 'vectorise no' (every particle one by one) gives the same
-  bits.
+  bits.  The output says which kicks ran: on a CPU without AVX-512 both
+  runs use the scalar kicks and that comparison cannot fail.
 * A sphere resting on the bottom wall under gravity and an extra downward
   external force F settles at the penetration (W + F) / k_n.
 """
@@ -135,9 +136,14 @@ def tracks(check):
     check.that(end == "2" and len(state) == 12, "tracks: ran to t = %s with %d spheres"
                % (end, len(state)))
     check_flight(check, "tracks", parts, state, F, T, t)
+    widest = dc.widest_kernel()
+    print("  kicks exercised: the default run uses %s" % (
+        "the AVX-512 kicks (eight particles at once)" if widest == "avx512" else
+        "the scalar kicks (no AVX-512 here: the comparison below is scalar with scalar)"))
     scalar = flight_run("tracks-scalar", parts, F, T, t, state=False,
                         extra="vectorise no;")[1]
-    check.that(scalar == state, "tracks: vectorise no gives the same bits")
+    check.that(scalar == state, "tracks: vectorise no gives the same bits as the default"
+               " (%s kicks)" % ("AVX-512" if widest == "avx512" else "scalar"))
 
 
 def resting(check):

@@ -10,6 +10,8 @@ the serial run exactly.  Both then restart from their last time (the
 each contact kernel this CPU has besides its widest (the default) equal the
 serial run exactly too: 'vectorise no' (the scalar contact loop for every
 pair) always, 'vectorise avx2' (four lanes) where the CPU has AVX-512 too.
+The output names the kernels exercised: on a CPU without AVX-512 the
+AVX-512 kernel is not checked.
 """
 import os
 import sys
@@ -52,15 +54,17 @@ def main():
     ref = dc.state(serial, fc.latest_time(serial))
     check.that(len(ref) == N, "serial: %d particles" % len(ref))
 
-    flags = dc.cpu_flags()
-    kernels = ["no"] + (["avx2"] if {"avx2", "avx512f", "avx512dq", "avx512vl"} <= flags else [])
-    print("  widest contact kernel of this CPU: %s"
-          % ("avx512" if "avx512f" in flags else "avx2" if "avx2" in flags else "none"))
+    widest = dc.widest_kernel()
+    kernels = ["no"] + (["avx2"] if widest == "avx512" else [])
+    print("  kernels exercised: the default run uses %s (the widest of this CPU), compared"
+          " with %s%s" % (widest, ", ".join(kernels),
+                          "" if widest == "avx512" else "; no AVX-512 here, so the AVX-512"
+                          " kernel is not checked"))
     for k in kernels:
         other = case("parallel-vectorise-" + k, extra="vectorise %s;" % k)
         fc.run(other, ["demFoam"], "demFoam")
         check.that(dc.state(other, fc.latest_time(other)) == ref,
-                   "vectorise %s: identical to the serial run" % k)
+                   "vectorise %s: identical to the serial run (vectorise %s)" % (k, widest))
 
     for parts in ((2, 1, 1), (1, 2, 1)):
         tag = "%d%d%d" % parts
