@@ -117,20 +117,6 @@ void Foam::functionObjects::bedFlowParameters::analyse()
         D = average(state.d());
     }
 
-    const IOdictionary transport(constantDict(mesh_, "transportProperties"));
-    const scalar nu = dimensionedScalar("nu", dimViscosity, transport).value();
-    const IOdictionary cloud(constantDict(mesh_, cloudName_ + "Properties"));
-    const scalar rhoP = cloud.get<scalar>("rhoP");
-    const scalar rhoF = cloud.get<scalar>("rhoF");
-    const vector g = cloud.get<vector>("g");
-    if (!(rhoF > 0 && rhoP > rhoF))
-    {
-        FatalIOErrorInFunction(cloud)
-            << "Function object " << name() << " needs rhoF > 0 and"
-            << " rhoP > rhoF in " << cloud.name() << " (u_g, Ga, Theta);"
-            << " they are " << rhoP << " and " << rhoF << exit(FatalIOError);
-    }
-
     // U of the registry, or as written
     tmp<volVectorField> tU;
     if (foundObject<volVectorField>(UName_))
@@ -163,7 +149,7 @@ void Foam::functionObjects::bedFlowParameters::analyse()
         {
             const scalar rs =
                 0.5*(uv[j] - u[j]*v[j] + uv[j + 1] - u[j + 1]*v[j + 1]);
-            const scalar tau = nu*(u[j + 1] - u[j])/dy - rs;
+            const scalar tau = nu_*(u[j + 1] - u[j])/dy - rs;
             n += 1;
             sy += y;
             st += tau;
@@ -185,10 +171,10 @@ void Foam::functionObjects::bedFlowParameters::analyse()
 
     const scalar ub = sum(u)*dy/hf;
     const scalar H = channel_ == channelType::closed ? 0.5*hf : hf;
-    const scalar ug = std::sqrt((rhoP/rhoF - 1)*mag(g)*D);
+    const scalar ug = std::sqrt((rhoP_/rhoF_ - 1)*mag(g_)*D);
 
-    file_->write(t, scalarList({hb, hf, ub, 2*H*ub/nu, uTau, uTau*hf/nu,
-        sqr(uTau/ug), ug*D/nu, H/D}));
+    file_->write(t, scalarList({hb, hf, ub, 2*H*ub/nu_, uTau, uTau*hf/nu_,
+        sqr(uTau/ug), ug*D/nu_, H/D}));
     Info<< type() << ' ' << name() << ": u_b " << ub << " u_tau " << uTau
         << " Theta " << sqr(uTau/ug) << endl;
 }
@@ -211,6 +197,10 @@ Foam::functionObjects::bedFlowParameters::bedFlowParameters
     fitHi_(0.8),
     D_(0),
     UName_("U"),
+    nu_(0),
+    rhoP_(0),
+    rhoF_(0),
+    g_(Zero),
     solid_(mesh_)
 {
     read(dict);
@@ -253,6 +243,21 @@ bool Foam::functionObjects::bedFlowParameters::read(const dictionary& dict)
     D_ = checkedInput::getOrDefault<scalar>(dict, "D", 0, 0, checkedInput::inf,
         true);
     UName_ = dict.getOrDefault<word>("U", "U");
+
+    const IOdictionary transport(constantDict(mesh_, "transportProperties"));
+    nu_ = dimensionedScalar("nu", dimViscosity, transport).value();
+    const IOdictionary cloud(constantDict(mesh_, cloudName_ + "Properties"));
+    rhoP_ = cloud.get<scalar>("rhoP");
+    rhoF_ = cloud.get<scalar>("rhoF");
+    g_ = cloud.get<vector>("g");
+    if (!(rhoF_ > 0 && rhoP_ > rhoF_ && mag(g_) > 0))
+    {
+        FatalIOErrorInFunction(cloud)
+            << "Function object " << name() << " needs rhoF > 0, rhoP > rhoF"
+            << " and g nonzero in " << cloud.name() << " (for u_g, Ga and"
+            << " Theta); they are " << rhoP_ << ", " << rhoF_ << " and " << g_
+            << exit(FatalIOError);
+    }
     return true;
 }
 

@@ -89,6 +89,12 @@ private:
         scalar D_;
         word UName_;
 
+        //- Kinematic viscosity, densities and gravity of the case
+        scalar nu_;
+        scalar rhoP_;
+        scalar rhoF_;
+        vector g_;
+
         solidPhase solid_;
         autoPtr<seriesFile> file_;
 
