@@ -5,7 +5,8 @@ The initial particles are read from constant/particles.dat (x y z d
 air flagged fixed in the file, and free spheres, some falling onto the
 fixed ones.  Under gravity the fixed spheres keep their positions exactly
 and have zero velocity; the free ones fall (a free one high up moves by
-exactly g' t^2 / 2).  With holdAll every sphere stays put.
+exactly g' t^2 / 2), and one dropped on the fixed sphere in mid air comes
+to rest on it at the overlap W/k_n.  With holdAll every sphere stays put.
 """
 import os
 import sys
@@ -59,10 +60,14 @@ def main():
     print("  free flight fall %.12f, expected %.12f" % (fall, 0.5 * g_eff * T ** 2))
     check.that(abs(fall / (0.5 * g_eff * T ** 2) - 1) < 1e-10,
                "free sphere falls (1 - rhoF/rhoP) g t^2 / 2")
-    rest = 4.0 + D + DC - D / 17000
-    landed = end[-3]["x"][1]
-    print("  sphere on the fixed one: y %.6f, resting position %.6f" % (landed, rest))
-    check.that(abs(landed - rest) < 1e-4 * D, "sphere dropped on the fixed one rests on it")
+    # At rest on the fixed sphere the overlap is W/k_n = D/17000 (knByWeight);
+    # the bounces have died out long before t = T (damping rate 36/s)
+    overlap = 4.0 + D + DC - end[-3]["x"][1]
+    expect = D / 17000
+    print("  sphere on the fixed one: overlap %.10e, W/k_n %.10e" % (overlap, expect))
+    check.that(abs(overlap / expect - 1) < 1e-6,
+               "sphere dropped on the fixed one rests on it at overlap W/k_n (to 1e-6: %.1e)"
+               % (overlap / expect - 1))
     check.that(end[-2]["x"][1] > 0.55 + 0.5 * D, "sphere dropped on the fixed layer stays"
                " above it (y %.4f)" % end[-2]["x"][1])
 
