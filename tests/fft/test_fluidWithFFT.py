@@ -1,7 +1,12 @@
 """The solver verification cases with the FFT solver, for the projections
-and for the Crank-Nicolson momentum step: the same analytic references and
-bounds as with PCG (test_poiseuille, test_taylorGreen), and the same
-velocity as the PCG run of each case."""
+and for the Crank-Nicolson momentum step: the bounds of test_poiseuille and
+test_taylorGreen against their analytic references (Poiseuille: L2 error
+< 0.5% and driving gradient within 0.5% at 16 cells, orders in [1.8, 2.2];
+Taylor-Green, Crank-Nicolson: spatial orders in [1.8, 2.2], temporal orders
+>= 1.9), and the same velocity field as the PCG run (Poiseuille at 16 cells
+with FFT for p only and with PCG for both; Taylor-Green at 32^2), to 1e-10
+of the largest velocity.  A perturbed 3D channel on 2 ranks with FFT for p
+and U equals the serial PCG run to 1e-10."""
 import math
 import os
 import sys
@@ -14,19 +19,34 @@ import test_poiseuille as pois
 import test_taylorGreen as tg
 
 
+def max_difference(a, b):
+    """Largest |a - b| over the values, relative to the largest |b|; inf when
+    the lengths differ."""
+    if len(a) != len(b):
+        return math.inf
+    return max(abs(x - y) for x, y in zip(a, b)) / max(abs(y) for y in b)
+
+
 def main():
     check = fc.Check("fluidWithFFT")
     for kind in ("closed", "open"):
-        errs = [pois.solve(kind, m, p_solver="FFT", u_solver="FFT")[0] for m in (8, 16, 32)]
+        runs = [pois.solve(kind, m, p_solver="FFT", u_solver="FFT") for m in (8, 16, 32)]
+        errs = [r[0] for r in runs]
         order = fc.order(errs)
-        print("  %s channel, FFT for p and U: L2 errors %s, orders %s" % (
-            kind, ["%.3e" % e for e in errs], ["%.2f" % q for q in order]))
+        gerr = pois.gradient_error(runs[1][1])
+        print("  %s channel, FFT for p and U: L2 errors %s, orders %s, gradP error %.2e at 16"
+              " cells" % (kind, ["%.3e" % e for e in errs], ["%.2f" % q for q in order], gerr))
         check.that(errs[1] < 5e-3, "%s: L2 error < 0.5%% at 16 cells" % kind)
+        check.that(gerr < 5e-3, "%s: driving gradient within 0.5%% of 3 nu Ub/H^2" % kind)
         check.that(all(1.8 <= q <= 2.2 for q in order), "%s: order within [1.8, 2.2]" % kind)
+        u = runs[1][3]
         for p_solver, u_solver in (("FFT", "PCG"), ("PCG", "PCG")):
-            e = pois.solve(kind, 16, p_solver=p_solver, u_solver=u_solver)[0]
-            check.that(abs(errs[1] - e) <= 1e-6 * e,
-                       "%s: same error with p %s, U %s" % (kind, p_solver, u_solver))
+            other = pois.solve(kind, 16, p_solver=p_solver, u_solver=u_solver)[3]
+            d = max_difference(u, other)
+            print("  %s channel, 16 cells: velocity with p %s, U %s against FFT for both:"
+                  " %.1e of max |u|" % (kind, p_solver, u_solver, d))
+            check.that(d < 1e-10, "%s: same velocity field with p %s, U %s (to 1e-10)"
+                       % (kind, p_solver, u_solver))
 
     F = math.exp(-2 * tg.NU * tg.T)
     errs = []
@@ -35,12 +55,16 @@ def main():
         errs.append(fc.l2_relative(tg.flat(U), [F * c for c in tg.flat(U0)]))
         if N == 32:
             Up, _, _ = tg.solve(N, 0.005, "crankNicolson", "N%d" % N)
-            d = max(abs(a - b) for a, b in zip(tg.flat(U), tg.flat(Up)))
-            check.that(d < 1e-9, "Taylor-Green N=32: FFT and PCG velocities agree (%.1e)" % d)
+            d = max_difference(tg.flat(U), tg.flat(Up))
+            check.that(d < 1e-10, "Taylor-Green N=32: FFT and PCG velocities agree to 1e-10 (%.1e of"
+                       " max |u|)" % d)
     order = fc.order(errs)
     print("  Taylor-Green, FFT for p and U: L2 errors %s, orders %s" % (
         ["%.3e" % e for e in errs], ["%.2f" % q for q in order]))
     check.that(all(1.8 <= q <= 2.2 for q in order), "Taylor-Green: spatial order within [1.8, 2.2]")
+    q = tg.temporal_orders("crankNicolson", p_solver="FFT", u_solver="FFT")
+    check.that(all(x >= 1.9 for x in q), "Taylor-Green: temporal orders %s at least 1.9"
+               % ["%.2f" % x for x in q])
 
     # A perturbed 3D channel on 2 ranks with FFT for p and U against the
     # serial PCG run
@@ -61,7 +85,8 @@ def main():
         scale = max(max(abs(c) for c in v) for v in Us)
         d = max(abs(a - b) for u, v in zip(Us, Up) for a, b in zip(u, v)) / scale
         print("  2 ranks (%d %d %d), FFT for p and U, against serial PCG: %.1e" % (parts + (d,)))
-        check.that(d < 1e-8, "parallel FFT run %d%d%d equals serial PCG to 1e-8" % parts)
+        check.that(len(Up) == len(Us) and d < 1e-10,
+                   "parallel FFT run %d%d%d equals serial PCG to 1e-10" % parts)
     check.done()
 
 

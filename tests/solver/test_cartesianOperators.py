@@ -2,7 +2,10 @@
 the generic fvm/fvc path and the analytic references.
 
 - Poiseuille (closed and open channel) and Taylor-Green with the cartesian
-  operators meet the bounds and orders of test_poiseuille/test_taylorGreen;
+  operators meet the bounds and orders of test_poiseuille/test_taylorGreen:
+  L2 error < 0.5% and driving gradient within 0.5% at 16 cells, spatial
+  orders in [1.8, 2.2], the explicit viscous Poiseuille error, and the
+  temporal orders of Taylor-Green (>= 1.9, both viscous schemes);
 - a perturbed 3D channel (closed and open, Crank-Nicolson and explicit
   viscous terms) gives the same U, phi and p as the generic path with
   direct (FFT) solves to round-off (1e-10 relative);
@@ -40,6 +43,8 @@ def flat(values):
 
 def rel_diff(a, b):
     a, b = flat(a), flat(b)
+    if len(a) != len(b):
+        return math.inf
     scale = max(max(abs(x) for x in b), 1e-300)
     return max(abs(x - y) for x, y in zip(a, b)) / scale
 
@@ -82,6 +87,8 @@ def couette(operators):
     fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
     U = fc.read_internal(case, fc.latest_time(case), "U")
     exact = [(c[1], 0.0, 0.0) for c in fc.cell_centres(n, L)]
+    if len(U) != len(exact):
+        return math.inf
     return max(abs(a - b) for u, e in zip(U, exact) for a, b in zip(u, e))
 
 
@@ -94,11 +101,15 @@ def main():
         check.that(err < 1e-10, "Couette, %s: the exact linear profile to 1e-10" % operators)
 
     for kind in ("closed", "open"):
-        errs = [pois.solve(kind, m, operators="cartesian")[0] for m in (8, 16, 32)]
+        runs = [pois.solve(kind, m, operators="cartesian") for m in (8, 16, 32)]
+        errs = [r[0] for r in runs]
         order = fc.order(errs)
-        print("  Poiseuille %s, cartesian: L2 errors %s, orders %s" % (
-            kind, ["%.3e" % e for e in errs], ["%.2f" % q for q in order]))
+        gerr = pois.gradient_error(runs[1][1])
+        print("  Poiseuille %s, cartesian: L2 errors %s, orders %s, gradP error %.2e at 16"
+              " cells" % (kind, ["%.3e" % e for e in errs], ["%.2f" % q for q in order], gerr))
         check.that(errs[1] < 5e-3, "Poiseuille %s: L2 error < 0.5%% at 16 cells" % kind)
+        check.that(gerr < 5e-3, "Poiseuille %s: driving gradient within 0.5%% of 3 nu Ub/H^2"
+                   % kind)
         check.that(all(1.8 <= q <= 2.2 for q in order),
                    "Poiseuille %s: order within [1.8, 2.2]" % kind)
     err = pois.solve("closed", 16, viscous="explicit", dt=0.001, operators="cartesian")[0]
@@ -116,6 +127,9 @@ def main():
             viscous, ["%.3e" % e for e in errs], ["%.2f" % q for q in order]))
         check.that(all(1.8 <= q <= 2.2 for q in order),
                    "Taylor-Green %s: spatial order within [1.8, 2.2]" % viscous)
+        q = tg.temporal_orders(viscous, operators="cartesian")
+        check.that(all(x >= 1.9 for x in q), "Taylor-Green %s: temporal orders %s at least 1.9"
+                   % (viscous, ["%.2f" % x for x in q]))
 
     for top in ("wall", "slip"):
         for viscous in ("crankNicolson", "explicit"):

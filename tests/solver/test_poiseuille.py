@@ -4,7 +4,9 @@ Closed channel (walls at y = 0 and 2H) and open channel (wall at 0, free slip
 at H), periodic in x and z.  Exact profile (validation-data.md, plane
 Poiseuille): u(y) = 3 Ub/(2 H^2) y (2H - y), driving gradient 3 nu Ub/H^2.
 Checks: L2 error below 0.5% at 16 cells across H, observed order 1.8-2.2 over
-8/16/32 cells, driving gradient, and a decomposed run.
+8/16/32 cells, the driving gradient within 0.5% at 16 cells, and the L2
+error with explicit viscous terms (closed channel, 16 cells).  Serial runs
+only: tests/solver/test_parallel.py covers decomposed runs.
 """
 import os
 import sys
@@ -39,7 +41,12 @@ def solve(kind, m, viscous="crankNicolson", dt=0.02, endTime=8.0, p_solver="PCG"
     exact = [1.5 * UB / H ** 2 * c[1] * (2 * H - c[1]) for c in fc.cell_centres(n, L)]
     with open(os.path.join(case, "postProcessing/drivingForce/0/drivingForce.dat")) as f:
         gradP = float(f.readlines()[-1].split()[1])
-    return fc.l2_relative(u, exact), gradP, proc.wall
+    return fc.l2_relative(u, exact), gradP, proc.wall, u
+
+
+def gradient_error(gradP):
+    """Relative error of the driving gradient against 3 nu Ub / H^2."""
+    return abs(gradP - 3 * NU * UB / H ** 2) / (3 * NU * UB / H ** 2)
 
 
 def main():
@@ -47,9 +54,9 @@ def main():
     for kind in ("closed", "open"):
         errs = []
         for m in (8, 16, 32):
-            err, gradP, wall = solve(kind, m)
+            err, gradP, wall, _ = solve(kind, m)
             errs.append(err)
-            gerr = abs(gradP - 3 * NU * UB / H ** 2) / (3 * NU * UB / H ** 2)
+            gerr = gradient_error(gradP)
             print("  %s channel, %d cells across H: L2 error %.3e, gradP error %.3e, "
                   "wall %.1f s" % (kind, m, err, gerr, wall))
             if m == 16:
@@ -58,7 +65,7 @@ def main():
         p = fc.order(errs)
         check.that(all(1.8 <= q <= 2.2 for q in p),
                    "%s: observed orders %s within [1.8, 2.2]" % (kind, ["%.2f" % q for q in p]))
-    err, _, _ = solve("closed", 16, viscous="explicit", dt=0.001, endTime=8.0)
+    err = solve("closed", 16, viscous="explicit", dt=0.001, endTime=8.0)[0]
     check.that(err < 5e-3, "closed, explicit viscous: L2 error %.2e < 0.5%%" % err)
     check.done()
 

@@ -43,6 +43,21 @@ def flat(U):
     return [c for v in U for c in v[:2]]
 
 
+def temporal_orders(viscous, **solver):
+    """Observed orders in time on the fixed 32^2 mesh (differences to a run
+    with a 16 times smaller step) for dt = 0.2, 0.1, 0.05; solver: the
+    p_solver, u_solver and operators of solve()."""
+    dts = (0.2, 0.1, 0.05)
+    ref, _, _ = solve(32, dts[-1] / 16, viscous, "ref", **solver)
+    terrs = []
+    for dt in dts:
+        U, _, wall = solve(32, dt, viscous, "dt%g" % dt, **solver)
+        terrs.append(fc.l2_relative(flat(U), flat(ref)))
+        print("  %s N=32 dt=%g: L2 difference to dt/16 run %.3e  wall %.1f s"
+              % (viscous, dt, terrs[-1], wall))
+    return fc.order(terrs)
+
+
 def main():
     check = fc.Check("taylorGreen")
     F = math.exp(-2 * NU * T)
@@ -56,18 +71,9 @@ def main():
         p = fc.order(errs)
         check.that(all(1.8 <= q <= 2.2 for q in p),
                    "%s: spatial orders %s within [1.8, 2.2]" % (viscous, ["%.2f" % q for q in p]))
-
-        dts = (0.2, 0.1, 0.05)
-        ref, _, _ = solve(32, dts[-1] / 16, viscous, "ref")
-        terrs = []
-        for dt in dts:
-            U, _, wall = solve(32, dt, viscous, "dt%g" % dt)
-            terrs.append(fc.l2_relative(flat(U), flat(ref)))
-            print("  %s N=32 dt=%g: L2 difference to dt/16 run %.3e  wall %.1f s"
-                  % (viscous, dt, terrs[-1], wall))
-        q = fc.order(terrs)
+        q = temporal_orders(viscous)
         check.that(all(x >= 1.9 for x in q),
-                   "%s: temporal orders %s at least 2 (within 0.1)" % (viscous, ["%.2f" % x for x in q]))
+                   "%s: temporal orders %s at least 1.9" % (viscous, ["%.2f" % x for x in q]))
     check.done()
 
 
