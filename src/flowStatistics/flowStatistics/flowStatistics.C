@@ -7,6 +7,8 @@
 #include "checkedInput.H"
 #include "IOdictionary.H"
 #include "Time.H"
+#include "processorFvPatch.H"
+#include "surfaceFields.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -78,14 +80,53 @@ void Foam::functionObjects::flowStatistics::planeMeans
 (
     vectorField& U,
     symmTensorField& UU,
-    scalarField& p
+    scalarField& p,
+    scalarField& VU
 ) const
 {
     const cartesianGrid& grid = cartesianGrid::New(mesh_);
-    const vectorField& Uc = lookupObject<volVectorField>("U");
+    const volVectorField& Uvol = lookupObject<volVectorField>("U");
+    const vectorField& Uc = Uvol;
     const scalarField& pc = lookupObject<volScalarField>("p");
+    const surfaceScalarField& phi = lookupObject<surfaceScalarField>("phi");
+    const vectorField& Sf = mesh_.Sf();
 
-    scalarField sums(nSums*ny_, Zero);
+    // Layer sums, then the y-face sums of v_f u_f (face j lies below layer j)
+    scalarField sums(nSums*ny_ + ny_ + 1, Zero);
+    scalar* faceSums = &sums[nSums*ny_];
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    forAll(nei, facei)
+    {
+        const scalar sy = Sf[facei].y();
+        if (mag(sy) > 0.5*mag(Sf[facei]))
+        {
+            faceSums[max(grid.ijk(own[facei]).y(), grid.ijk(nei[facei]).y())] +=
+                phi[facei]/sy*0.5*(Uc[own[facei]].x() + Uc[nei[facei]].x());
+        }
+    }
+    // Faces to a processor above (those below are counted there)
+    forAll(mesh_.boundary(), patchi)
+    {
+        const fvPatch& fp = mesh_.boundary()[patchi];
+        if (!isA<processorFvPatch>(fp))
+        {
+            continue;
+        }
+        const vectorField Unb(Uvol.boundaryField()[patchi].patchNeighbourField());
+        const vectorField& Sp = fp.Sf();
+        const labelUList& cells = fp.faceCells();
+        forAll(cells, i)
+        {
+            if (Sp[i].y() > 0.5*mag(Sp[i]))
+            {
+                faceSums[grid.ijk(cells[i]).y() + 1] +=
+                    phi.boundaryField()[patchi][i]/Sp[i].y()
+                   *0.5*(Uc[cells[i]].x() + Unb[i].x());
+            }
+        }
+    }
+
     forAll(Uc, celli)
     {
         const vector& u = Uc[celli];
@@ -108,6 +149,7 @@ void Foam::functionObjects::flowStatistics::planeMeans
     U.setSize(ny_);
     UU.setSize(ny_);
     p.setSize(ny_);
+    VU = SubField<scalar>(sums, ny_ + 1, nSums*ny_);
     for (label j = 0; j < ny_; ++j)
     {
         const scalar* s = &sums[nSums*j];
@@ -170,7 +212,12 @@ void Foam::functionObjects::flowStatistics::readState()
     sumU_ = state.get<vectorField>("sumU");
     sumUU_ = state.get<symmTensorField>("sumUU");
     sumP_ = state.get<scalarField>("sumP");
-    if (sumU_.size() != ny_ || sumUU_.size() != ny_ || sumP_.size() != ny_)
+    sumVU_ = state.get<scalarField>("sumVU");
+    if
+    (
+        sumU_.size() != ny_ || sumUU_.size() != ny_ || sumP_.size() != ny_
+     || sumVU_.size() != ny_ + 1
+    )
     {
         FatalIOErrorInFunction(state)
             << "The sums in " << state.objectPath() << " have " << sumU_.size()
@@ -203,6 +250,7 @@ void Foam::functionObjects::flowStatistics::writeState() const
     state.add("sumU", sumU_);
     state.add("sumUU", sumUU_);
     state.add("sumP", sumP_);
+    state.add("sumVU", sumVU_);
 
     // ASCII at full precision whatever the writeFormat (the entries are
     // text tokens), so that a restart continues the sums exactly
@@ -289,6 +337,7 @@ Foam::functionObjects::flowStatistics::flowStatistics
     sumU_.setSize(ny_, Zero);
     sumUU_.setSize(ny_, Zero);
     sumP_.setSize(ny_, Zero);
+    sumVU_.setSize(ny_ + 1, Zero);
 
     findWalls(dict);
     readState();
@@ -356,8 +405,8 @@ bool Foam::functionObjects::flowStatistics::execute()
 
     vectorField U;
     symmTensorField UU;
-    scalarField p;
-    planeMeans(U, UU, p);
+    scalarField p, VU;
+    planeMeans(U, UU, p, VU);
     writeHistory(U, UU);
 
     // A step counts when its midpoint lies in the averaging interval
@@ -370,6 +419,7 @@ bool Foam::functionObjects::flowStatistics::execute()
             sumUU_[j] += dt*UU[j];
             sumP_[j] += dt*p[j];
         }
+        sumVU_ += dt*VU;
         avgTime_ += dt;
         ++nSamples_;
     }
@@ -429,25 +479,33 @@ bool Foam::functionObjects::flowStatistics::write()
         << "# tauBottom " << tau.first() << " tauTop " << tau.second()
         << " uTau " << uTau << " ReTau " << ReTau << nl
         << "# y yPlus U V W uu vv ww uv uw vw p nuDUdy totalStress"
-        << "  (yPlus from the bottom wall; uu.. = <u'u'>..; totalStress ="
-        << " nu dU/dy - <u'v'>)" << nl;
+        << "  (yPlus from the bottom wall; uu.. = <u'u'>..; nuDUdy and"
+        << " totalStress = nu dU/dy - <u'v'> from the face fluxes, mean of"
+        << " the layer's two faces)" << nl;
+
+    // nu dU/dy and the total stress at the y-faces (walls: the wall flux)
+    scalarField viscous(ny_ + 1), total(ny_ + 1);
+    for (label f = 0; f <= ny_; ++f)
+    {
+        viscous[f] =
+            f == 0 ? tau.first()
+          : f == ny_ ? -tau.second()
+          : nu_*(U[f].x() - U[f-1].x())/dy_;
+        total[f] = viscous[f] - sumVU_[f]/avgTime_;
+    }
 
     forAll(U, j)
     {
         const symmTensor R(sumUU_[j]/avgTime_ - sqr(U[j]));
-        const scalar below =
-            j > 0 ? U[j].x() - U[j-1].x() : 2*U[j].x();
-        const scalar above =
-            j < ny_ - 1 ? U[j+1].x() - U[j].x()
-          : (topWall_ ? -2*U[j].x() : 0);
-        const scalar nuDUdy = nu_*0.5*(below + above)/dy_;
+        const scalar nuDUdy = 0.5*(viscous[j] + viscous[j+1]);
+        const scalar totalStress = 0.5*(total[j] + total[j+1]);
         const scalar y = (j + 0.5)*dy_;
 
         os  << y0_ + y << tab << y*uTau/nu_ << tab
             << U[j].x() << tab << U[j].y() << tab << U[j].z() << tab
             << R.xx() << tab << R.yy() << tab << R.zz() << tab
             << R.xy() << tab << R.xz() << tab << R.yz() << tab
-            << p[j] << tab << nuDUdy << tab << nuDUdy - R.xy() << nl;
+            << p[j] << tab << nuDUdy << tab << totalStress << nl;
     }
     return true;
 }

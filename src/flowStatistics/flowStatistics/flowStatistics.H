@@ -104,6 +104,10 @@ class flowStatistics
         symmTensorField sumUU_;
         scalarField sumP_;
 
+        //- Time-step weighted sums of the plane means of v_f u_f at the
+        //  ny + 1 y-faces
+        scalarField sumVU_;
+
         //- Time index last sampled and last written: the solver may call
         //  the function objects more than once per step
         label executedIndex_, writtenIndex_;
@@ -117,12 +121,14 @@ class flowStatistics
         //- Find the walls from U's boundary conditions
         void findWalls(const dictionary& dict);
 
-        //- Plane means of U, U U and p of each layer (all processors)
+        //- Plane means of U, U U and p of each layer and of v_f u_f at
+        //  each y-face (all processors)
         void planeMeans
         (
             vectorField& U,
             symmTensorField& UU,
-            scalarField& p
+            scalarField& p,
+            scalarField& VU
         ) const;
 
         //- Wall shear stresses (bottom, top) of a mean profile

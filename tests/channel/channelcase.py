@@ -1,0 +1,47 @@
+"""Small turbulent-channel cases for the flowStatistics tests.
+
+Re_b = U_b 2h/nu = 5600 (closed, h = 1) or U_b h/nu = 2800 (open, depth 1),
+box 2 pi h x Ly x pi h, the cartesian operators with explicit viscous terms,
+started from setTurbulentChannelFlow.
+"""
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
+import foamcase as fc
+
+NU = 2.0 / 5600
+# u_tau of MKM's Re_tau = 178.12 at h = 1
+UTAU_MKM = 178.12 * NU
+
+
+def statistics_dict(averagingStart, extra=""):
+    return """functions
+{
+    channelStatistics
+    {
+        type flowStatistics;
+        libs ("libflowStatistics.so");
+        writeControl writeTime;
+        averagingStart %r;
+        %s
+    }
+}
+""" % (averagingStart, extra)
+
+
+def make(name, n, top="wall", endTime=1.0, writeInterval=None, averagingStart=0.0,
+         nu=NU, maxCo=1.0, decomposition=None, functions=None, writeFormat="ascii"):
+    """Mesh a channel, set the initial field; return the case folder."""
+    L = (2 * math.pi, 2.0 if top == "wall" else 1.0, math.pi)
+    control = ("libs (\"libfftPoisson.so\" \"libflowStatistics.so\");\n"
+               "writeFormat %s;\nadjustTimeStep yes; maxCo %r; maxDi 0.5; maxDeltaT 1;\n"
+               "progressInterval 100;\n" % (writeFormat, maxCo)
+               + (functions if functions is not None else statistics_dict(averagingStart)))
+    case = fc.channel_case(name, n, L, top=top, nu=nu, endTime=endTime, deltaT=0.01,
+                           viscous="explicit", control=control, writeInterval=writeInterval,
+                           p_tol=1e-10, p_solver="FFT", u_solver="FFT", operators="cartesian",
+                           decomposition=decomposition)
+    fc.run(case, ["setTurbulentChannelFlow"], "setTurbulentChannelFlow")
+    return case
