@@ -9,6 +9,7 @@ the same step on the settle criterion (its armed flag is part of the
 state).  The cloud is readable by foamToVTK.
 """
 import os
+import re
 import sys
 
 sys.path.insert(0, os.path.dirname(__file__))
@@ -80,9 +81,12 @@ def main():
              if "particles" in r or "particles" in f]
     # The cloud's data file, not the .series index (listing order varies)
     data = sorted(f for f in found if f.endswith((".vtp", ".vtk")))
-    text = open(data[0]).read() if data else ""
-    check.that(proc.returncode == 0 and found and "300" in text and "omega" in text,
-               "foamToVTK writes the cloud with its fields (%s)"
+    text = open(data[0], errors="replace").read() if data else ""
+    points = re.findall(r"NumberOfPoints=['\"](\d+)['\"]", text)
+    names = set(re.findall(r"Name=['\"](\w+)['\"]", text))
+    print("  VTK cloud: points %s, arrays %s" % (points, sorted(names)))
+    check.that(proc.returncode == 0 and points == ["300"] and {"omega", "U", "d"} <= names,
+               "foamToVTK writes the cloud's 300 particles with their fields (%s)"
                % [os.path.relpath(f, split) for f in found])
     check.done()
 

@@ -10,7 +10,7 @@ start (ix, iy, iz)*n/p, size n/p; its neighbour below/above in direction d is
 the processor one piece down/up, wrapping round periodic directions (itself
 when p_d = 1), and -1 at walls.  Also: a 2D mesh (one cell across empty z
 patches), and a manual box decomposition whose faces meet two processors
-(-2, several neighbours).  checkCartesianGrid must report 0 round-trip
+or one whose box is not aligned (-2, severalNeighbours).  checkCartesianGrid must report 0 round-trip
 mismatches and a centre error below 1e-8 cell widths in every case.
 """
 import os
@@ -87,7 +87,7 @@ def check_summary(check, label, proc, info, N, L, periodic, empty):
                "%s: max centre error %s < 1e-8 cell widths" % (label, e))
 
 
-def check_boxes(check, label, info, layout, only=None):
+def check_boxes(check, label, info, layout):
     boxes = info["boxes"]
     check.that(sorted(boxes) == sorted(layout),
                "%s: one box line per processor %s" % (label, sorted(layout)))
@@ -98,8 +98,6 @@ def check_boxes(check, label, info, layout, only=None):
                    "%s: processor %d box start %s size %s (got %s)"
                    % (label, p, start, size, got[:2] if got else None))
         for d in range(3):
-            if only is not None and (p, d) not in only:
-                continue
             g = got[2][d] if got else None
             check.that(g == nbrs[d], "%s: processor %d neighbours in %s (below, above) %s (got %s)"
                        % (label, p, "xyz"[d], nbrs[d], g))
@@ -145,16 +143,14 @@ def main():
     check.that(dist == assign, "%s: (premise) decomposePar used the manual assignment" % label)
     proc, info = gc.check_grid(case, 3, "checkCartesianGrid.manual")
     check_summary(check, label, proc, info, N3, L3, PERIODIC3, EMPTY3)
+    # Processors 1 and 2 meet only processor 0 across x (both faces: x is
+    # periodic), but its box is not aligned with theirs: severalNeighbours
+    # (-2, cartesianGrid.H: a face not shared with exactly one box of the
+    # same extent), as processor 0's x faces, which meet both
     layout = {0: ((0, 0, 0), (6, 6, 4), ((-2, -2), (-1, -1), (0, 0))),
-              1: ((6, 0, 0), (6, 2, 4), (None, (-1, 2), (1, 1))),
-              2: ((6, 2, 0), (6, 4, 4), (None, (1, -1), (2, 2)))}
-    only = {(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 1), (2, 2)}
-    check_boxes(check, label, info, layout, only)
-    for p in (1, 2):
-        got = info["boxes"].get(p)
-        print("  info %s: processor %d x neighbours %s (its x faces meet processor 0 "
-              "only, but proc 0's box is not aligned with it)"
-              % (label, p, got[2][0] if got else None))
+              1: ((6, 0, 0), (6, 2, 4), ((-2, -2), (-1, 2), (1, 1))),
+              2: ((6, 2, 0), (6, 4, 4), ((-2, -2), (1, -1), (2, 2)))}
+    check_boxes(check, label, info, layout)
 
     # 2D: one cell across empty z patches
     case = gc.make_case("ijk-2d", N2, L2, ORIGIN, PATCHES2)
