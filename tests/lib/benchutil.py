@@ -30,9 +30,24 @@ def cpu_model():
     return platform.processor() or None
 
 
-def machine(load_before):
+def vector_extensions():
+    """The SIMD extensions of the CPU (the model name does not tell them)."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("flags"):
+                    flags = line.split(":", 1)[1].split()
+                    return sorted(f for f in flags if f.startswith(("avx", "sse", "fma")))
+    except OSError:
+        pass
+    return []
+
+
+def machine(load_before=None):
     """Core count, CPU, platform and the load average at start and end."""
+    load_before = load_before if load_before is not None else os.getloadavg()
     return {"cpu_count": os.cpu_count(), "cpu model": cpu_model(),
+            "vector extensions": vector_extensions(), "commit": git_commit(),
             "platform": platform.platform(),
             "load average (1, 5, 15 min) at the start": load_before,
             "load average (1, 5, 15 min) at the end": os.getloadavg()}
