@@ -6,6 +6,14 @@
 #include "sphereVolumeFraction.H"
 #include "bedProfile.H"
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(solidPhase, 0);
+}
+
+
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
@@ -37,8 +45,12 @@ namespace
 
 Foam::solidPhase::solidPhase(const fvMesh& mesh)
 :
+    MeshObject<fvMesh, Foam::TopologicalMeshObject, solidPhase>(mesh),
     mesh_(mesh),
     grid_(cartesianGrid::New(mesh)),
+    timeIndex_(-1),
+    time_(0),
+    threshold_(-1),
     phi_(makeField(mesh, "phi_p")),
     phiZ_(makeField(mesh, "phi_pz"))
 {}
@@ -48,10 +60,27 @@ Foam::solidPhase::solidPhase(const fvMesh& mesh)
 
 void Foam::solidPhase::update
 (
-    const particleState& state,
+    const word& cloudName,
     const scalar threshold
-)
+) const
 {
+    const label index = mesh_.time().timeIndex();
+    const scalar t = mesh_.time().value();
+    if
+    (
+        state_.valid() && index == timeIndex_ && t == time_
+     && cloudName == cloudName_ && threshold == threshold_
+    )
+    {
+        return;
+    }
+    timeIndex_ = index;
+    time_ = t;
+    cloudName_ = cloudName;
+    threshold_ = threshold;
+    state_.reset(new particleState(mesh_, cloudName));
+    const particleState& state = state_();
+
     const sphereVolumeFraction fractions(grid_);
     scalarField& phi = phi_.primitiveFieldRef();
     phi = Zero;

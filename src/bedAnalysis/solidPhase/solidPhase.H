@@ -12,10 +12,13 @@ Description
     The fields phi_p and phi_pz (<phi_p>_z repeated over z) can be written
     at the current time for ParaView.
 
+    It is a MeshObject: the function objects of a case share one instance,
+    which reads the state and computes once per time, cloud and threshold.
+
 Usage
     \verbatim
-    solidPhase solid(mesh);
-    solid.update(particleState(mesh, "particles"), 0.1);
+    const solidPhase& solid = solidPhase::New(mesh);
+    solid.update("particles", 0.1);             // reads the state if needed
     const scalarField& hb = solid.bedHeight();   // one value per x column
     solid.write();
     \endverbatim
@@ -28,6 +31,7 @@ SourceFiles
 #ifndef solidPhase_H
 #define solidPhase_H
 
+#include "MeshObject.H"
 #include "volFields.H"
 #include "cartesianGrid.H"
 #include "particleState.H"
@@ -38,37 +42,58 @@ namespace Foam
 {
 
 class solidPhase
+:
+    public MeshObject<fvMesh, TopologicalMeshObject, solidPhase>
 {
     // Private data
 
         const fvMesh& mesh_;
         const cartesianGrid& grid_;
 
-        //- phi_p per cell
-        volScalarField phi_;
+        // The results (a cache, hence mutable) and what they are of
 
-        //- <phi_p>_z per cell
-        volScalarField phiZ_;
+            mutable label timeIndex_;
+            mutable scalar time_;
+            mutable word cloudName_;
+            mutable scalar threshold_;
 
-        //- <phi_p>_z at global (i, j): i + nx j
-        scalarField spanwise_;
+            mutable autoPtr<particleState> state_;
 
-        //- h_b per global x column
-        scalarField bedHeight_;
+            //- phi_p per cell
+            mutable volScalarField phi_;
+
+            //- <phi_p>_z per cell
+            mutable volScalarField phiZ_;
+
+            //- <phi_p>_z at global (i, j): i + nx j
+            mutable scalarField spanwise_;
+
+            //- h_b per global x column
+            mutable scalarField bedHeight_;
 
 
 public:
+
+    //- Runtime type information
+    TypeName("solidPhase");
+
 
     // Constructors
 
         explicit solidPhase(const fvMesh& mesh);
 
 
+    //- Destructor
+    virtual ~solidPhase() = default;
+
+
     // Member Functions
 
-        //- Compute phi_p, <phi_p>_z and h_b at the threshold
-        void update(const particleState& state, scalar threshold);
+        //- Read the state of cloudName at the current time and compute
+        //  phi_p, <phi_p>_z and h_b at the threshold, unless done already
+        void update(const word& cloudName, scalar threshold) const;
 
+        const particleState& state() const { return state_(); }
         const cartesianGrid& grid() const { return grid_; }
         const volScalarField& phi() const { return phi_; }
         const scalarField& spanwise() const { return spanwise_; }

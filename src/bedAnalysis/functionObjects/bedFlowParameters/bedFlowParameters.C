@@ -6,6 +6,7 @@
 #include "checkedInput.H"
 #include "functionObjectKeywords.H"
 #include "IOdictionary.H"
+#include "clockValue.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -61,7 +62,7 @@ void Foam::functionObjects::bedFlowParameters::planeAverages
     scalarField& uv
 ) const
 {
-    const cartesianGrid& grid = solid_.grid();
+    const cartesianGrid& grid = cartesianGrid::New(mesh_);
     const label ny = grid.nCells().y();
     u.setSize(ny, Zero);
     v.setSize(ny, Zero);
@@ -93,11 +94,13 @@ void Foam::functionObjects::bedFlowParameters::analyse()
         return;
     }
 
-    const particleState state(mesh_, cloudName_);
-    solid_.update(state, threshold_);
-    const scalar hb = average(solid_.bedHeight());
+    const clockValue start(true);
+    const solidPhase& solid = solidPhase::New(mesh_);
+    solid.update(cloudName_, threshold_);
+    const particleState& state = solid.state();
+    const scalar hb = average(solid.bedHeight());
 
-    const cartesianGrid& grid = solid_.grid();
+    const cartesianGrid& grid = solid.grid();
     const scalar dy = grid.spacing().y();
     const scalar y0 = grid.origin().y();
     const label ny = grid.nCells().y();
@@ -176,7 +179,8 @@ void Foam::functionObjects::bedFlowParameters::analyse()
     file_->write(t, scalarList({hb, hf, ub, 2*H*ub/nu_, uTau, uTau*hf/nu_,
         sqr(uTau/ug), ug*D/nu_, H/D}));
     Info<< type() << ' ' << name() << ": u_b " << ub << " u_tau " << uTau
-        << " Theta " << sqr(uTau/ug) << endl;
+        << " Theta " << sqr(uTau/ug) << " (" << double(start.elapsed())
+        << " s)" << endl;
 }
 
 
@@ -200,8 +204,7 @@ Foam::functionObjects::bedFlowParameters::bedFlowParameters
     nu_(0),
     rhoP_(0),
     rhoF_(0),
-    g_(Zero),
-    solid_(mesh_)
+    g_(Zero)
 {
     read(dict);
     file_.reset(new seriesFile(runTime, name, "flowParameters",

@@ -95,7 +95,6 @@ private:
         scalar rhoF_;
         vector g_;
 
-        solidPhase solid_;
         autoPtr<seriesFile> file_;
 
 

@@ -6,6 +6,7 @@
 #include "bedProfile.H"
 #include "checkedInput.H"
 #include "functionObjectKeywords.H"
+#include "clockValue.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -37,7 +38,7 @@ namespace
 
 void Foam::functionObjects::bedInterface::openFiles()
 {
-    const cartesianGrid& grid = solid_.grid();
+    const cartesianGrid& grid = cartesianGrid::New(mesh_);
     const label nx = grid.nCells().x();
     const scalar dx = grid.spacing().x();
     std::ostringstream xs, rs;
@@ -86,10 +87,11 @@ void Foam::functionObjects::bedInterface::analyse()
         return;
     }
 
-    const particleState state(mesh_, cloudName_);
-    solid_.update(state, threshold_);
-    const scalarField& hb = solid_.bedHeight();
-    const scalar dx = solid_.grid().spacing().x();
+    const clockValue start(true);
+    const solidPhase& solid = solidPhase::New(mesh_);
+    solid.update(cloudName_, threshold_);
+    const scalarField& hb = solid.bedHeight();
+    const scalar dx = solid.grid().spacing().x();
     const label nx = hb.size();
 
     const scalarField hp(fluctuation(hb));
@@ -127,11 +129,12 @@ void Foam::functionObjects::bedInterface::analyse()
 
     if (writeFields_)
     {
-        solid_.write();
+        solid.write();
     }
-    Info<< type() << ' ' << name() << ": " << state.size()
-        << " particles, <h_b>_x " << average(hb)
-        << " rms " << rms << " lambda_av " << lambda << endl;
+    Info<< type() << ' ' << name() << ": " << solid.state().size()
+        << " particles, <h_b>_x " << average(hb) << " rms " << rms
+        << " lambda_av " << lambda << " (" << double(start.elapsed())
+        << " s)" << endl;
 }
 
 
@@ -148,8 +151,7 @@ Foam::functionObjects::bedInterface::bedInterface
     cloudName_("particles"),
     threshold_(0.1),
     celerityLag_(1),
-    writeFields_(true),
-    solid_(mesh_)
+    writeFields_(true)
 {
     read(dict);
     openFiles();

@@ -81,8 +81,6 @@ class bedInterface
         label celerityLag_;
         bool writeFields_;
 
-        solidPhase solid_;
-
         autoPtr<seriesFile> heightFile_;
         autoPtr<seriesFile> profileFile_;
         autoPtr<seriesFile> correlationFile_;

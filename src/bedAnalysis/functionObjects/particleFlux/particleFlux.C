@@ -7,6 +7,7 @@
 #include "checkedInput.H"
 #include "functionObjectKeywords.H"
 #include "mathematicalConstants.H"
+#include "clockValue.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -74,11 +75,13 @@ void Foam::functionObjects::particleFlux::analyse()
             << " already recorded" << endl;
         return;
     }
+    const clockValue start(true);
     const particleState state(mesh_, cloudName_);
     const scalarField q(profile(grid_, state.x(), state.d(), state.U()));
     meanFile_->write(t, scalarList({average(q), min(q), max(q)}));
     profileFile_->write(t, q);
-    Info<< type() << ' ' << name() << ": <q_p>_x " << average(q) << endl;
+    Info<< type() << ' ' << name() << ": <q_p>_x " << average(q) << " ("
+        << double(start.elapsed()) << " s)" << endl;
 }
 
 
