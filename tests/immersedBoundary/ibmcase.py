@@ -4,6 +4,7 @@ import math
 import os
 import re
 import sys
+import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
 import foamcase as fc  # noqa: E402
@@ -78,3 +79,29 @@ def read_cloud_field(case, time_name, field, cloud="particles"):
 def drag_history(case, log="ibmDemFoam"):
     """Per step: (max residual, rms residual) of the forcing from the log."""
     return fc.log_values(case, log, r"residual \|U_d - U\| max (\S+)")
+
+
+def stokes_case(phi, resolution, retraction, name=None, nPasses=2):
+    """One sphere of D = 1 in the periodic cube of solid fraction phi, about
+    `resolution` cells per diameter; Re = U D/nu = 0.01; explicit viscous
+    terms at diffusion number 0.45 for 0.6 viscous times L^2/nu (steady to
+    1e-8).  Returns (K, D/dx, cells, steps, wall time [s], balance error)."""
+    D, nu, U = 1.0, 1.0, 0.01
+    L = D * (math.pi / 6 / phi) ** (1 / 3)
+    N = int(round(L / D * resolution))
+    h = L / N
+    dt = 0.45 * h * h / (3 * nu)
+    T = 0.6 * L * L / nu
+    case = ic.sphere_case(name or "stokesArray-%g-%d-%g" % (phi, N, retraction),
+                          (N, N, N), (L, L, L), [(L / 2, L / 2, L / 2, D)], nu, U, T, dt,
+                          ibm=ic.ibm_dict(retraction=retraction, nPasses=nPasses),
+                          writeInterval=T)
+    start = time.time()
+    fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
+    wall = time.time() - start
+    F = ic.read_cloud_field(case, fc.latest_time(case), "hydroForce")[0][0]
+    g = [float(l.split()[1]) for l in open(os.path.join(
+        case, "postProcessing", "drivingForce", "0", "drivingForce.dat")) if l[0] != "#"]
+    balance = abs(F - g[-1] * L ** 3) / F
+    K = F / (6 * math.pi * nu * 0.5 * D * U)
+    return K, D / h, N ** 3, len(g), wall, balance

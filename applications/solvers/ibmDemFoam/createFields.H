@@ -71,6 +71,10 @@ volVectorField Rold
     dimensionedVector(dimAcceleration, Zero)
 );
 
+// Before the driving force, which starts its output file: bad input here
+// stops the run with nothing written
+#include "createImmersedBoundary.H"
+
 autoPtr<drivingForce> driving(drivingForce::New(mesh));
 
 // Immersed-boundary forcing of a stage (forcing.H)
@@ -80,8 +84,6 @@ volVectorField fIbm
     mesh,
     dimensionedVector(dimAcceleration, Zero)
 );
-
-#include "createImmersedBoundary.H"
 
 // Wall-clock time of the parts of a step, reported at the end
 const wordList sectionNames

@@ -7,6 +7,7 @@ autoPtr<demCloud> particles;
 if (ibm.active())
 {
     particles.reset(new demCloud(mesh, ibm.cloudName()));
+    ibm.checkCloud(particles());
 }
 
 // The explicit predictor u~ of a stage, which the forcing corrects

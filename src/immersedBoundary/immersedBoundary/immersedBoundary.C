@@ -203,28 +203,41 @@ Foam::immersedBoundary::immersedBoundary(const fvMesh& mesh)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::immersedBoundary::checkCloud(const demCloud& cloud) const
+{
+    if (cloud.holdAll() || cloud.prescribed())
+    {
+        return;
+    }
+    label nFree = 0, firstFree = labelMax;
+    forAll(cloud.fixed(), i)
+    {
+        if (!cloud.fixed()[i])
+        {
+            ++nFree;
+            firstFree = min(firstFree, cloud.id()[i]);
+        }
+    }
+    reduce(nFree, sumOp<label>());
+    reduce(firstFree, minOp<label>());
+    if (nFree)
+    {
+        FatalErrorInFunction
+            << nFree << " particles of cloud " << cloud.name() << " (the first"
+            << " id " << firstFree << ") are free to move: the immersed"
+            << " boundaries take spheres held fixed (holdAll yes or the"
+            << " particle's fixed flag) or moving with prescribedMotion"
+            << " { U ...; omega ...; } in constant/" << cloud.name()
+            << "Properties" << exit(FatalError);
+    }
+}
+
+
 void Foam::immersedBoundary::beginStep(const demCloud& cloud, const scalar dt)
 {
     clockTime clock;
     dt_ = dt;
     const bool still = cloud.holdAll();
-    if (!still && !cloud.prescribed())
-    {
-        forAll(cloud.fixed(), i)
-        {
-            if (!cloud.fixed()[i])
-            {
-                FatalErrorInFunction
-                    << "Particle " << cloud.id()[i] << " of cloud "
-                    << cloud.name() << " is free to move: the immersed"
-                    << " boundaries take spheres held fixed (holdAll yes or"
-                    << " the particle's fixed flag) or moving with"
-                    << " prescribedMotion { U ...; omega ...; } in"
-                    << " constant/" << cloud.name() << "Properties"
-                    << exit(FatalError);
-            }
-        }
-    }
 
     bodies_.clear();
     forAll(cloud.x(), i)
@@ -332,6 +345,18 @@ Foam::tmp<Foam::vectorField> Foam::immersedBoundary::interpolateMarkers
 {
     interpolateAll(u);
     return tmp<vectorField>::New(Ui_);
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::immersedBoundary::spreadMarkers
+(
+    const vectorField& F
+) const
+{
+    auto tf = tmp<vectorField>::New(mesh_.nCells(), Zero);
+    vectorField u(mesh_.nCells(), Zero);
+    spreadAll(F, tf.ref(), u, 0);
+    return tf;
 }
 
 

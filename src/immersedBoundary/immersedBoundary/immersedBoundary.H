@@ -53,6 +53,7 @@ Usage
     In the solver (forcing.H):
     \verbatim
     immersedBoundary ibm(mesh);
+    ibm.checkCloud(cloud);                   // at the start
     ibm.beginStep(cloud, dt);                // once per step
     ibm.correct(uTilde, fIbm, stage, dt);    // each stage
     ibm.endStep(cloud);                      // force and torque to cloud
@@ -216,10 +217,6 @@ private:
         //- Buffers and offsets of the partial sums
         void setExchange();
 
-        //- Place the markers of the stage: positions, desired velocities,
-        //  kernel cells
-        void placeMarkers(const scalar tau);
-
         //- Kernel cells and weights of a point
         void kernelAt(const point& X, markerKernel& k) const;
 
@@ -319,6 +316,10 @@ public:
 
         // Forcing
 
+            //- Stop unless every sphere of the cloud is held fixed or moves
+            //  with prescribedMotion
+            void checkCloud(const demCloud& cloud) const;
+
             //- Take the cloud's spheres for a step of dt
             void beginStep(const demCloud& cloud, const scalar dt);
 
@@ -338,8 +339,22 @@ public:
 
         // Kernel operations on a field (tests, diagnostics)
 
-            //- Velocity of u at the markers of the last stage
+            //- Place the markers of the spheres at time tau into the step:
+            //  positions, desired velocities, kernel cells (correct() does)
+            void placeMarkers(const scalar tau);
+
+            //- Forcing volume of each marker
+            const DynamicField<scalar>& markerVolumes() const
+            {
+                return dV_;
+            }
+
+            //- Velocity of u at the markers (of every sphere held here)
             tmp<vectorField> interpolateMarkers(const vectorField& u);
+
+            //- The force density of marker forces F [m/s^2] in this
+            //  processor's cells
+            tmp<vectorField> spreadMarkers(const vectorField& F) const;
 
 
         // Output

@@ -1,0 +1,61 @@
+#!/usr/bin/env python3
+"""Bad immersed-boundary input stops with a FatalError that names the
+dictionary, the keyword and the allowed values or range (searched in the
+error's own text only, not in the banner), and the run writes nothing: the
+case tree is the same before and after."""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import ibmcase as ic  # noqa: E402
+import foamcase as fc  # noqa: E402
+
+n = (16, 16, 16)
+L = (2.0, 2.0, 2.0)
+GOOD = {"active": "yes", "cloud": "particles", "kernel": "roma3", "nPasses": "2",
+        "retraction": "0.3"}
+
+# name: (immersedBoundaryProperties entries changed (None: removed), the
+#        particlesProperties motion, mesh cells, words the error must hold)
+CASES = {
+    "kernelName": ({"kernel": "roma4"}, None, None,
+                   ["immersedBoundaryProperties", "kernel", "roma4", "roma3", "peskin4"]),
+    "passesZero": ({"nPasses": "0"}, None, None,
+                   ["immersedBoundaryProperties", "nPasses", "[1, 20]"]),
+    "retractionLarge": ({"retraction": "0.7"}, None, None,
+                        ["immersedBoundaryProperties", "retraction", "[0, 0.5]"]),
+    "unknownKeyword": ({"nPass": "2"}, None, None,
+                       ["immersedBoundaryProperties", "nPass"]),
+    "activeMissing": ({"active": None}, None, None,
+                      ["immersedBoundaryProperties", "active"]),
+    "freeParticles": ({}, "", None,
+                      ["free to move", "holdAll", "prescribedMotion", "particlesProperties"]),
+    "motionOmegaMissing": ({}, "prescribedMotion { U (1 0 0); }", None,
+                           ["prescribedMotion", "omega"]),
+    "nonCubicCells": ({}, None, (16, 16, 20), ["cubic", "spacing"]),
+}
+
+
+def main():
+    chk = fc.Check("ibm bad input")
+    for name, (change, motion, cells, words) in CASES.items():
+        entries = dict(GOOD)
+        entries.update(change)
+        ibm = "".join("%s %s;\n" % (k, v) for k, v in entries.items() if v is not None)
+        case = ic.sphere_case("ibmBad-%02d" % list(CASES).index(name), cells or n, L,
+                              [(1.0, 1.0, 1.0, 0.5)], 0.01, 1.0, 0.05, 0.01, ibm=ibm,
+                              motion="holdAll yes;" if motion is None else motion)
+        before = fc.tree(case, skip=("log.ibmDemFoam",))
+        proc = fc.run(case, ["ibmDemFoam"], "ibmDemFoam", check=False)
+        err = fc.fatal_error(proc.stdout)
+        missing = [w for w in words if w not in err]
+        after = fc.tree(case, skip=("log.ibmDemFoam",))
+        chk.that(proc.returncode != 0 and err and not missing,
+                 "%s: FatalError naming %s%s" % (name, words,
+                                                 "; missing %s" % missing if missing else ""))
+        chk.that(before == after, "%s: nothing written" % name)
+    chk.done()
+
+
+if __name__ == "__main__":
+    main()
