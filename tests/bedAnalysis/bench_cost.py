@@ -1,20 +1,23 @@
 """Cost of the bed analysis against a fluid step (a benchmark, not a test).
 
-The LC1channel tutorial's grid (96 x 67 x 16, D/dx = 1.25) with a bed of
-~11000 spheres (D = 1, a cubic packing 12 D high) written as the particle
-state: ibmDemFoam runs NSTEPS fixed steps (the seconds per step from the
-ExecutionTime of the last steps), then postProcess runs bedInterface,
-particleFlux and bedFlowParameters at the last time, against postProcess
-without them (the difference is the analysis per write time; median of
-REPEAT).  The analysis runs at write times (the default interval), so it
-adds analysis/(steps per write x step) to a run; the report gives that
-fraction at the tutorial's write interval and the steps per write for which
-it is 5%.  Writes tests/results/bed-analysis-cost.json.
+The LC1channel tutorial's grid (96 x 67 x 16, D/dx = 1.25) over a bed of
+~14600 spheres (D = 1, staggered layers 0.75 D apart, 12 D high) written as
+the particle state at time 0.  ibmDemFoam runs NSTEPS fixed steps with
+bedInterface, particleFlux and bedFlowParameters, which analyse the start
+time (U from the registry, as in any run) and then stop (timeEnd), each
+logging its wall time; the seconds per step come from the ExecutionTime of
+the last steps of the same run.  Run with writeFields yes and no (phi_p and
+phi_pz written or not), REPEAT times each (medians).  The analysis runs at
+write times (its default interval), so it adds analysis/(steps per write x
+step) to a run: the report gives the steps per write for which that is 5%,
+and the share at the tutorial's write interval.  Writes
+tests/results/bed-analysis-cost.json.
 
     python3 tests/bedAnalysis/bench_cost.py
 """
 import os
 import re
+import shutil
 import statistics
 import sys
 import time
@@ -39,15 +42,22 @@ def set_entry(path, key, value):
 
 
 def bed():
-    return [dict(x=(i + 0.5, j + 0.5, k + 0.5), d=1.0, U=(0.01 * j, 0, 0))
-            for k in range(12) for j in range(12) for i in range(76)]
+    out = []
+    for j in range(16):
+        off = 0.5 * (j % 2)
+        for k in range(12):
+            for i in range(76):
+                out.append(dict(x=(i + 0.5 + off, 0.5 + 0.75 * j, k + 0.5 + off), d=1.0,
+                                U=(0.01 * j, 0, 0)))
+    return out
 
 
-def functions(on):
-    flow = ["channel closed;", "D 1;"]
-    funcs = {"bed": ("bedInterface", []), "flux": ("particleFlux", []),
-             "flow": ("bedFlowParameters", flow)} if on else {}
-    return bc.functions(funcs) if on else "functions {}\n"
+def functions(write_fields):
+    common = ["timeEnd 0.1;"]
+    return bc.functions({
+        "bed": ("bedInterface", common + ["writeFields %s;" % write_fields]),
+        "flux": ("particleFlux", common),
+        "flow": ("bedFlowParameters", common + ["channel closed;", "D 1;"])})
 
 
 def main():
@@ -65,52 +75,59 @@ def main():
         text = f.read()
     fc.run(c, ["blockMesh"], "blockMesh")
     fc.run(c, ["setLaminarChannelFlow", "-mode", "0.1"], "setLaminarChannelFlow")
-    fc.run(c, ["nice", "-n", "10", "ibmDemFoam"], "ibmDemFoam")
-    exe = fc.log_values(c, "ibmDemFoam", r"ExecutionTime = ([0-9.eE+-]+) s")
-    step = (exe[-1] - exe[9]) / (len(exe) - 10)
-    last = fc.latest_time(c)
-
     fc.write(c, "constant/particlesProperties", bc.CLOUD)
-    bc.write_state(c, bed(), N, L, time=last)
-    walls = {}
-    for on in (False, True):
-        with open(ctrl, "w") as f:
-            f.write(text + functions(on))
-        walls[on] = []
-        for r in range(REPEAT):
-            os.system("rm -rf %s/postProcessing/bed %s/postProcessing/flux"
-                      " %s/postProcessing/flow" % (c, c, c))
-            start = time.time()
-            fc.run(c, ["nice", "-n", "10", "postProcess", "-time", last], "postProcess")
-            walls[on].append(time.time() - start)
-    analysis = statistics.median(walls[True]) - statistics.median(walls[False])
-    tutorial_steps = 10 / dt     # writeInterval 10 at about this deltaT
+    particles = bed()
+    bc.write_state(c, particles, N, L)
+    steps, costs = [], {"yes": {}, "no": {}}
+    for r in range(REPEAT):
+        for wf in ("yes", "no"):
+            os.system("rm -rf %s/postProcessing" % c)
+            if fc.latest_time(c) != "0":
+                shutil.rmtree(os.path.join(c, fc.latest_time(c)))
+            with open(ctrl, "w") as f:
+                f.write(text + functions(wf))
+            fc.run(c, ["nice", "-n", "10", "ibmDemFoam"], "ibmDemFoam")
+            exe = fc.log_values(c, "ibmDemFoam", r"ExecutionTime = ([0-9.eE+-]+) s")
+            steps.append((exe[-1] - exe[9]) / (len(exe) - 10))
+            for fo in ("bedInterface", "particleFlux", "bedFlowParameters"):
+                t = fc.log_values(c, "ibmDemFoam", r"\n%s .*\(([0-9.eE+-]+) s\)" % fo)
+                costs[wf].setdefault(fo, []).append(t[0])
+    step = statistics.median(steps)
+    med = {wf: {fo: statistics.median(v) for fo, v in d.items()} for wf, d in costs.items()}
+    total = {wf: sum(d.values()) for wf, d in med.items()}
+    tutorial_steps = 10 / dt     # the tutorial's writeInterval 10 at this deltaT
+    figures = {"fluid step": bu.fig(step, "s")}
+    for wf in ("no", "yes"):
+        tag = "writeFields %s" % wf
+        for fo, v in med[wf].items():
+            figures["%s, %s" % (fo, tag)] = bu.fig(v, "s")
+        figures["analysis per write time, %s" % tag] = bu.fig(total[wf], "s")
+        figures["analysis in steps, %s" % tag] = bu.fig(total[wf] / step, "steps")
+        figures["steps per write for 5%%, %s" % tag] = bu.fig(total[wf] / (0.05 * step),
+                                                              "steps")
+        figures["added at the tutorial's write interval (%d steps), %s"
+                % (tutorial_steps, tag)] = bu.fig(100 * total[wf] / (tutorial_steps * step), "%")
     report = {
         "name": "bed-analysis-cost",
-        "what": "bedInterface + particleFlux + bedFlowParameters at one write time"
-                " against an ibmDemFoam fluid step (cartesian operators, FFT), LC1channel grid",
+        "what": "bedInterface + particleFlux + bedFlowParameters at one write time, in an"
+                " ibmDemFoam run (cartesian operators, FFT), against its fluid step;"
+                " LC1channel grid",
         "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
         "commit": bu.git_commit(),
         "machine": bu.machine(load),
         "cpu flags (vector)": sorted(f for f in bc.dc.cpu_flags()
                                      if f.startswith(("avx", "sse", "fma"))),
         "ranks": 1,
-        "resolution": {"cells": list(N), "D/dx": 1.25, "particles": len(bed())},
-        "figures": {
-            "fluid step": bu.fig(step, "s"),
-            "analysis per write time": bu.fig(analysis, "s"),
-            "analysis in steps": bu.fig(analysis / step, "steps"),
-            "steps per write for 5%": bu.fig(analysis / (0.05 * step), "steps"),
-            "added at the tutorial's write interval (%d steps)" % tutorial_steps:
-                bu.fig(100 * analysis / (tutorial_steps * step), "%"),
-        },
-        "baseline": "the fluid step; goal: at most 5% added at the default interval",
-        "postProcess wall times (with, without the analysis)": [walls[True], walls[False]],
-        "steps": NSTEPS,
+        "resolution": {"cells": list(N), "D/dx": 1.25, "particles": len(particles)},
+        "figures": figures,
+        "baseline": "the fluid step; goal: at most 5% added at the default interval"
+                    " (write times)",
+        "repetitions": REPEAT,
+        "fluid steps per run": NSTEPS,
     }
     path = os.path.join(fc.PROJECT, "tests", "results", "bed-analysis-cost.json")
     bu.write_json(path, report)
-    for k, v in report["figures"].items():
+    for k, v in figures.items():
         print("  %s: %.4g %s" % (k, v["value"], v["unit"]))
 
 
