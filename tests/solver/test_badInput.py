@@ -3,10 +3,7 @@ the allowed values or range, and leaves the case's files as they were.
 
 The words are searched in the FatalError's own text (fc.fatal_error), and
 the cases are numbered so that their path holds none of them.  Every file of
-the case is compared before and after the run; the one exception is the
-header line of postProcessing/drivingForce/0/drivingForce.dat, which the
-drivingForce model writes when it is built, before some of the input is
-checked (reported as a note)."""
+the case is compared before and after the run (but the run's log)."""
 import os
 import re
 import sys
@@ -49,9 +46,6 @@ CASES = [
 ]
 
 
-DRIVING_FILE = os.path.join("postProcessing", "drivingForce", "0", "drivingForce.dat")
-
-
 def main():
     check = fc.Check("badInput")
     for index, (name, rel, old, new, words) in enumerate(CASES):
@@ -75,15 +69,7 @@ def main():
         after = fc.tree(case, skip=("log.ibmDemFoam",))
         changed = sorted(set(before) ^ set(after)
                          | {f for f in before if f in after and before[f] != after[f]})
-        # Known: the drivingForce model opens its column file when it is
-        # built, before the rest of the input is read; only its header line
-        # may be there
-        header = after.get(DRIVING_FILE, b"").count(b"\n") == 1 and \
-            after.get(DRIVING_FILE, b"").startswith(b"# Time")
-        if DRIVING_FILE in changed and DRIVING_FILE not in before and header:
-            changed.remove(DRIVING_FILE)
-            print("  note %s: %s holds its header line only" % (name, DRIVING_FILE))
-        check.that(not changed, "%s: nothing written or removed (but that header)%s"
+        check.that(not changed, "%s: nothing written or removed%s"
                    % (name, " (changed: %s)" % changed if changed else ""))
     check.done()
 

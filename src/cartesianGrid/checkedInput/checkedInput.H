@@ -162,10 +162,15 @@ EnumType getEnum
     if (!found || !names.found(value))
     {
         FatalIOErrorInFunction(dict)
-            << "Keyword '" << key << "' in dictionary " << dict.name()
-            << (found ? " is '" + value + "'" : word(" is missing"))
-            << "; allowed values are " << names.sortedToc()
-            << exit(FatalIOError);
+            << "Keyword '" << key << "' in dictionary "
+            << dict.name().c_str()
+            << (found ? (" is '" + value + "'").c_str() : " is missing")
+            << "; allowed values are";
+        for (const word& w : names.sortedToc())
+        {
+            FatalIOError<< ' ' << w.c_str();
+        }
+        FatalIOError<< exit(FatalIOError);
     }
     return names.get(value);
 }

@@ -30,7 +30,8 @@ Foam::drivingForce::drivingForce(const fvMesh& mesh, const dictionary& dict)
     coeffs_(dict.subDict(dict.get<word>("type") + "Coeffs")),
     gradP_(Zero),
     stepImpulse_(Zero),
-    stepTime_(0)
+    stepTime_(0),
+    startTimeName_(mesh.time().timeName())
 {
     // State saved at the start time by an earlier run
     IOdictionary state
@@ -52,20 +53,6 @@ Foam::drivingForce::drivingForce(const fvMesh& mesh, const dictionary& dict)
         Info<< "drivingForce: restarting with gradP " << gradP_ << endl;
     }
 
-    if (Pstream::master())
-    {
-        const fileName dir
-        (
-            mesh.time().globalPath()/"postProcessing"/"drivingForce"
-           /mesh.time().timeName()
-        );
-        mkDir(dir);
-        file_.reset(new OFstream(dir/"drivingForce.dat"));
-        file_().precision(12);
-        file_()
-            << "# Time  gradPx gradPy gradPz (step average, m/s^2)"
-            << "  Ubulkx Ubulky Ubulkz (m/s)" << endl;
-    }
 }
 
 
@@ -86,6 +73,23 @@ void Foam::drivingForce::write(const volVectorField& U)
     stepTime_ = 0;
 
     Info<< "drivingForce: gradP " << mean << " Ubulk " << Ub << endl;
+
+    // Opened at the first step, not at construction: input that stops the
+    // run before its first step leaves no file behind
+    if (Pstream::master() && !file_.valid())
+    {
+        const fileName dir
+        (
+            mesh_.time().globalPath()/"postProcessing"/"drivingForce"
+           /startTimeName_
+        );
+        mkDir(dir);
+        file_.reset(new OFstream(dir/"drivingForce.dat"));
+        file_().precision(12);
+        file_()
+            << "# Time  gradPx gradPy gradPz (step average, m/s^2)"
+            << "  Ubulkx Ubulky Ubulkz (m/s)" << endl;
+    }
 
     if (file_.valid())
     {

@@ -71,7 +71,9 @@ protected:
         //- Sum of this step's stage time steps
         scalar stepTime_;
 
-        //- postProcessing/drivingForce/<startTime>/drivingForce.dat
+        //- postProcessing/drivingForce/<startTime>/drivingForce.dat,
+        //  opened at the first write
+        const word startTimeName_;
         autoPtr<OFstream> file_;
 
 
