@@ -4,6 +4,7 @@ Re_b = U_b 2h/nu = 5600 (closed, h = 1) or U_b h/nu = 2800 (open, depth 1),
 box 2 pi h x Ly x pi h, the cartesian operators with explicit viscous terms,
 started from setTurbulentChannelFlow.
 """
+import argparse
 import math
 import os
 import sys
@@ -45,3 +46,19 @@ def make(name, n, top="wall", endTime=1.0, writeInterval=None, averagingStart=0.
                            decomposition=decomposition)
     fc.run(case, ["setTurbulentChannelFlow"], "setTurbulentChannelFlow")
     return case
+
+
+def start(name, wrong):
+    """Command line (--wrong, one of the choices in wrong) and the test's Check."""
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--wrong", choices=wrong)
+    return parser.parse_args(), fc.Check(name)
+
+
+def edit(case, rel, change):
+    """Rewrite case/rel as change(text)."""
+    path = os.path.join(case, rel)
+    with open(path) as f:
+        text = f.read()
+    with open(path, "w") as f:
+        f.write(change(text))

@@ -10,7 +10,6 @@ averagingStart differs from the one the saved sums were taken from.
 Deliberately wrong input (the test must fail): --wrong valid puts a valid
 entry in place of the unknown keyword's case.
 """
-import argparse
 import os
 import re
 import sys
@@ -53,10 +52,7 @@ def fails_clearly(check, name, case, expect):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--wrong", choices=["valid"])
-    args = parser.parse_args()
-    check = fc.Check("badInput")
+    args, check = cc.start("badInput", ["valid"])
     n = (16, 8, 8)
     for name, functions, expect in CASES:
         if args.wrong and name == "unknown":
@@ -66,11 +62,7 @@ def main():
 
     # A slip bottom: no wall to take u_tau from
     case = cc.make("channel-bad-slipBottom", n, endTime=0.5)
-    path = os.path.join(case, "0", "U")
-    with open(path) as f:
-        text = f.read()
-    with open(path, "w") as f:
-        f.write(re.sub(r"(bottom\s*\{\s*type\s+)noSlip;", r"\1slip;", text))
+    cc.edit(case, "0/U", lambda t: re.sub(r"(bottom\s*\{\s*type\s+)noSlip;", r"\1slip;", t))
     fails_clearly(check, "slipBottom", case,
                   ["the bottom boundary (y min) must be a wall", "channelStatistics"])
 
@@ -78,12 +70,8 @@ def main():
     case = cc.make("channel-bad-restart", n, endTime=0.5, writeInterval=0.5,
                    averagingStart=0.0)
     fc.run(case, ["ibmDemFoam"], "ibmDemFoam.1")
-    path = os.path.join(case, "system", "controlDict")
-    with open(path) as f:
-        text = f.read()
-    with open(path, "w") as f:
-        f.write(text.replace("endTime 0.5;", "endTime 1.0;")
-                .replace("averagingStart 0.0;", "averagingStart 0.2;"))
+    cc.edit(case, "system/controlDict", lambda t: t.replace("endTime 0.5;", "endTime 1.0;")
+            .replace("averagingStart 0.0;", "averagingStart 0.2;"))
     fails_clearly(check, "restart", case,
                   ["were averaged from time 0", "averagingStart of channelStatistics is 0.2",
                    "uniform/channelStatistics"])

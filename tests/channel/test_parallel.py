@@ -13,7 +13,6 @@ Deliberately wrong input (the test must fail): --wrong time
 compares against a serial run 1% longer in time (endTime 2.02), as a
 processor layer left out of a sum would differ.
 """
-import argparse
 import os
 import sys
 
@@ -56,10 +55,7 @@ def run(name, n, top, parts=None, endTime=2.0):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--wrong", choices=["time"])
-    args = parser.parse_args()
-    check = fc.Check("parallel")
+    args, check = cc.start("parallel", ["time"])
     for top, n, splits in (("wall", (32, 16, 16), ((1, 2, 1), (2, 1, 1))),
                            ("slip", (32, 8, 16), ((1, 2, 1),))):
         serial = run("channel-parallel-%s-serial" % top, n, top,

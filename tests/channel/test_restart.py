@@ -12,9 +12,7 @@ write at t = 2 to t = 4.  The restarted run must
 Deliberately wrong input (the test must fail): --wrong state removes the
 sums written at t = 2 before the restart, so the averages start afresh.
 """
-import argparse
 import os
-import re
 import shutil
 import sys
 
@@ -32,10 +30,7 @@ def results(case):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--wrong", choices=["state"])
-    args = parser.parse_args()
-    check = fc.Check("restart")
+    args, check = cc.start("restart", ["state"])
     n = (32, 16, 16)
 
     whole = cc.make("channel-restart-whole", n, endTime=4.0, writeInterval=2.0,
@@ -47,11 +42,7 @@ def main():
     fc.run(parts, ["ibmDemFoam"], "ibmDemFoam.1")
     if args.wrong:
         os.remove(os.path.join(parts, "2", "uniform", "channelStatistics"))
-    path = os.path.join(parts, "system", "controlDict")
-    with open(path) as f:
-        text = f.read()
-    with open(path, "w") as f:
-        f.write(re.sub(r"endTime 2\.0;", "endTime 4.0;", text))
+    cc.edit(parts, "system/controlDict", lambda t: t.replace("endTime 2.0;", "endTime 4.0;"))
     proc = fc.run(parts, ["ibmDemFoam"], "ibmDemFoam.2")
 
     check.that("continuing the averages" in proc.stdout,

@@ -21,7 +21,6 @@ Deliberately wrong inputs (each must make the test fail):
   --wrong averaging  statistics over the last 1 h/U_b only: far from
                      converged, the unsteady remainder breaks the line.
 """
-import argparse
 import os
 import sys
 
@@ -34,13 +33,10 @@ VRMS_FLOOR, STRESS_BOUND = 0.2, 0.1
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--wrong", choices=["reynolds", "averaging"])
-    args = parser.parse_args()
+    args, check = cc.start("turbulence", ["reynolds", "averaging"])
     nu = cc.NU * (5.6 if args.wrong == "reynolds" else 1)
     start = 119.0 if args.wrong == "averaging" else 60.0
 
-    check = fc.Check("turbulence")
     for top, n in (("wall", (32, 32, 32)), ("slip", (32, 16, 32))):
         case = cc.make("channel-turbulence-%s" % top, n, top=top, endTime=120.0,
                        writeInterval=60.0, averagingStart=start, nu=nu)

@@ -177,21 +177,21 @@ Foam::scalar Foam::functionObjects::flowStatistics::h() const
 }
 
 
+Foam::IOobject Foam::functionObjects::flowStatistics::stateObject
+(
+    IOobject::readOption r
+) const
+{
+    return IOobject
+    (
+        name(), time_.timeName(), "uniform", mesh_, r, IOobject::NO_WRITE, false
+    );
+}
+
+
 void Foam::functionObjects::flowStatistics::readState()
 {
-    IOdictionary state
-    (
-        IOobject
-        (
-            name(),
-            time_.timeName(),
-            "uniform",
-            mesh_,
-            IOobject::READ_IF_PRESENT,
-            IOobject::NO_WRITE,
-            false
-        )
-    );
+    IOdictionary state(stateObject(IOobject::READ_IF_PRESENT));
     if (!state.found("sumU"))
     {
         return;
@@ -231,19 +231,7 @@ void Foam::functionObjects::flowStatistics::readState()
 
 void Foam::functionObjects::flowStatistics::writeState() const
 {
-    IOdictionary state
-    (
-        IOobject
-        (
-            name(),
-            time_.timeName(),
-            "uniform",
-            mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        )
-    );
+    IOdictionary state(stateObject(IOobject::NO_READ));
     state.add("averagingStart", averagingStart_);
     state.add("averagingTime", avgTime_);
     state.add("samples", nSamples_);

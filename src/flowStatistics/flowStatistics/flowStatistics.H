@@ -137,6 +137,9 @@ class flowStatistics
         //- Half height (closed) or depth (open)
         scalar h() const;
 
+        //- The running sums' file in the current time's uniform folder
+        IOobject stateObject(IOobject::readOption r) const;
+
         //- Read the running sums written at the start time, if any
         void readState();
 
