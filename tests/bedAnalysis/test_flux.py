@@ -7,7 +7,9 @@ t, q_p in each streamwise column must equal the analytic slab volume of
 each sphere at x0 + u t (wrapped) times u over dx L_z, and <q_p>_x =
 sum V u/(L_x L_z), to 1e-12.  The run stops at t = 2 and is restarted to
 t = 4: every write time from the start time 0 to 4 appears once in the
-files (no gaps, no duplicates), and the first file has its header line.
+files (no gaps, no duplicates: the restart's start time 2 is analysed
+again only where its row is missing, as after a run stopped between its
+last write and the analysis), and the first file has its header line.
 """
 import math
 import os
@@ -65,6 +67,14 @@ def main():
         text = f.read()
     with open(ctrl, "w") as f:
         f.write(text.replace("endTime 2.0;", "endTime 4.0;"))
+    # As if the run had stopped after writing t = 2 but before the analysis
+    # of it: the restart must analyse its start time (no gap)
+    for name, file in (("flux", "flux"), ("flux", "fluxProfile")):
+        path = os.path.join(c, "postProcessing", name, "0", file + ".dat")
+        with open(path) as f:
+            lines = f.readlines()
+        with open(path, "w") as f:
+            f.writelines(lines[:-1])
     fc.run(c, ["demFoam"], "demFoam.restart")
 
     mean = sum(bc.sphere_volume(p["d"]) * p["U"][0] for p in SPHERES) / (L[0] * L[2])

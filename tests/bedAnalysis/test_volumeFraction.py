@@ -98,7 +98,7 @@ def main():
         ijk = cell(p["x"])
         wrapped = [list(ijk) for _ in range(1)]
         d = 0 if p is SPHERES[2] else 2
-        wrapped[0][d] = N[d] - 1
+        wrapped[0][d] = 0 if ijk[d] == N[d] - 1 else N[d] - 1
         check.that(phi[index(wrapped[0])] > 0, "periodic image of the sphere at %s"
                    " fills the cell across the boundary" % (p["x"],))
 

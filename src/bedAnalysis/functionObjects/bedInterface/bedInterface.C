@@ -104,7 +104,7 @@ void Foam::functionObjects::bedInterface::analyse()
     profileFile_->write(t, hb);
     correlationFile_->write(t, SubList<scalar>(R, nx/2 + 1));
 
-    if (times_.size() >= celerityLag_)
+    if (times_.size() >= celerityLag_ && times_.last() < t)
     {
         const label k = times_.size() - celerityLag_;
         const scalarField& h0 = fluctuations_[k];
