@@ -31,24 +31,15 @@ def functions(entries):
 
 
 def case(name, n, L, funcs, endTime=1.0, deltaT=1.0, writeInterval=None,
-         periodic=("x", "z"), decompose=None, application="demFoam", cloud=CLOUD):
-    """A meshed case with the function objects funcs (see functions())."""
-    c = fc.new_case("bed-" + name)
-    fc.write(c, "system/blockMeshDict",
-             fc.block_mesh_dict(n, L, dc.patches(periodic)))
-    fc.write(c, "system/controlDict",
-             fc.control_dict(endTime, deltaT, writeInterval, application=application,
-                             extra=functions(funcs)))
-    fc.write(c, "system/fvSchemes", fc.FV_SCHEMES)
-    fc.write(c, "system/fvSolution", dc.FV_SOLUTION)
-    fc.write(c, "constant/particlesProperties", cloud)
+         periodic=("x", "z"), decompose=None, cloud=CLOUD):
+    """A meshed demFoam case (tests/work/dem-bed-<name>) with the function
+    objects funcs (see functions())."""
+    c = dc.case("bed-" + name, n, L, cloud, endTime, deltaT, writeInterval,
+                periodic=periodic, decompose=decompose)
     fc.write(c, "constant/transportProperties", "nu [0 2 -1 0 0 0 0] 0.01;\n")
-    if decompose:
-        nproc = decompose[0] * decompose[1] * decompose[2]
-        fc.write(c, "system/decomposeParDict",
-                 "numberOfSubdomains %d;\nmethod simple;\ncoeffs { n (%d %d %d); }\n"
-                 % ((nproc,) + tuple(decompose)))
-    fc.run(c, ["blockMesh"], "blockMesh")
+    fc.write(c, "system/controlDict",
+             fc.control_dict(endTime, deltaT, writeInterval, application="demFoam",
+                             extra=functions(funcs)))
     return c
 
 

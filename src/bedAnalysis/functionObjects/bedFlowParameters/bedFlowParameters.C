@@ -87,12 +87,6 @@ void Foam::functionObjects::bedFlowParameters::planeAverages
 void Foam::functionObjects::bedFlowParameters::analyse()
 {
     const scalar t = time_.value();
-    if (!file_->isNew(t))
-    {
-        Info<< type() << ' ' << name() << ": time " << time_.timeName()
-            << " already recorded" << endl;
-        return;
-    }
 
     const clockValue start(true);
     const solidPhase& solid = solidPhase::New(mesh_);
@@ -193,8 +187,7 @@ Foam::functionObjects::bedFlowParameters::bedFlowParameters
     const dictionary& dict
 )
 :
-    fvMeshFunctionObject(name, runTime, dict),
-    cloudName_("particles"),
+    bedFunctionObject(name, runTime, dict),
     threshold_(0.1),
     channel_(channelType::closed),
     fitLo_(0.2),
@@ -209,10 +202,7 @@ Foam::functionObjects::bedFlowParameters::bedFlowParameters
     read(dict);
     file_.reset(new seriesFile(runTime, name, "flowParameters",
         "time h_b h_f u_b Re_b u_tau Re_tau Theta Ga H/D"));
-    if (!postProcess && particleState::found(mesh_, cloudName_))
-    {
-        analyse();
-    }
+    start();
 }
 
 
@@ -220,7 +210,7 @@ Foam::functionObjects::bedFlowParameters::bedFlowParameters
 
 bool Foam::functionObjects::bedFlowParameters::read(const dictionary& dict)
 {
-    fvMeshFunctionObject::read(dict);
+    bedFunctionObject::read(dict);
     checkedInput::checkKeywords
     (
         dict,
@@ -264,18 +254,6 @@ bool Foam::functionObjects::bedFlowParameters::read(const dictionary& dict)
     return true;
 }
 
-
-bool Foam::functionObjects::bedFlowParameters::execute()
-{
-    analyse();
-    return true;
-}
-
-
-bool Foam::functionObjects::bedFlowParameters::write()
-{
-    return true;
-}
 
 
 // ************************************************************************* //

@@ -54,7 +54,7 @@ SourceFiles
 #ifndef functionObjects_bedFlowParameters_H
 #define functionObjects_bedFlowParameters_H
 
-#include "fvMeshFunctionObject.H"
+#include "bedFunctionObject.H"
 #include "solidPhase.H"
 #include "seriesFile.H"
 #include "Enum.H"
@@ -68,7 +68,7 @@ namespace functionObjects
 
 class bedFlowParameters
 :
-    public fvMeshFunctionObject
+    public bedFunctionObject
 {
 public:
 
@@ -81,7 +81,6 @@ private:
 
     // Private data
 
-        word cloudName_;
         scalar threshold_;
         channelType channel_;
         scalar fitLo_;
@@ -109,7 +108,8 @@ private:
             scalarField& uv
         ) const;
 
-        void analyse();
+        virtual const seriesFile& record() const { return file_(); }
+        virtual void analyse();
 
 
 public:
@@ -135,8 +135,6 @@ public:
     // Member Functions
 
         virtual bool read(const dictionary& dict);
-        virtual bool execute();
-        virtual bool write();
 };
 
 

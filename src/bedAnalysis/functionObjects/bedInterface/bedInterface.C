@@ -80,12 +80,6 @@ void Foam::functionObjects::bedInterface::openFiles()
 void Foam::functionObjects::bedInterface::analyse()
 {
     const scalar t = time_.value();
-    if (!heightFile_->isNew(t))
-    {
-        Info<< type() << ' ' << name() << ": time " << time_.timeName()
-            << " already recorded" << endl;
-        return;
-    }
 
     const clockValue start(true);
     const solidPhase& solid = solidPhase::New(mesh_);
@@ -147,18 +141,14 @@ Foam::functionObjects::bedInterface::bedInterface
     const dictionary& dict
 )
 :
-    fvMeshFunctionObject(name, runTime, dict),
-    cloudName_("particles"),
+    bedFunctionObject(name, runTime, dict),
     threshold_(0.1),
     celerityLag_(1),
     writeFields_(true)
 {
     read(dict);
     openFiles();
-    if (!postProcess && particleState::found(mesh_, cloudName_))
-    {
-        analyse();
-    }
+    start();
 }
 
 
@@ -166,7 +156,7 @@ Foam::functionObjects::bedInterface::bedInterface
 
 bool Foam::functionObjects::bedInterface::read(const dictionary& dict)
 {
-    fvMeshFunctionObject::read(dict);
+    bedFunctionObject::read(dict);
     checkedInput::checkKeywords
     (
         dict,
@@ -186,18 +176,6 @@ bool Foam::functionObjects::bedInterface::read(const dictionary& dict)
     return true;
 }
 
-
-bool Foam::functionObjects::bedInterface::execute()
-{
-    analyse();
-    return true;
-}
-
-
-bool Foam::functionObjects::bedInterface::write()
-{
-    return true;
-}
 
 
 // ************************************************************************* //

@@ -59,7 +59,7 @@ SourceFiles
 #ifndef functionObjects_bedInterface_H
 #define functionObjects_bedInterface_H
 
-#include "fvMeshFunctionObject.H"
+#include "bedFunctionObject.H"
 #include "solidPhase.H"
 #include "seriesFile.H"
 
@@ -72,11 +72,10 @@ namespace functionObjects
 
 class bedInterface
 :
-    public fvMeshFunctionObject
+    public bedFunctionObject
 {
     // Private data
 
-        word cloudName_;
         scalar threshold_;
         label celerityLag_;
         bool writeFields_;
@@ -96,8 +95,8 @@ class bedInterface
         //- Open the files and take the earlier profiles from bedProfile.dat
         void openFiles();
 
-        //- Analyse the current time
-        void analyse();
+        virtual const seriesFile& record() const { return heightFile_(); }
+        virtual void analyse();
 
 
 public:
@@ -123,8 +122,6 @@ public:
     // Member Functions
 
         virtual bool read(const dictionary& dict);
-        virtual bool execute();
-        virtual bool write();
 };
 
 

@@ -69,12 +69,6 @@ Foam::scalarField Foam::functionObjects::particleFlux::profile
 void Foam::functionObjects::particleFlux::analyse()
 {
     const scalar t = time_.value();
-    if (!meanFile_->isNew(t))
-    {
-        Info<< type() << ' ' << name() << ": time " << time_.timeName()
-            << " already recorded" << endl;
-        return;
-    }
     const clockValue start(true);
     const particleState state(mesh_, cloudName_);
     const scalarField q(profile(grid_, state.x(), state.d(), state.U()));
@@ -94,8 +88,7 @@ Foam::functionObjects::particleFlux::particleFlux
     const dictionary& dict
 )
 :
-    fvMeshFunctionObject(name, runTime, dict),
-    cloudName_("particles"),
+    bedFunctionObject(name, runTime, dict),
     grid_(cartesianGrid::New(mesh_))
 {
     read(dict);
@@ -108,10 +101,7 @@ Foam::functionObjects::particleFlux::particleFlux
         "time mean min max"));
     profileFile_.reset(new seriesFile(runTime, name, "fluxProfile",
         "time q_p at x =" + xs.str()));
-    if (!postProcess && particleState::found(mesh_, cloudName_))
-    {
-        analyse();
-    }
+    start();
 }
 
 
@@ -119,24 +109,12 @@ Foam::functionObjects::particleFlux::particleFlux
 
 bool Foam::functionObjects::particleFlux::read(const dictionary& dict)
 {
-    fvMeshFunctionObject::read(dict);
+    bedFunctionObject::read(dict);
     checkedInput::checkKeywords(dict, functionObjectKeywords({"cloud"}));
     cloudName_ = dict.getOrDefault<word>("cloud", "particles");
     return true;
 }
 
-
-bool Foam::functionObjects::particleFlux::execute()
-{
-    analyse();
-    return true;
-}
-
-
-bool Foam::functionObjects::particleFlux::write()
-{
-    return true;
-}
 
 
 // ************************************************************************* //

@@ -41,7 +41,7 @@ SourceFiles
 #ifndef functionObjects_particleFlux_H
 #define functionObjects_particleFlux_H
 
-#include "fvMeshFunctionObject.H"
+#include "bedFunctionObject.H"
 #include "cartesianGrid.H"
 #include "seriesFile.H"
 
@@ -54,11 +54,10 @@ namespace functionObjects
 
 class particleFlux
 :
-    public fvMeshFunctionObject
+    public bedFunctionObject
 {
     // Private data
 
-        word cloudName_;
         const cartesianGrid& grid_;
         autoPtr<seriesFile> meanFile_;
         autoPtr<seriesFile> profileFile_;
@@ -66,7 +65,8 @@ class particleFlux
 
     // Private Member Functions
 
-        void analyse();
+        virtual const seriesFile& record() const { return meanFile_(); }
+        virtual void analyse();
 
 
 public:
@@ -101,8 +101,6 @@ public:
         );
 
         virtual bool read(const dictionary& dict);
-        virtual bool execute();
-        virtual bool write();
 };
 
 
