@@ -45,6 +45,28 @@ namespace
           + rho*rho*std::asin(s));
     }
 
+    //- The rule mapped by x = (1 - cos(pi t))/2, t in [0, 1]: the nodes in
+    //  [0, 1] and their weights, dx/dt included
+    struct mappedRule
+    {
+        scalar x[12];
+        scalar w[12];
+
+        mappedRule()
+        {
+            const scalar pi = constant::mathematical::pi;
+            for (label k = 0; k < 12; ++k)
+            {
+                const scalar s = k < 6 ? -gauss[k][0] : gauss[k - 6][0];
+                const scalar t = 0.5*(1 + s);
+                x[k] = 0.5*(1 - std::cos(pi*t));
+                w[k] = 0.5*gauss[k % 6][1]*0.5*pi*std::sin(pi*t);
+            }
+        }
+    };
+
+    const mappedRule rule;
+
     //- Integral of pi (r^2 - x^2) from a to b: a disc wholly inside
     scalar fullDiscs(const scalar a, const scalar b, const scalar r)
     {
@@ -149,19 +171,12 @@ void Foam::sphereVolumeFraction::lineVolumes
             }
             else if (quadrantArea(-Y, -Z, rhoM) > 0)
             {
-                // x = a + (b - a)(1 - cos(pi t))/2, t in [0, 1]
-                const scalar pi = constant::mathematical::pi;
-                for (const auto& g : gauss)
+                for (label k = 0; k < 12; ++k)
                 {
-                    for (const scalar s : {-g[0], g[0]})
-                    {
-                        const scalar t = 0.5*(1 + s);
-                        const scalar x = a + 0.5*(b - a)*(1 - std::cos(pi*t));
-                        const scalar dxdt = 0.5*(b - a)*pi*std::sin(pi*t);
-                        const scalar rho =
-                            std::sqrt(std::max(r*r - x*x, scalar(0)));
-                        v += 0.5*g[1]*dxdt*quadrantArea(-Y, -Z, rho);
-                    }
+                    const scalar x = a + (b - a)*rule.x[k];
+                    const scalar rho =
+                        std::sqrt(std::max(r*r - x*x, scalar(0)));
+                    v += (b - a)*rule.w[k]*quadrantArea(-Y, -Z, rho);
                 }
             }
         }
