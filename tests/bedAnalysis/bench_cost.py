@@ -7,7 +7,9 @@ bedInterface, particleFlux and bedFlowParameters, which analyse the start
 time (U from the registry, as in any run) and then stop (timeEnd), each
 logging its wall time; the seconds per step come from the ExecutionTime of
 the last steps of the same run.  Run with writeFields yes and no (phi_p and
-phi_pz written or not), REPEAT times each (medians).  The analysis runs at
+phi_pz written or not), REPEAT times each (medians), for the fluid alone
+and with the immersed boundaries of the spheres active (the bed held
+fixed: holdAll), whose step is the one a bed run takes.  The analysis runs at
 write times (its default interval), so it adds analysis/(steps per write x
 step) to a run: the report gives the steps per write for which that is 5%,
 and the share at the tutorial's write interval.  Writes
@@ -78,9 +80,18 @@ def main():
     fc.write(c, "constant/particlesProperties", bc.CLOUD)
     particles = bed()
     bc.write_state(c, particles, N, L)
-    steps, costs = [], {"yes": {}, "no": {}}
+    ibm = os.path.join(c, "constant", "immersedBoundaryProperties")
+    configs = [(mode, wf) for mode in ("fluid", "ibm") for wf in ("no", "yes")]
+    steps, costs = {m: [] for m in ("fluid", "ibm")}, {k: {} for k in configs}
     for r in range(REPEAT):
-        for wf in ("yes", "no"):
+        for mode, wf in configs:
+            if mode == "ibm":
+                fc.write(c, "constant/immersedBoundaryProperties",
+                         "active yes;\ncloud particles;\nkernel roma3;\nnPasses 2;\n"
+                         "retraction 0.3;\n")
+                fc.write(c, "constant/particlesProperties", bc.CLOUD + "holdAll yes;\n")
+            elif os.path.exists(ibm):
+                os.remove(ibm)
             os.system("rm -rf %s/postProcessing" % c)
             if fc.latest_time(c) != "0":
                 shutil.rmtree(os.path.join(c, fc.latest_time(c)))
@@ -88,25 +99,30 @@ def main():
                 f.write(text + functions(wf))
             fc.run(c, ["nice", "-n", "10", "ibmDemFoam"], "ibmDemFoam")
             exe = fc.log_values(c, "ibmDemFoam", r"ExecutionTime = ([0-9.eE+-]+) s")
-            steps.append((exe[-1] - exe[9]) / (len(exe) - 10))
+            # the last steps: the first ones and the final write left out
+            steps[mode].append((exe[-2] - exe[9]) / (len(exe) - 11))
             for fo in ("bedInterface", "particleFlux", "bedFlowParameters"):
                 t = fc.log_values(c, "ibmDemFoam", r"\n%s .*\(([0-9.eE+-]+) s\)" % fo)
-                costs[wf].setdefault(fo, []).append(t[0])
-    step = statistics.median(steps)
-    med = {wf: {fo: statistics.median(v) for fo, v in d.items()} for wf, d in costs.items()}
-    total = {wf: sum(d.values()) for wf, d in med.items()}
+                costs[(mode, wf)].setdefault(fo, []).append(t[0])
     tutorial_steps = 10 / dt     # the tutorial's writeInterval 10 at this deltaT
-    figures = {"fluid step": bu.fig(step, "s")}
-    for wf in ("no", "yes"):
-        tag = "writeFields %s" % wf
-        for fo, v in med[wf].items():
-            figures["%s, %s" % (fo, tag)] = bu.fig(v, "s")
-        figures["analysis per write time, %s" % tag] = bu.fig(total[wf], "s")
-        figures["analysis in steps, %s" % tag] = bu.fig(total[wf] / step, "steps")
-        figures["steps per write for 5%%, %s" % tag] = bu.fig(total[wf] / (0.05 * step),
-                                                              "steps")
-        figures["added at the tutorial's write interval (%d steps), %s"
-                % (tutorial_steps, tag)] = bu.fig(100 * total[wf] / (tutorial_steps * step), "%")
+    figures = {}
+    for mode in ("fluid", "ibm"):
+        step = statistics.median(steps[mode])
+        name = "fluid" if mode == "fluid" else "fluid + immersed boundaries"
+        figures["step, %s" % name] = bu.fig(step, "s")
+        for wf in ("no", "yes"):
+            med = {fo: statistics.median(v) for fo, v in costs[(mode, wf)].items()}
+            total = sum(med.values())
+            tag = "%s, writeFields %s" % (name, wf)
+            for fo, v in med.items():
+                figures["%s, %s" % (fo, tag)] = bu.fig(v, "s")
+            figures["analysis per write time, %s" % tag] = bu.fig(total, "s")
+            figures["analysis in steps, %s" % tag] = bu.fig(total / step, "steps")
+            figures["steps per write for 5%%, %s" % tag] = bu.fig(total / (0.05 * step),
+                                                                  "steps")
+            figures["added at the tutorial's write interval (%d steps), %s"
+                    % (tutorial_steps, tag)] = bu.fig(100 * total / (tutorial_steps * step),
+                                                      "%")
     report = {
         "name": "bed-analysis-cost",
         "what": "bedInterface + particleFlux + bedFlowParameters at one write time, in an"
@@ -120,8 +136,8 @@ def main():
         "ranks": 1,
         "resolution": {"cells": list(N), "D/dx": 1.25, "particles": len(particles)},
         "figures": figures,
-        "baseline": "the fluid step; goal: at most 5% added at the default interval"
-                    " (write times)",
+        "baseline": "the step (fluid alone; fluid + immersed boundaries of the fixed bed);"
+                    " goal: at most 5% added at the default interval (write times)",
         "repetitions": REPEAT,
         "fluid steps per run": NSTEPS,
     }
