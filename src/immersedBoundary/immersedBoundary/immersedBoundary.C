@@ -150,7 +150,12 @@ Foam::immersedBoundary::immersedBoundary(const fvMesh& mesh)
     retraction_(0),
     h_(grid_.spacing().x()),
     rCellVolume_(1/cmptProduct(grid_.spacing())),
+    direct_(true),
+    markersPlaced_(false),
+    still_(false),
     dt_(0),
+    requests_(-1),
+    nSharedMarkers_(0),
     residualMax_(0),
     residualRms_(0),
     nMarkersOwned_(0),
@@ -192,6 +197,7 @@ Foam::immersedBoundary::immersedBoundary(const fvMesh& mesh)
             bx.start.z() + n/nxy
         );
         cellOfBox_[n] = grid_.cellLabel(ijk);
+        direct_ = direct_ && cellOfBox_[n] == n;
     }
 
     Info<< "Immersed boundaries: kernel " << kernel_->type()
@@ -237,12 +243,13 @@ void Foam::immersedBoundary::beginStep(const demCloud& cloud, const scalar dt)
 {
     clockTime clock;
     dt_ = dt;
-    const bool still = cloud.holdAll();
+    const bool holdAll = cloud.holdAll();
 
-    bodies_.clear();
+    DynamicList<body> last;
+    last.transfer(bodies_);
     forAll(cloud.x(), i)
     {
-        const bool moves = !still && !cloud.fixed()[i];
+        const bool moves = !holdAll && !cloud.fixed()[i];
         body b;
         b.id = cloud.id()[i];
         b.owner = Pstream::myProcNo();
@@ -257,6 +264,26 @@ void Foam::immersedBoundary::beginStep(const demCloud& cloud, const scalar dt)
         bodies_.append(b);
     }
     distribute();
+
+    // Markers of the bodies in order; the same spheres all at rest as at
+    // the last placement keep their markers
+    label start = 0;
+    bool same = markersPlaced_ && last.size() == bodies_.size();
+    forAll(bodies_, bi)
+    {
+        body& b = bodies_[bi];
+        b.start = start;
+        start += b.nMarkers;
+        same = same && b.U == vector::zero && b.omega == vector::zero
+            && b.id == last[bi].id && b.x == last[bi].x && b.d == last[bi].d;
+    }
+    still_ = same;
+    nSharedMarkers_ = 0;
+    for (const body& b : bodies_)
+    {
+        nSharedMarkers_ += b.procs.size() > 1 ? b.nMarkers : 0;
+    }
+    markersPlaced_ = markersPlaced_ && still_;
     setExchange();
 
     force_.setSize(cloud.size());
@@ -269,7 +296,7 @@ void Foam::immersedBoundary::beginStep(const demCloud& cloud, const scalar dt)
 
 void Foam::immersedBoundary::correct
 (
-    vectorField& uTilde,
+    const vectorField& uTilde,
     vectorField& f,
     const label stage,
     const scalar dt
@@ -286,17 +313,25 @@ void Foam::immersedBoundary::correct
     f = Zero;
     wallTime_[0] += clock.timeIncrement();
 
+    // The predictor with the forcing so far is u~ + dt f: its
+    // interpolation is that of u~ (once) plus dt that of f (linear)
+    interpolateAll(uTilde);
+    U0_ = Ui_;
     vectorField dF(X_.size());
     for (label pass = 0; pass < nPasses_; ++pass)
     {
-        interpolateAll(uTilde);
+        if (pass > 0)
+        {
+            interpolateAll(f);
+        }
         forAll(dF, l)
         {
-            dF[l] = (Ud_[l] - Ui_[l])/dt;
+            const vector U(pass > 0 ? U0_[l] + dt*Ui_[l] : U0_[l]);
+            dF[l] = (Ud_[l] - U)/dt;
         }
         F_ += dF;
         wallTime_[1] += clock.timeIncrement();
-        spreadAll(dF, f, uTilde, dt);
+        spreadAll(dF, f);
         wallTime_[2] += clock.timeIncrement();
     }
     markerPasses_ += scalar(nPasses_)*X_.size();
@@ -323,7 +358,11 @@ void Foam::immersedBoundary::correct
 
     if (stage == lowStorageRK3::nStages - 1)
     {
-        interpolateAll(uTilde);
+        interpolateAll(f);
+        forAll(Ui_, l)
+        {
+            Ui_[l] = U0_[l] + dt*Ui_[l];
+        }
         residual();
         wallTime_[1] += clock.timeIncrement();
     }
@@ -354,8 +393,7 @@ Foam::tmp<Foam::vectorField> Foam::immersedBoundary::spreadMarkers
 ) const
 {
     auto tf = tmp<vectorField>::New(mesh_.nCells(), Zero);
-    vectorField u(mesh_.nCells(), Zero);
-    spreadAll(F, tf.ref(), u, 0);
+    spreadAll(F, tf.ref());
     return tf;
 }
 

@@ -13,7 +13,8 @@ Description
     interpolates it to the markers with the regularized delta kernel
     (deltaKernel: roma3, peskin4), adds dF = (U_d - U~)/dt to the markers'
     forces with U_d = u_c + omega_c x (X - x_c), spreads dF back to the
-    cells and updates u~ += dt df.  The forcing f of all passes goes into
+    cells and updates u~ += dt df (as the interpolation of u~ plus dt that
+    of f: the field u~ itself is not changed).  The forcing f of all passes goes into
     the momentum step.  The same weights serve interpolation and spreading
     (exact adjoints); kernel cells outside the domain (beyond a wall) are
     left out of both.
@@ -140,8 +141,15 @@ private:
         scalar h_;
         scalar rCellVolume_;
 
-        //- Cell label of each index of this processor's box
+        //- Cell label of each index of this processor's box; is it the
+        //  index itself (blockMesh's order)?
         labelList cellOfBox_;
+        bool direct_;
+
+        //- Are the markers placed, and do the spheres stay where they are
+        //  (same spheres as at the last placement, all at rest)?
+        bool markersPlaced_;
+        bool still_;
 
         //- Marker shapes, one per diameter
         DynamicList<scalar> shapeD_;
@@ -161,6 +169,8 @@ private:
             //- Force of the stage [m/s^2] and a pass's interpolation
             DynamicField<vector> F_;
             DynamicField<vector> Ui_;
+            //- The interpolation of the stage's predictor
+            DynamicField<vector> U0_;
             DynamicList<markerKernel> kernel3_;
 
         // Exchange of partial sums
@@ -169,6 +179,10 @@ private:
             labelListList shared_;
             List<scalarList> sendBuf_;
             List<scalarList> recvBuf_;
+            label requests_;
+
+            //- Markers of the shared bodies (they come first)
+            label nSharedMarkers_;
 
         //- Hydrodynamic force [N] and torque [N m] of the step, per owned
         //  particle of the cloud
@@ -220,31 +234,28 @@ private:
         //- Kernel cells and weights of a point
         void kernelAt(const point& X, markerKernel& k) const;
 
-        //- Interpolate u to the markers from this processor's cells (Ui_)
-        template<int N>
-        void interpolate(const vectorField& u);
-
-        //- Complete the partial sums of the shared bodies' markers
-        void exchange();
-
-        //- Spread dF into f (and dt dF into u)
-        template<int N>
-        void spread
+        //- Interpolate u to the markers begin to end from this
+        //  processor's cells (Ui_), for kernels N cells wide, cells in the
+        //  box's order or mapped
+        template<int N, bool Direct>
+        void interpolate
         (
-            const vectorField& dF,
-            vectorField& f,
-            vectorField& u,
-            const scalar dt
-        ) const;
+            const vectorField& u,
+            const label begin,
+            const label end
+        );
 
-        //- spread() of the kernel's width
-        void spreadAll
-        (
-            const vectorField& dF,
-            vectorField& f,
-            vectorField& u,
-            const scalar dt
-        ) const;
+        //- Send the partial sums of the shared bodies' markers (and post
+        //  the receives); wait for them and complete the sums
+        void sendPartialSums();
+        void completePartialSums();
+
+        //- Add the force density of the marker forces dF to f
+        template<int N, bool Direct>
+        void spread(const vectorField& dF, vectorField& f) const;
+
+        //- spread() of the kernel's width and cell order
+        void spreadAll(const vectorField& dF, vectorField& f) const;
 
         //- Interpolation of the kernel's width, and exchange
         void interpolateAll(const vectorField& u);
@@ -323,11 +334,10 @@ public:
             //- Take the cloud's spheres for a step of dt
             void beginStep(const demCloud& cloud, const scalar dt);
 
-            //- The forcing of a stage from the predictor u~ (updated: the
-            //  predictor with the forcing); f is set
+            //- The forcing f of a stage from the predictor u~
             void correct
             (
-                vectorField& uTilde,
+                const vectorField& uTilde,
                 vectorField& f,
                 const label stage,
                 const scalar dt

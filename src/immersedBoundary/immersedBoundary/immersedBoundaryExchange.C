@@ -80,12 +80,18 @@ void Foam::immersedBoundary::distribute()
         }
     }
 
-    // One order on every processor: markers are summed and spread in it
+    // One order on every processor: the spheres shared with other
+    // processors first (their partial sums travel while the others are
+    // interpolated), each group by id
     std::sort
     (
         bodies_.begin(),
         bodies_.end(),
-        [](const body& a, const body& b) { return a.id < b.id; }
+        [](const body& a, const body& b)
+        {
+            const bool sa = a.procs.size() > 1, sb = b.procs.size() > 1;
+            return sa != sb ? sa : a.id < b.id;
+        }
     );
 }
 
@@ -128,14 +134,14 @@ void Foam::immersedBoundary::setExchange()
 }
 
 
-void Foam::immersedBoundary::exchange()
+void Foam::immersedBoundary::sendPartialSums()
 {
+    requests_ = -1;
     if (!Pstream::parRun())
     {
         return;
     }
-    const label me = Pstream::myProcNo();
-    const label start = UPstream::nRequests();
+    requests_ = UPstream::nRequests();
     forAll(recvBuf_, q)
     {
         scalarList& buf = recvBuf_[q];
@@ -176,7 +182,18 @@ void Foam::immersedBoundary::exchange()
             buf.byteSize()
         );
     }
-    UPstream::waitRequests(start);
+}
+
+
+void Foam::immersedBoundary::completePartialSums()
+{
+    if (requests_ < 0)
+    {
+        return;
+    }
+    UPstream::waitRequests(requests_);
+    requests_ = -1;
+    const label me = Pstream::myProcNo();
 
     // The partial sums in the order of the processors: the same total on
     // every processor sharing the sphere

@@ -35,17 +35,20 @@ void Foam::immersedBoundary::kernelAt(const point& X, markerKernel& k) const
 
 void Foam::immersedBoundary::placeMarkers(const scalar tau)
 {
-    label n = 0;
-    for (body& b : bodies_)
+    // Spheres at rest keep their markers from stage to stage
+    if (markersPlaced_ && still_)
     {
-        b.start = n;
-        n += b.nMarkers;
+        return;
     }
+    markersPlaced_ = true;
+    const label n =
+        bodies_.empty() ? 0 : bodies_.last().start + bodies_.last().nMarkers;
     X_.setSize(n);
     Ud_.setSize(n);
     dV_.setSize(n);
     F_.setSize(n);
     Ui_.setSize(n);
+    U0_.setSize(n);
     kernel3_.setSize(n);
 
     for (const body& b : bodies_)
@@ -65,64 +68,89 @@ void Foam::immersedBoundary::placeMarkers(const scalar tau)
 }
 
 
-template<int N>
-void Foam::immersedBoundary::interpolate(const vectorField& u)
+template<int N, bool Direct>
+void Foam::immersedBoundary::interpolate
+(
+    const vectorField& u,
+    const label begin,
+    const label end
+)
 {
     const label* cells = cellOfBox_.cdata();
-    const vector* uc = u.cdata();
-    forAll(kernel3_, l)
+    const scalar* uc = reinterpret_cast<const scalar*>(u.cdata());
+    for (label l = begin; l < end; ++l)
     {
         const markerKernel& k = kernel3_[l];
-        scalar sx = 0, sy = 0, sz = 0;
+        // Local copies (the compiler cannot tell that the field does not
+        // alias them), and one sum per plane: short dependency chains
+        scalar wx[N], wy[N], wz[N];
+        label ix[N], iy[N], iz[N];
+        for (label a = 0; a < N; ++a)
+        {
+            wx[a] = k.w[0][a]; wy[a] = k.w[1][a]; wz[a] = k.w[2][a];
+            ix[a] = k.idx[0][a]; iy[a] = k.idx[1][a]; iz[a] = k.idx[2][a];
+        }
+        scalar s[N][3];
         for (label c = 0; c < N; ++c)
         {
+            s[c][0] = s[c][1] = s[c][2] = 0;
             for (label b = 0; b < N; ++b)
             {
-                const label o = k.idx[2][c] + k.idx[1][b];
-                const scalar wyz = k.w[2][c]*k.w[1][b];
+                const label o = iz[c] + iy[b];
+                scalar t[3] = {0, 0, 0};
                 for (label a = 0; a < N; ++a)
                 {
-                    const scalar w = wyz*k.w[0][a];
-                    const vector& v = uc[cells[o + k.idx[0][a]]];
-                    sx += w*v.x();
-                    sy += w*v.y();
-                    sz += w*v.z();
+                    const label n = o + ix[a];
+                    const scalar* v = uc + 3*(Direct ? n : cells[n]);
+                    t[0] += wx[a]*v[0];
+                    t[1] += wx[a]*v[1];
+                    t[2] += wx[a]*v[2];
                 }
+                s[c][0] += wy[b]*t[0];
+                s[c][1] += wy[b]*t[1];
+                s[c][2] += wy[b]*t[2];
             }
         }
-        Ui_[l] = vector(sx, sy, sz);
+        vector sum(Zero);
+        for (label c = 0; c < N; ++c)
+        {
+            sum += wz[c]*vector(s[c][0], s[c][1], s[c][2]);
+        }
+        Ui_[l] = sum;
     }
 }
 
 
-template<int N>
-void Foam::immersedBoundary::spread
-(
-    const vectorField& dF,
-    vectorField& f,
-    vectorField& u,
-    const scalar dt
-) const
+template<int N, bool Direct>
+void Foam::immersedBoundary::spread(const vectorField& dF, vectorField& f) const
 {
     const label* cells = cellOfBox_.cdata();
-    vector* fc = f.data();
-    vector* uc = u.data();
+    scalar* fc = reinterpret_cast<scalar*>(f.data());
     forAll(kernel3_, l)
     {
         const markerKernel& k = kernel3_[l];
+        scalar wx[N], wy[N], wz[N];
+        label ix[N], iy[N], iz[N];
+        for (label a = 0; a < N; ++a)
+        {
+            wx[a] = k.w[0][a]; wy[a] = k.w[1][a]; wz[a] = k.w[2][a];
+            ix[a] = k.idx[0][a]; iy[a] = k.idx[1][a]; iz[a] = k.idx[2][a];
+        }
         const vector g = (dV_[l]*rCellVolume_)*dF[l];
         for (label c = 0; c < N; ++c)
         {
             for (label b = 0; b < N; ++b)
             {
-                const label o = k.idx[2][c] + k.idx[1][b];
-                const scalar wyz = k.w[2][c]*k.w[1][b];
+                const label o = iz[c] + iy[b];
+                const scalar wyz = wz[c]*wy[b];
+                const scalar gx = wyz*g.x(), gy = wyz*g.y(), gz = wyz*g.z();
                 for (label a = 0; a < N; ++a)
                 {
-                    const vector df = (wyz*k.w[0][a])*g;
-                    const label celli = cells[o + k.idx[0][a]];
-                    fc[celli] += df;
-                    uc[celli] += dt*df;
+                    const label n = o + ix[a];
+                    scalar* v = fc + 3*(Direct ? n : cells[n]);
+                    v[0] += wx[a]*gx;
+                    v[1] += wx[a]*gy;
+                    v[2] += wx[a]*gz;
                 }
             }
         }
@@ -132,33 +160,47 @@ void Foam::immersedBoundary::spread
 
 void Foam::immersedBoundary::interpolateAll(const vectorField& u)
 {
-    if (kernel_->width() == 3)
+    // The kernel's width and the cell order (the box's, or mapped) known
+    // at compile time: the loops unroll
+    const bool three = kernel_->width() == 3;
+    auto range = [&](const label begin, const label end)
     {
-        interpolate<3>(u);
-    }
-    else
-    {
-        interpolate<4>(u);
-    }
-    exchange();
+        if (direct_)
+        {
+            three
+              ? interpolate<3, true>(u, begin, end)
+              : interpolate<4, true>(u, begin, end);
+        }
+        else
+        {
+            three
+              ? interpolate<3, false>(u, begin, end)
+              : interpolate<4, false>(u, begin, end);
+        }
+    };
+    // The shared spheres' markers first: their partial sums travel while
+    // the rest are interpolated
+    range(0, nSharedMarkers_);
+    sendPartialSums();
+    range(nSharedMarkers_, X_.size());
+    completePartialSums();
 }
 
 
 void Foam::immersedBoundary::spreadAll
 (
     const vectorField& dF,
-    vectorField& f,
-    vectorField& u,
-    const scalar dt
+    vectorField& f
 ) const
 {
-    if (kernel_->width() == 3)
+    const bool three = kernel_->width() == 3;
+    if (direct_)
     {
-        spread<3>(dF, f, u, dt);
+        three ? spread<3, true>(dF, f) : spread<4, true>(dF, f);
     }
     else
     {
-        spread<4>(dF, f, u, dt);
+        three ? spread<3, false>(dF, f) : spread<4, false>(dF, f);
     }
 }
 

@@ -1,0 +1,74 @@
+#!/usr/bin/env python3
+"""The hard case of issue 11, full: a bed settled by demFoam at D/dx = 10
+(the paper's contact parameters), held fixed under the laminar closed-channel
+flow of LC1 (Re_b = 2H u_b/nu = 700 over the fluid height 2H above the bed),
+in a box of 6.4 D x 17.4 D x 6.4 D (64 x 174 x 64 cells) with 188 spheres: the
+markers-to-cells ratio of LC1 (0.083: 79073 spheres of 315 markers in
+3072 x 768 x 128 cells).  1000 steps at CFL 0.5 on one core: divergence, the
+flow rate, the velocity left inside the spheres, the forcing residual, the
+bed's solid fraction and height.  Writes tests/results/fixed-bed.json.
+
+    python3 tests/validation/fixedBed/run.py [--steps N]
+"""
+import json
+import os
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "immersedBoundary"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "lib"))
+import ibmcase as ic  # noqa: E402
+import foamcase as fc  # noqa: E402
+import benchutil  # noqa: E402
+
+n = (64, 174, 64)
+
+
+def main():
+    steps = int(sys.argv[sys.argv.index("--steps") + 1]) if "--steps" in sys.argv else 1000
+    case, info, L = ic.fixed_bed_case("fixedBed-full", n, 1.0, 188, steps=steps)
+    start = time.time()
+    out = fc.run(case, ["ibmDemFoam"], "ibmDemFoam").stdout
+    wall = time.time() - start
+    t = fc.latest_time(case)
+    U = fc.read_internal(case, t, "U")
+    umax = max(max(abs(c) for c in u) for u in U)
+    ub = [float(l.split()[4]) for l in open(os.path.join(
+        case, "postProcessing", "drivingForce", "0", "drivingForce.dat")) if l[0] != "#"]
+    res = ic.drag_history(case)
+    mean, largest, cells = ic.inner_velocity(case, t, n, L)
+    markers = int(fc.log_values(case, "ibmDemFoam", r"Immersed boundaries: (\d+) markers")[-1])
+    ns = fc.log_values(case, "ibmDemFoam", r"per cell-step: (\S+) ns")[-1]
+    share = fc.log_values(case, "ibmDemFoam", r"immersed-boundary forcing: \S+ s \((\d+)%\)")[-1]
+    result = {
+        "name": "fixed-bed",
+        "what": "bed settled by demFoam, held fixed (holdAll) under the laminar channel flow "
+                "of LC1, D/dx = 10, closed channel, explicit viscous terms, CFL 0.5, kernel "
+                "roma3, nPasses 2, retraction 0.3",
+        "reference": "goals of issue 11: no divergence over 1000 steps, flow rate held, "
+                     "velocity inside the particles below 1% of u_b",
+        "command": "python3 tests/validation/fixedBed/run.py",
+        "machine": benchutil.machine(),
+        "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+        "grid": list(n), "steps": len(ub), "cores": 1, "wall time [s]": wall,
+        "bed": info, "markers": markers, "markers per cell": markers / (n[0] * n[1] * n[2]),
+        "LC1 markers per cell": 79073 * 315 / (3072 * 768 * 128),
+        "largest |u| at the end / u_b": umax,
+        "largest deviation of the bulk velocity from its target (relative)":
+            max(abs(u / info["Ubar (whole box)"] - 1) for u in ub),
+        "velocity inside the spheres, mean / u_b": mean,
+        "velocity inside the spheres, largest / u_b": largest,
+        "cells inside the spheres": cells,
+        "forcing residual max |U_d - U| / u_b, largest over the steps": max(res),
+        "forcing residual at the last step / u_b": res[-1],
+        "wall time per cell-step [ns]": ns,
+        "immersed-boundary share of the step [%]": share,
+    }
+    with open(os.path.join(HERE, "..", "..", "results", "fixed-bed.json"), "w") as f:
+        json.dump(result, f, indent=1)
+    print(json.dumps(result, indent=1))
+
+
+if __name__ == "__main__":
+    main()
