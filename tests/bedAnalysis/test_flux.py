@@ -87,6 +87,10 @@ def main():
                % [r[0] for r in rows])
     heights, _ = bc.series(c, "bed", "bedHeight")
     check.that([r[0] for r in heights] == times, "bedHeight rows at each write time once")
+    cel, _ = bc.series(c, "bed", "celerity")
+    check.that([r[0] for r in cel] == times[1:] and all(r[1] == 0.5 for r in cel),
+               "celerity at each write time after the first, over a lag of 0.5 (the"
+               " restart takes its first profile from bedProfile.dat)")
     check.that(sorted(os.listdir(os.path.join(c, "postProcessing", "flux"))) == ["0", "2"],
                "one folder per start time (0, 2)")
     worst_mean = max(abs(r[1] - mean) for r in rows) / abs(mean)
