@@ -5,15 +5,17 @@
 - each kernel's discrete moments over 1000 positions: sum phi = 1, sum r phi = 0,
   sum phi^2 = 1/2 (roma3) and 3/8 (peskin4), peskin4's even and odd sums 1/2,
   all to 1e-14;
-- spheres away from walls and periodic seams (kernels whole): a linear field is
-  interpolated exactly and the spread forces carry exactly the markers'
-  momentum (1e-13 relative);
+- spheres of two diameters away from walls and periodic seams (kernels whole):
+  each carries Uhlmann's marker count round((pi/3)(12 (R/dx)^2 + 1)), a linear
+  field is interpolated exactly and the spread forces carry exactly the
+  markers' momentum (1e-13 relative);
 - spheres across a processor boundary, a periodic seam and near a wall: the
   interpolation is the adjoint of spreading, <I u, F>_dV = <u, S F>_h^3, to
   1e-13 relative, serial and on 2 ranks (split in x, then in z), and every
   marker's interpolated velocity on 2 ranks equals the serial one to 1e-13.
 """
 import glob
+import math
 import os
 import sys
 
@@ -47,7 +49,7 @@ def main():
     chk = fc.Check("kernels")
     fc.run(HERE, ["wmake", os.path.join(HERE, "ibmKernelTest")], "wmake-ibmKernelTest")
 
-    interior = [(1.5, 1.5, 1.0, D), (2.6, 1.4, 1.0, D)]
+    interior = [(1.5, 1.5, 1.0, D), (2.6, 1.4, 1.0, 0.5)]
     case = ic.sphere_case("ibmKernels-interior", n, L, interior, 0.01, 1.0, 1, 0.01,
                           patches=fc.channel_patches(), control="")
     out = fc.run(case, ["ibmKernelTest"], "ibmKernelTest").stdout
@@ -62,6 +64,9 @@ def main():
         if name == "peskin4":
             chk.that(eo < 1e-14, "peskin4: even and odd sums 1/2 to %.2g" % eo)
     chk.that(len(values(out, "kernel")) == 2, "both kernels reported")
+    count = sum(round(math.pi / 3 * (12 * (d / 2 / h) ** 2 + 1)) for *_, d in interior)
+    held = int(values(out, "markers")[0][0])
+    chk.that(held == count, "two diameters: %d markers, Uhlmann's count %d" % (held, count))
     lin = float(values(out, "linear")[0][0])
     mom = float(values(out, "momentum")[0][0])
     chk.that(lin < 1e-13, "linear field interpolated exactly: relative error %.2g" % lin)
