@@ -48,11 +48,12 @@ def main():
     Fm, gm, _, xm = res["moving"]
     chk.that(abs(xm - (L / 2 - Ub * T) % L) < 1e-9 * L,
              "the moving sphere moved with U: x_c = %.6g" % xm)
-    chk.that(abs(Fm / Ff - 1) < 0.01, "moving / fixed drag = %.5f (within 1%%)" % (Fm / Ff))
-    chk.that(abs(gf / Ff - 1) < 1e-8, "fixed: drag = driving gradient x volume (%.2g)"
-             % abs(gf / Ff - 1))
-    chk.that(abs(gm / Fm - 1) < 0.01, "moving: drag = mean driving gradient x volume (%.2g)"
-             % abs(gm / Fm - 1))
+    ratio = Fm / max(abs(Ff), 1e-300)
+    chk.that(abs(ratio - 1) < 0.01, "moving / fixed drag = %.5f (within 1%%)" % ratio)
+    rel = abs(gf - Ff) / max(abs(Ff), 1e-300)
+    chk.that(rel < 1e-8, "fixed: drag = driving gradient x volume (%.2g)" % rel)
+    rel = abs(gm - Fm) / max(abs(Fm), 1e-300)
+    chk.that(rel < 0.01, "moving: drag = mean driving gradient x volume (%.2g)" % rel)
     chk.done()
 
 
