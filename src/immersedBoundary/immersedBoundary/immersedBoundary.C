@@ -23,7 +23,7 @@ void Foam::immersedBoundary::readDict()
     kernel_ = deltaKernel::New(dict_);
     nPasses_ = checkedInput::getOrDefault<label>(dict_, "nPasses", 2, 1, 20);
     retraction_ =
-        checkedInput::getOrDefault<scalar>(dict_, "retraction", 0, 0, 0.5);
+        checkedInput::getOrDefault<scalar>(dict_, "retraction", 0.3, 0, 0.5);
 }
 
 

@@ -36,6 +36,11 @@ Description
     cells.  The messages go to the processors sharing spheres only, sized
     by those spheres' markers, and need no exchange of sizes.
 
+    The defaults are what the validation measured best
+    (tests/validation/stokesArray): with 2 passes and retraction 0.3 the
+    drag converges at second order (first order on the surface); more
+    passes lower the residual but not the error at a given D/dx.
+
     Spheres held fixed (holdAll, per-particle fixed) or moving with the
     cloud's prescribedMotion; the markers are placed at each stage's end
     time (for a moving sphere x_c + u_c tau_k).  Freely moving particles
@@ -45,11 +50,14 @@ Usage
     constant/immersedBoundaryProperties:
     \verbatim
     active      yes;        // no: the fluid solver alone, bit for bit
-    cloud       particles;  // the demCloud: constant/particlesProperties
-    kernel      roma3;      // or peskin4
-    nPasses     2;          // forcing passes per stage, [1, 20]
-    retraction  0.3;        // r_d: markers on the radius R - r_d h,
-                            // [0, 0.5]; 0: on the surface
+    cloud       particles;  // optional: the demCloud (default particles,
+                            // constant/particlesProperties)
+    kernel      roma3;      // optional: roma3 (default) or peskin4
+    nPasses     2;          // optional: forcing passes per stage,
+                            // [1, 20]; default 2
+    retraction  0.3;        // optional: r_d, markers on the radius
+                            // R - r_d h, [0, 0.5]; default 0.3 (0: on
+                            // the surface)
     \endverbatim
     In the solver (forcing.H):
     \verbatim
