@@ -65,8 +65,59 @@ def main():
                      theirs[key]["particle-steps per second"]["value"],
                      ours[key]["particle-steps per second"]["value"]
                      / theirs[key]["particle-steps per second"]["value"], d["date"][:10]))
+    d = load("ibm")
+    if d:
+        for r in d["results"]:
+            print("| immersed-boundary forcing (`ibm.json`) | fixed bed at D/dx 10, %d x %d x %d "
+                  "cells, %.3f markers per cell (LC1 %.3f), %d rank(s) | %.0f ns per marker-pass; "
+                  "%.0f%% of the step (%.0f ns/cell-step) | goal 100 ns: %.2f; goal 50%% | %s |"
+                  % (tuple(d["grid"]) + (d["markers per cell"], d["LC1 markers per cell"],
+                                         r["ranks"], r["forcing cost"]["value"],
+                                         r["share of the step"]["value"], r["step"]["value"],
+                                         r["ratio to the goal"], d["date"][:10])))
+    d = load("bed-analysis-cost")
+    if d:
+        print("| bed analysis (`bed-analysis-cost.json`) | see the JSON | see the JSON | | %s |"
+              % d.get("date", "")[:10])
     print("\nMachine: %d cores. Regenerate with `python3 tests/benchmarks/results_table.py`."
           % os.cpu_count())
+    validation_table()
+
+
+def validation_table():
+    """Validation cases: our value against the reference, with resolution and cost."""
+    print("\n| validation case | resolution, box | ours | reference | error | wall time, cores |")
+    print("|---|---|---|---|---|---|")
+    d = load("stokes-array")
+    for r in (d or {}).get("runs", []):
+        print("| Stokes array (`stokes-array.json`), solid fraction %.3f, retraction %.1f | "
+              "D/dx %.1f, %d cells | K = %.3f | %.3f (Zick & Homsy 1982) | %+.1f%% | %.0f s, 1 |"
+              % (r["solid fraction"], r["retraction"], r["D/dx"], r["cells"], r["K"],
+                 r["reference K"], 100 * r["relative error"], r["wall time [s]"]))
+    d = load("rotating-sphere")
+    for r in (d or {}).get("runs", []):
+        if "extrapolated ratio" in r:
+            print("| rotating sphere (`rotating-sphere.json`), retraction %.1f | D/dx %d, "
+                  "boxes 3 D and 4.5 D, extrapolated | T/(8 pi mu a^3 omega) = %.4f | 1 (Stokes) "
+                  "| %+.1f%% | see the JSON |" % (r["retraction"], r["D/dx"],
+                                                 r["extrapolated ratio"],
+                                                 100 * r["relative error"]))
+    d = load("sphere-re100")
+    for r in (d or {}).get("runs", []):
+        print("| sphere at Re 100 (`sphere-re100.json`) | D/dx %d, box %s D | Cd = %.3f | "
+              "%.3f (Johnson & Patel 1999) | %+.1f%% | %.0f s, 1 |"
+              % (r["D/dx"], "x".join(str(b) for b in r["box / D"]), r["Cd"], r["reference Cd"],
+                 100 * r["relative error"], r["wall time [s]"]))
+    d = load("fixed-bed")
+    if d:
+        print("| fixed bed (`fixed-bed.json`), %d spheres, %d steps | D/dx 10, %d x %d x %d | "
+              "velocity inside the spheres %.2g u_b (mean), %.2g (largest); flow rate to %.1g | "
+              "goal < 1%% of u_b | | %.0f s, 1 |"
+              % ((d["bed"]["particles"], d["steps"]) + tuple(d["grid"]) + (
+                  d["velocity inside the spheres, mean / u_b"],
+                  d["velocity inside the spheres, largest / u_b"],
+                  d["largest deviation of the bulk velocity from its target (relative)"],
+                  d["wall time [s]"])))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,78 @@
+#!/usr/bin/env python3
+"""A fixed sphere at Re = U D/nu = 100 against Johnson & Patel (1999), Cd =
+1.087.  The box is periodic in all directions (the flow through it held at the
+bulk velocity U, the volume average over the box, sphere included); its images
+and the blockage raise the drag, so the sphere is run in two boxes, 8 D x 4 D x
+4 D and 12 D x 6 D x 6 D, at D/dx = 10, for 40 D/U (steady), with markers
+retracted by 0.3 dx.  Cd = F/(rho U^2 pi D^2/8) with U the bulk velocity of
+the fluid (the flow rate over the cross-section).  Writes
+tests/results/sphere-re100.json.
+
+    python3 tests/validation/sphereRe100/run.py [--resolution 10]
+"""
+import json
+import math
+import os
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "immersedBoundary"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "lib"))
+import ibmcase as ic  # noqa: E402
+import foamcase as fc  # noqa: E402
+import benchutil  # noqa: E402
+
+CD_REF = 1.087
+
+
+def drag_case(resolution, box):
+    D, U = 1.0, 1.0
+    nu = U * D / 100
+    L = tuple(b * D for b in box)
+    n = tuple(int(round(b * resolution)) for b in box)
+    h = D / resolution
+    # The bulk velocity of the fluid is U: the box average (sphere at rest
+    # included) is U times the fluid's share
+    Ubar = U * (1 - math.pi / 6 * D ** 3 / (L[0] * L[1] * L[2]))
+    T = 40 * D / U
+    dt = 0.4 * h / (1.6 * U)
+    case = ic.sphere_case("sphereRe100-%d-%gx%gx%g" % ((resolution,) + box), n, L,
+                          [(L[0] / 4, L[1] / 2, L[2] / 2, D)], nu, Ubar, T, dt,
+                          ibm=ic.ibm_dict(retraction=0.3), writeInterval=T,
+                          U0="uniform (%r 0 0)" % Ubar)
+    start = time.time()
+    fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
+    wall = time.time() - start
+    F = ic.read_cloud_field(case, fc.latest_time(case), "hydroForce")[0][0]
+    cd = F / (0.5 * U * U * math.pi * D * D / 4)
+    return {"box / D": list(box), "D/dx": resolution, "cells": n[0] * n[1] * n[2],
+            "steps": int(round(T / dt)), "wall time [s]": wall, "cores": 1,
+            "Cd": cd, "reference Cd": CD_REF, "relative error": cd / CD_REF - 1,
+            "blockage (sphere / cross-section area)": math.pi / 4 / (L[1] * L[2])}
+
+
+def main():
+    res = int(sys.argv[sys.argv.index("--resolution") + 1]) if "--resolution" in sys.argv else 10
+    runs = []
+    for box in ((8, 4, 4), (12, 6, 6)):
+        r = drag_case(res, box)
+        runs.append(r)
+        print("box %s D/dx %d: Cd %.4f (error %+.2f%%), %d cells, %d steps, %.0f s"
+              % (box, res, r["Cd"], 100 * r["relative error"], r["cells"], r["steps"],
+                 r["wall time [s]"]), flush=True)
+    out = {"name": "sphere-re100",
+           "what": "fixed sphere at Re = 100 in a triply periodic box at constant flow rate; "
+                   "drag from the markers (hydroForce); two boxes show the confinement",
+           "reference": "Johnson & Patel (1999): Cd = 1.087 (validation-data.md)",
+           "command": "python3 tests/validation/sphereRe100/run.py --resolution %d" % res,
+           "settings": "kernel roma3, nPasses 2, retraction 0.3, explicit viscous terms, "
+                       "CFL 0.4, 40 D/U",
+           "machine": benchutil.machine(),
+           "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), "runs": runs}
+    with open(os.path.join(HERE, "..", "..", "results", "sphere-re100.json"), "w") as f:
+        json.dump(out, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
