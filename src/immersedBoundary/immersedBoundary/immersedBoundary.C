@@ -260,6 +260,7 @@ void Foam::immersedBoundary::beginStep(const demCloud& cloud, const scalar dt)
         b.omega = moves ? cloud.omega()[i] : Zero;
         b.shape = shapeOf(b.d);
         b.start = 0;
+        b.key = 0;
         b.nMarkers = shapes_[b.shape].size();
         bodies_.append(b);
     }

@@ -109,6 +109,8 @@ public:
         point x;
         vector U;
         vector omega;
+        //- The global cell holding its centre (the order of the bodies)
+        int64_t key;
         //- Its markers: shape, first marker, count
         label shape;
         label start;

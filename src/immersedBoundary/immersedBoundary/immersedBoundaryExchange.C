@@ -73,6 +73,7 @@ void Foam::immersedBoundary::distribute()
                 b.omega = vector(v[8], v[9], v[10]);
                 b.shape = shapeOf(b.d);
                 b.start = 0;
+                b.key = 0;
                 b.nMarkers = shapes_[b.shape].size();
                 setProcs(b);
                 bodies_.append(b);
@@ -82,7 +83,26 @@ void Foam::immersedBoundary::distribute()
 
     // One order on every processor: the spheres shared with other
     // processors first (their partial sums travel while the others are
-    // interpolated), each group by id
+    // interpolated), each group in the order of the cells holding their
+    // centres (neighbours in memory reuse each other's cells in cache),
+    // then by id
+    const vector& h = grid_.spacing();
+    const point& x0 = grid_.origin();
+    const labelVector& n = grid_.nCells();
+    auto cellKey = [&](const point& x)
+    {
+        int64_t key = 0;
+        for (direction d = 3; d-- > 0; )
+        {
+            const label i = min(max(label(std::floor((x[d] - x0[d])/h[d])), 0), n[d] - 1);
+            key = key*n[d] + i;
+        }
+        return key;
+    };
+    for (body& b : bodies_)
+    {
+        b.key = cellKey(b.x);
+    }
     std::sort
     (
         bodies_.begin(),
@@ -90,7 +110,11 @@ void Foam::immersedBoundary::distribute()
         [](const body& a, const body& b)
         {
             const bool sa = a.procs.size() > 1, sb = b.procs.size() > 1;
-            return sa != sb ? sa : a.id < b.id;
+            if (sa != sb)
+            {
+                return sa;
+            }
+            return a.key != b.key ? a.key < b.key : a.id < b.id;
         }
     );
 }
