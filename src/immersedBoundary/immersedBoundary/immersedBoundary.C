@@ -242,8 +242,19 @@ void Foam::immersedBoundary::checkCloud(const demCloud& cloud) const
 void Foam::immersedBoundary::beginStep(const demCloud& cloud, const scalar dt)
 {
     clockTime clock;
-    dt_ = dt;
     const bool holdAll = cloud.holdAll();
+
+    // A cloud held still keeps its spheres, their order and their owners:
+    // the spheres of the last step serve again (no exchange)
+    if (holdAll && markersPlaced_ && force_.size() == cloud.size())
+    {
+        dt_ = dt;
+        force_ = Zero;
+        torque_ = Zero;
+        wallTime_[0] += clock.elapsedTime();
+        return;
+    }
+    dt_ = dt;
 
     DynamicList<body> last;
     last.transfer(bodies_);
