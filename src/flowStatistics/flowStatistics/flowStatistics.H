@@ -21,7 +21,12 @@ Description
     and u_tau is the bottom wall's.  The wall shear is the solver's wall
     flux nu U_1/(dy/2) (U_1 the first layer's mean), which the driving
     gradient balances exactly in a statistically steady state.  nu dU/dy at
-    a layer is the mean of the two adjacent face gradients.
+    a layer is the mean of the two adjacent face gradients.  The total stress
+    is the scheme's own momentum flux through the y-faces, nu dU/dy -
+    <v_f u_f> (v_f = phi/|S_f|, u_f the linear interpolate; the plane mean of
+    v_f is zero), given at a layer as the mean of its two faces: in a
+    statistically steady state it lies on tau_w (1 - y/h), up to the
+    unsteady remainder of a finite average.
 
     Outputs:
         postProcessing/<name>/<startTime>/history.dat
@@ -49,10 +54,10 @@ Usage
     }
     \endverbatim
 
-    writeControl and averagingStart are required; the other keywords of a
-    function object's time control (writeInterval, executeControl, timeStart,
-    ...) are accepted as usual.  executeControl must stay at its default
-    (every step): the averages sample every time step.
+    writeControl and averagingStart are required.  writeInterval, timeStart,
+    timeEnd, enabled, log and region are accepted as usual; executeControl
+    and executeInterval are not, because the averages sample every step.
+    Any other keyword stops with a FatalIOError that lists the allowed ones.
 
 SourceFiles
     flowStatistics.C
