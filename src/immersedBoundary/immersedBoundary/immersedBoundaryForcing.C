@@ -78,8 +78,25 @@ void Foam::immersedBoundary::interpolate
 {
     const label* cells = cellOfBox_.cdata();
     const scalar* uc = reinterpret_cast<const scalar*>(u.cdata());
+    const label ahead = 8;
     for (label l = begin; l < end; ++l)
     {
+        if (Direct && l + ahead < end)
+        {
+            // The kernel rows of a marker further on: fetched while this
+            // one is summed (rows of N cells are too short for the
+            // hardware prefetcher)
+            const markerKernel& p = kernel3_[l + ahead];
+            for (label c = 0; c < N; ++c)
+            {
+                for (label b = 0; b < N; ++b)
+                {
+                    const scalar* r = uc + 3*(p.idx[2][c] + p.idx[1][b] + p.idx[0][0]);
+                    __builtin_prefetch(r);
+                    __builtin_prefetch(r + 3*N - 1);
+                }
+            }
+        }
         const markerKernel& k = kernel3_[l];
         // Local copies (the compiler cannot tell that the field does not
         // alias them), and one sum per plane: short dependency chains
@@ -126,8 +143,22 @@ void Foam::immersedBoundary::spread(const vectorField& dF, vectorField& f) const
 {
     const label* cells = cellOfBox_.cdata();
     scalar* fc = reinterpret_cast<scalar*>(f.data());
+    const label ahead = 8;
     forAll(kernel3_, l)
     {
+        if (Direct && l + ahead < kernel3_.size())
+        {
+            const markerKernel& p = kernel3_[l + ahead];
+            for (label c = 0; c < N; ++c)
+            {
+                for (label b = 0; b < N; ++b)
+                {
+                    scalar* r = fc + 3*(p.idx[2][c] + p.idx[1][b] + p.idx[0][0]);
+                    __builtin_prefetch(r, 1);
+                    __builtin_prefetch(r + 3*N - 1, 1);
+                }
+            }
+        }
         const markerKernel& k = kernel3_[l];
         scalar wx[N], wy[N], wz[N];
         label ix[N], iy[N], iz[N];

@@ -22,6 +22,7 @@ Usage
 #include "immersedBoundary.H"
 #include "demCloud.H"
 #include "deltaKernel.H"
+#include "clockTime.H"
 
 // A smooth deterministic field of position (the same on every processor)
 static Foam::vector field(const Foam::point& x)
@@ -37,6 +38,7 @@ static Foam::vector field(const Foam::point& x)
 
 int main(int argc, char *argv[])
 {
+    argList::addOption("repeat", "N", "time N interpolations and spreadings");
     #include "setRootCase.H"
     #include "createTime.H"
     #include "createMesh.H"
@@ -141,6 +143,23 @@ int main(int argc, char *argv[])
         << "momentum " << momentum << nl
         << "linear " << linearErr/linearMax << nl
         << "markers " << returnReduce(dV.size(), sumOp<label>()) << endl;
+
+    // The best of N timings of one interpolation and one spreading
+    const label nRepeat = args.getOrDefault<label>("repeat", 0);
+    if (nRepeat > 0)
+    {
+        scalar tI = GREAT, tS = GREAT;
+        for (label r = 0; r < nRepeat; ++r)
+        {
+            clockTime clock;
+            const vectorField a(ibm.interpolateMarkers(u));
+            tI = min(tI, clock.timeIncrement());
+            const vectorField b(ibm.spreadMarkers(F));
+            tS = min(tS, clock.timeIncrement());
+        }
+        Info<< "timing ns per marker: interpolation " << 1e9*tI/max(X.size(), 1)
+            << " spreading " << 1e9*tS/max(X.size(), 1) << endl;
+    }
 
     Info<< "End" << endl;
     return 0;
