@@ -1,6 +1,12 @@
 // Progress line: simulated time, steps per second and time remaining
 
-if (++progressStep % progressInterval == 0 || !runTime.run())
+// (The last step found without Time::run(), which would execute the
+// function objects once more)
+if
+(
+    ++progressStep % progressInterval == 0
+ || runTime.value() > runTime.endTime().value() - 0.5*runTime.deltaTValue()
+)
 {
     const scalar wall = max(progressClock.timeIncrement(), SMALL);
     const scalar simRate = (runTime.value() - progressSimTime)/wall;
