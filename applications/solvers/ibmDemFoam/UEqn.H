@@ -32,7 +32,7 @@ const volVectorField explicitTerms
 Rold = R;
 section(0);
 
-if (ibm.active())
+if (forcing)
 {
     // u~ = u + dt (explicit terms + 2 alpha nu lap(u)) - 2 alpha dt grad(p)
     volVectorField Ut(U + dt*explicitTerms - dtk*fvc::grad(p));

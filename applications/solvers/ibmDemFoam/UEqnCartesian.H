@@ -15,7 +15,7 @@ cartesianOps->explicitTerms
 );
 section(0);
 
-if (ibm.active())
+if (forcing)
 {
     cartesianOps->predictor
     (

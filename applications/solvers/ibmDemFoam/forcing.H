@@ -1,7 +1,12 @@
 // Immersed-boundary forcing of the stage: from the explicit predictor u~
 // (uTilde, formed by the stage's UEqn), fIbm drives the markers to the
-// spheres' velocity
+// spheres' velocity, and the fringe region's cells to its stream
 
+// Each adds to fIbm where it acts, having cleared what it added last
+if (fringe.active())
+{
+    fringe.clear(fIbm.primitiveFieldRef());
+}
 if (ibm.active())
 {
     if (stage == 0)
@@ -9,4 +14,8 @@ if (ibm.active())
         ibm.beginStep(particles(), runTime.deltaTValue());
     }
     ibm.correct(uTilde, fIbm.primitiveFieldRef(), stage, runTime.deltaTValue());
+}
+if (fringe.active())
+{
+    fringe.addForcing(uTilde, fIbm.primitiveFieldRef(), runTime.deltaTValue());
 }

@@ -67,6 +67,7 @@ Usage
 #include "clockTime.H"
 #include "platformTuning.H"
 #include "immersedBoundary.H"
+#include "fringeRegion.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

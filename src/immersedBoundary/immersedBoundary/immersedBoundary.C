@@ -154,6 +154,7 @@ Foam::immersedBoundary::immersedBoundary(const fvMesh& mesh)
     markersPlaced_(false),
     still_(false),
     dt_(0),
+    placement_(0),
     requests_(-1),
     nSharedMarkers_(0),
     residualMax_(0),
@@ -248,6 +249,7 @@ void Foam::immersedBoundary::beginStep(const demCloud& cloud, const scalar dt)
     // the spheres of the last step serve again (no exchange)
     if (holdAll && markersPlaced_ && force_.size() == cloud.size())
     {
+        still_ = true;
         dt_ = dt;
         force_ = Zero;
         torque_ = Zero;
@@ -320,9 +322,13 @@ void Foam::immersedBoundary::correct
     {
         tau += 2*lowStorageRK3::alpha[k]*dt;
     }
+    // f is non-zero only in the cells the last placement's kernels reach
+    for (const label c : touched_)
+    {
+        f[c] = Zero;
+    }
     placeMarkers(tau);
     F_ = Zero;
-    f = Zero;
     wallTime_[0] += clock.timeIncrement();
 
     // The predictor with the forcing so far is u~ + dt f: its

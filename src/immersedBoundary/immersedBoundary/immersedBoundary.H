@@ -183,6 +183,12 @@ private:
             DynamicField<vector> U0_;
             DynamicList<markerKernel> kernel3_;
 
+            //- The cells the kernels reach (where f is not zero), and the
+            //  placement that last stamped each box index
+            labelList touched_;
+            labelList stamp_;
+            label placement_;
+
         // Exchange of partial sums
 
             //- Bodies shared with each processor, in id order
@@ -240,6 +246,9 @@ private:
 
         //- Buffers and offsets of the partial sums
         void setExchange();
+
+        //- touched_ from the markers' kernels
+        void findTouchedCells();
 
         //- Kernel cells and weights of a point
         void kernelAt(const point& X, markerKernel& k) const;
@@ -344,7 +353,9 @@ public:
             //- Take the cloud's spheres for a step of dt
             void beginStep(const demCloud& cloud, const scalar dt);
 
-            //- The forcing f of a stage from the predictor u~
+            //- The forcing f of a stage from the predictor u~ (f is set in
+            //  the cells the kernels reach, and zeroed where they reached
+            //  before)
             void correct
             (
                 const vectorField& uTilde,

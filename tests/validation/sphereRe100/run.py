@@ -5,7 +5,10 @@ bulk velocity U, the volume average over the box, sphere included); its images
 and the blockage raise the drag, so the sphere is run in two boxes, 8 D x 4 D x
 4 D and 12 D x 6 D x 6 D, at D/dx = 10, for 40 D/U (steady), with markers
 retracted by 0.3 dx.  Cd = F/(rho U^2 pi D^2/8) with U the bulk velocity of
-the fluid (the flow rate over the cross-section).  Writes
+the fluid (the flow rate over the cross-section).  Without a fringe the wake
+re-enters the box and the sphere sits in it; with a fringe region in the last
+quarter of the box (src/fluid/fringeRegion) the wake is driven back to the
+uniform stream before it re-enters.  Writes
 tests/results/sphere-re100.json.
 
     python3 tests/validation/sphereRe100/run.py [--resolution 10]
@@ -26,7 +29,7 @@ import benchutil  # noqa: E402
 CD_REF = 1.087
 
 
-def drag_case(resolution, box):
+def drag_case(resolution, box, fringe):
     D, U = 1.0, 1.0
     nu = U * D / 100
     L = tuple(b * D for b in box)
@@ -37,10 +40,18 @@ def drag_case(resolution, box):
     Ubar = U * (1 - math.pi / 6 * D ** 3 / (L[0] * L[1] * L[2]))
     T = 40 * D / U
     dt = 0.4 * h / (1.6 * U)
-    case = ic.sphere_case("sphereRe100-%d-%gx%gx%g" % ((resolution,) + box), n, L,
+    case = ic.sphere_case("sphereRe100-%d-%gx%gx%g%s" % ((resolution,) + box + (
+                              "-fringe" if fringe else "",)), n, L,
                           [(L[0] / 4, L[1] / 2, L[2] / 2, D)], nu, Ubar, T, dt,
                           ibm=ic.ibm_dict(retraction=0.3), writeInterval=T,
                           U0="uniform (%r 0 0)" % Ubar)
+    if fringe:
+        # The last quarter of the box drives the wake back to the uniform
+        # stream Ubar (the flow rate per cross-section): an inflow 2-3 D
+        # upstream of the sphere
+        fc.write(case, "constant/fringeProperties",
+                 "active yes; direction 0; start %r; length %r; rampLength %r; U (%r 0 0);\n"
+                 % (0.75 * L[0], 0.25 * L[0], 0.08 * L[0], Ubar))
     start = time.time()
     fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
     wall = time.time() - start
@@ -55,15 +66,19 @@ def drag_case(resolution, box):
 def main():
     res = int(sys.argv[sys.argv.index("--resolution") + 1]) if "--resolution" in sys.argv else 10
     runs = []
-    for box in ((8, 4, 4), (12, 6, 6)):
-        r = drag_case(res, box)
+    for box, fringe in (((8, 4, 4), False), ((12, 6, 6), False), ((8, 4, 4), True),
+                        ((12, 6, 6), True)):
+        r = drag_case(res, box, fringe)
+        r["fringe region (last quarter of the box)"] = fringe
         runs.append(r)
-        print("box %s D/dx %d: Cd %.4f (error %+.2f%%), %d cells, %d steps, %.0f s"
-              % (box, res, r["Cd"], 100 * r["relative error"], r["cells"], r["steps"],
+        print("box %s D/dx %d fringe %s: Cd %.4f (error %+.2f%%), %d cells, %d steps, %.0f s"
+              % (box, res, fringe, r["Cd"], 100 * r["relative error"], r["cells"], r["steps"],
                  r["wall time [s]"]), flush=True)
     out = {"name": "sphere-re100",
            "what": "fixed sphere at Re = 100 in a triply periodic box at constant flow rate; "
-                   "drag from the markers (hydroForce); two boxes show the confinement",
+                   "drag from the markers (hydroForce); two boxes, each without and with a "
+                   "fringe region (the last quarter of the box drives the wake back to the "
+                   "uniform stream, src/fluid/fringeRegion), show the confinement",
            "reference": "Johnson & Patel (1999): Cd = 1.087 (validation-data.md)",
            "command": "python3 tests/validation/sphereRe100/run.py --resolution %d" % res,
            "settings": "kernel roma3, nPasses 2, retraction 0.3, explicit viscous terms, "
