@@ -77,8 +77,19 @@ def main():
                                          r["ratio to the goal"], d["date"][:10])))
     d = load("bed-analysis-cost")
     if d:
-        print("| bed analysis (`bed-analysis-cost.json`) | see the JSON | see the JSON | | %s |"
-              % d.get("date", "")[:10])
+        f = d["figures"]
+        key = "fluid + immersed boundaries, writeFields no"
+        print("| bed analysis (`bed-analysis-cost.json`) | LC1channel grid, %d spheres, 1 rank | "
+              "%.3f s per analysis (%.3f with the phi_p fields); step %.3f s with the fixed "
+              "immersed bed | %.1f steps per analysis: %.1f%% at writes every 50 steps, "
+              "5%% from %.0f | %s |"
+              % (d["resolution"]["particles"], f["analysis per write time, " + key]["value"],
+                 f["analysis per write time, fluid + immersed boundaries, writeFields yes"]["value"],
+                 f["step, fluid + immersed boundaries"]["value"],
+                 f["analysis in steps, " + key]["value"],
+                 f["added at the tutorial's write interval (50 steps), " + key]["value"],
+                 f["steps per write for 5%, " + key]["value"], d["date"][:10]))
+
     print("\nMachine: %d cores. Regenerate with `python3 tests/benchmarks/results_table.py`."
           % os.cpu_count())
     validation_table()
@@ -104,10 +115,24 @@ def validation_table():
                                                  100 * r["relative error"]))
     d = load("sphere-re100")
     for r in (d or {}).get("runs", []):
-        print("| sphere at Re 100 (`sphere-re100.json`) | D/dx %d, box %s D | Cd = %.3f | "
+        print("| sphere at Re 100 (`sphere-re100.json`)%s | D/dx %d, box %s D | Cd = %.3f | "
               "%.3f (Johnson & Patel 1999) | %+.1f%% | %.0f s, 1 |"
-              % (r["D/dx"], "x".join(str(b) for b in r["box / D"]), r["Cd"], r["reference Cd"],
+              % (", fringe region" if r.get("fringe region (last quarter of the box)")
+                 else ", periodic (the wake re-enters)",
+                 r["D/dx"], "x".join(str(b) for b in r["box / D"]), r["Cd"], r["reference Cd"],
                  100 * r["relative error"], r["wall time [s]"]))
+    d = load("channel180")
+    for name, r in ((d or {}).get("runs") or {}).items():
+        ure = r.get("UPlusL2Error") or {}
+        print("| turbulent channel (`channel180.json`), %s | %s cells, box %s | Re_tau = %.1f%s | "
+              "178.12 (Moser, Kim & Mansour 1999) | %s | %.0f s, %d |"
+              % (name, "x".join(str(c) for c in r["resolution"]["cells"]), r["box"],
+                 r["ReTau"]["value"],
+                 ", U+ L2 error %.2f%%" % (100 * ure["value"]) if "value" in ure and "open" not in name else "",
+                 "%+.1f%%" % (100 * r["ReTau"]["relativeError"])
+                 if r["ReTau"].get("relativeError") is not None and "open" not in name
+                 else "no reference (open channel)",
+                 r["cost"]["wallTime"], r["cost"]["cores"]))
     d = load("fixed-bed")
     if d:
         print("| fixed bed (`fixed-bed.json`), %d spheres, %d steps | D/dx 10, %d x %d x %d | "
