@@ -57,6 +57,7 @@ def main():
                    "interpolation ns per marker-pass": get(r"interpolation and exchange: (\S+) ns")[-1],
                    "spreading ns per marker-pass": get(r"spreading: (\S+) ns")[-1],
                    "placement ns per marker-pass": get(r"markers and exchange of spheres: (\S+) ns")[-1],
+                   "waiting ns per marker-pass": get(r"waiting for other processors' partial sums: (\S+) ns")[-1],
                    "share of the step [%]": get(r"immersed-boundary forcing: \S+ s \((\d+)%\)")[-1],
                    "step [ns per cell-step]": get(r"per cell-step: (\S+) ns")[-1]}
             configs.setdefault(ranks, []).append(rec)
@@ -72,6 +73,10 @@ def main():
                         "interpolation": benchutil.fig(med["interpolation ns per marker-pass"], "ns per marker-pass"),
                         "spreading": benchutil.fig(med["spreading ns per marker-pass"], "ns per marker-pass"),
                         "marker placement": benchutil.fig(med["placement ns per marker-pass"], "ns per marker-pass"),
+                        "waiting for the other ranks' partial sums (part of the interpolation)":
+                            benchutil.fig(med["waiting ns per marker-pass"], "ns per marker-pass"),
+                        "forcing cost without the waits": benchutil.fig(
+                            med["ns per marker-pass"] - med["waiting ns per marker-pass"], "ns per marker-pass"),
                         "share of the step": benchutil.fig(med["share of the step [%]"], "%"),
                         "share goal": benchutil.fig(50, "%"),
                         "step": benchutil.fig(med["step [ns per cell-step]"], "ns per cell-step"),

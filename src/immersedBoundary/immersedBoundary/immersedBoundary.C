@@ -161,6 +161,7 @@ Foam::immersedBoundary::immersedBoundary(const fvMesh& mesh)
     residualRms_(0),
     nMarkersOwned_(0),
     wallTime_(Zero),
+    waitTime_(0),
     markerPasses_(0)
 {
     if (!dict_.headerOk())

@@ -210,7 +210,11 @@ private:
             scalar residualMax_;
             scalar residualRms_;
             label nMarkersOwned_;
+            //- Wall time of: placement and exchange of spheres,
+            //  interpolation and the exchange of partial sums, spreading;
+            //  and of the waits for partial sums (part of the second)
             FixedList<scalar, 3> wallTime_;
+            scalar waitTime_;
             scalar markerPasses_;
 
 

@@ -1,5 +1,6 @@
 #include "immersedBoundary.H"
 #include "PstreamBuffers.H"
+#include "clockTime.H"
 #include <algorithm>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -215,7 +216,9 @@ void Foam::immersedBoundary::completePartialSums()
     {
         return;
     }
+    clockTime clock;
     UPstream::waitRequests(requests_);
+    waitTime_ += clock.elapsedTime();
     requests_ = -1;
     const label me = Pstream::myProcNo();
 
