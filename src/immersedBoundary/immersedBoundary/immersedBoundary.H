@@ -183,6 +183,10 @@ private:
             DynamicField<vector> U0_;
             DynamicList<markerKernel> kernel3_;
 
+            //- Does the marker's kernel reach a cell of this processor?
+            //  (not all of a shared sphere's markers do)
+            DynamicList<bool> local_;
+
             //- The cells the kernels reach (where f is not zero), and the
             //  placement that last stamped each box index
             labelList touched_;

@@ -50,6 +50,7 @@ void Foam::immersedBoundary::placeMarkers(const scalar tau)
     Ui_.setSize(n);
     U0_.setSize(n);
     kernel3_.setSize(n);
+    local_.setSize(n);
 
     for (const body& b : bodies_)
     {
@@ -63,6 +64,18 @@ void Foam::immersedBoundary::placeMarkers(const scalar tau)
             Ud_[l] = b.U + (b.omega ^ r);
             dV_[l] = m.dV();
             kernelAt(X_[l], kernel3_[l]);
+            const markerKernel& k = kernel3_[l];
+            bool local = true;
+            for (direction d = 0; d < 3; ++d)
+            {
+                bool any = false;
+                for (label a = 0; a < deltaKernel::maxWidth; ++a)
+                {
+                    any = any || k.w[d][a] != 0;
+                }
+                local = local && any;
+            }
+            local_[l] = local;
         }
     }
     findTouchedCells();
@@ -118,6 +131,12 @@ void Foam::immersedBoundary::interpolate
     const label ahead = 8;
     for (label l = begin; l < end; ++l)
     {
+        // A shared sphere's marker with no cell here: its partial sum is 0
+        if (!local_[l])
+        {
+            Ui_[l] = Zero;
+            continue;
+        }
         if (Direct && l + ahead < end)
         {
             // The kernel rows of a marker further on: fetched while this
@@ -183,6 +202,10 @@ void Foam::immersedBoundary::spread(const vectorField& dF, vectorField& f) const
     const label ahead = 8;
     forAll(kernel3_, l)
     {
+        if (!local_[l])
+        {
+            continue;
+        }
         if (Direct && l + ahead < kernel3_.size())
         {
             const markerKernel& p = kernel3_[l + ahead];
