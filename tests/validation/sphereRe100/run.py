@@ -5,7 +5,8 @@ bulk velocity U, the volume average over the box, sphere included); its images
 and the blockage raise the drag, so the sphere is run in two boxes, 8 D x 4 D x
 4 D and 12 D x 6 D x 6 D, at D/dx = 10, for 40 D/U (steady), with markers
 retracted by 0.3 dx.  Cd = F/(rho U^2 pi D^2/8) with U the bulk velocity of
-the fluid (the flow rate over the cross-section).  Without a fringe the wake
+the fluid (the flow rate over the cross-section); with the fringe also in
+16 D x 8 D x 8 D.  Without a fringe the wake
 re-enters the box and the sphere sits in it; with a fringe region in the last
 quarter of the box (src/fluid/fringeRegion) the wake is driven back to the
 uniform stream before it re-enters.  Writes
@@ -67,7 +68,7 @@ def main():
     res = int(sys.argv[sys.argv.index("--resolution") + 1]) if "--resolution" in sys.argv else 10
     runs = []
     for box, fringe in (((8, 4, 4), False), ((12, 6, 6), False), ((8, 4, 4), True),
-                        ((12, 6, 6), True)):
+                        ((12, 6, 6), True), ((16, 8, 8), True)):
         r = drag_case(res, box, fringe)
         r["fringe region (last quarter of the box)"] = fringe
         runs.append(r)
