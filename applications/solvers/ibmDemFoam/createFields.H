@@ -89,7 +89,8 @@ volVectorField fIbm
 const wordList sectionNames
 ({
     "explicit terms", "momentum solve", "flux and divergence",
-    "Poisson solve", "corrections", "immersed-boundary forcing", "particles"
+    "Poisson solve", "corrections", "immersed-boundary forcing",
+    "particle equations", "DEM"
 });
 scalarList sectionTime(sectionNames.size(), Zero);
 clockTime sectionClock;

@@ -1,13 +1,23 @@
-// Immersed boundaries: constant/immersedBoundaryProperties (none, or
-// active no: the fluid alone) and the cloud of their spheres; the fringe
+// What is solved (constant/couplingProperties: fluid, dem, fixedBed,
+// coupled), the immersed boundaries (constant/immersedBoundaryProperties)
+// and the cloud of their spheres; the fringe
 
 immersedBoundary ibm(mesh);
+const couplingMode coupling(mesh, ibm);
+const bool immersed = coupling.immersed();
 
 autoPtr<demCloud> particles;
-if (ibm.active())
+if (coupling.particles())
 {
     particles.reset(new demCloud(mesh, ibm.cloudName()));
-    ibm.checkCloud(particles());
+    if (coupling.holdAll())
+    {
+        particles->holdAll(true);
+    }
+    if (immersed)
+    {
+        ibm.attach(particles());
+    }
 }
 
 // A fringe region (constant/fringeProperties; none without it): the slab
@@ -16,4 +26,7 @@ fringeRegion fringe(mesh);
 
 // The explicit predictor u~ of a stage, which the forcing corrects
 vectorField uTilde;
-const bool forcing = ibm.active() || fringe.active();
+const bool forcing = immersed || fringe.active();
+
+// Mode dem takes no fluid stages
+const label nFluidStages = coupling.fluid() ? lowStorageRK3::nStages : 0;

@@ -7,9 +7,15 @@ if (fringe.active())
 {
     fringe.clear(fIbm.primitiveFieldRef());
 }
-if (ibm.active())
+if (immersed)
 {
-    if (stage == 0)
+    // Free spheres where the last stage left them, with the fluid inside
+    // them now; given motion: once per step
+    if (ibm.perStage())
+    {
+        ibm.beginStage(particles(), U.primitiveField(), runTime.deltaTValue());
+    }
+    else if (stage == 0)
     {
         ibm.beginStep(particles(), runTime.deltaTValue());
     }

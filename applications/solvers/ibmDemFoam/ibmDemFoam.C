@@ -18,7 +18,12 @@ Description
     the same results to round-off, several times faster.
 
     Immersed-boundary forcing enters each stage between the explicit
-    predictor and the momentum step (forcing.H).
+    predictor and the momentum step (forcing.H).  Free spheres move at
+    every stage after its projection (moveStageParticles.H: the particle
+    equations with the fluid inside them, the DEM substeps of the stage);
+    spheres with given motion once per step (moveParticles.H).
+    constant/couplingProperties chooses what is solved: fluid, dem,
+    fixedBed or coupled (couplingMode.H).
 
 Usage
     \verbatim
@@ -67,6 +72,7 @@ Usage
 #include "clockTime.H"
 #include "platformTuning.H"
 #include "immersedBoundary.H"
+#include "couplingMode.H"
 #include "fringeRegion.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -102,7 +108,7 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        for (label stage = 0; stage < lowStorageRK3::nStages; ++stage)
+        for (label stage = 0; stage < nFluidStages; ++stage)
         {
             if (cartesianOperators)
             {
@@ -114,11 +120,15 @@ int main(int argc, char *argv[])
                 #include "UEqn.H"
                 #include "pEqn.H"
             }
+            #include "moveStageParticles.H"
         }
 
         #include "moveParticles.H"
 
-        driving->write(U);
+        if (coupling.fluid())
+        {
+            driving->write(U);
+        }
 
         runTime.write();
         #include "writeParticles.H"
@@ -129,9 +139,12 @@ int main(int argc, char *argv[])
     }
 
     #include "reportTiming.H"
-    if (ibm.active())
+    if (immersed)
     {
         ibm.writeTiming(Info);
+    }
+    if (particles.valid())
+    {
         particles->writeTiming(Info);
     }
 

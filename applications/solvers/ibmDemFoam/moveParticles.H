@@ -1,10 +1,21 @@
-// After the stages: the step's hydrodynamic force and torque to the cloud,
-// which moves the particles (held fixed, or with the prescribed motion)
+// After the stages: spheres with given motion take the step's hydrodynamic
+// force and torque and move (held fixed, or with the prescribed motion);
+// in mode dem the particles alone take the step
 
-if (ibm.active())
+if (immersed && !ibm.perStage())
 {
     ibm.endStep(particles());
-    particles->evolve(runTime.deltaTValue());
-    ibm.report(Info);
     section(6);
+    particles->evolve(runTime.deltaTValue());
+    section(7);
+}
+else if (!coupling.fluid())
+{
+    sectionClock.timeIncrement();
+    particles->evolve(runTime.deltaTValue());
+    section(7);
+}
+if (immersed)
+{
+    ibm.report(Info);
 }

@@ -1,7 +1,10 @@
-// The cloud with the spheres' hydrodynamic force and torque, at write times
+// The cloud, with the spheres' hydrodynamic force and torque, at write times
 
-if (ibm.active())
+if (particles.valid())
 {
     particles->write();
-    ibm.write(particles());
+    if (immersed)
+    {
+        ibm.write(particles());
+    }
 }

@@ -232,6 +232,8 @@ void Foam::demCloud::subset(const labelUList& keep)
     permute(fixed_, keep, scratchB_);
     permute(fExt_, keep, scratchV_);
     permute(tExt_, keep, scratchV_);
+    permute(Uold_, keep, scratchV_);
+    permute(omegaOld_, keep, scratchV_);
     permute(fc_, keep, scratchV_);
     permute(tc_, keep, scratchV_);
     permute(cs_, keep, scratchC_);
@@ -369,7 +371,8 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     particleSteps_(0),
     nContacts_(0),
     maxOverlap_(0),
-    elasticEnergy_(0)
+    elasticEnergy_(0),
+    nLimited_(0)
 {
     readDict();
 
@@ -400,6 +403,11 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     }
     fExt_.setSize(size(), Zero);
     tExt_.setSize(size(), Zero);
+    if (Uold_.size() != size())
+    {
+        Uold_ = U_;
+        omegaOld_ = omega_;
+    }
     forAll(cs_, i)
     {
         cs_[i].Up = U_[i];
@@ -476,6 +484,8 @@ void Foam::demCloud::evolve(const scalar deltaT)
 
 void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
 {
+    Uold_ = U_;
+    omegaOld_ = omega_;
     if (prescribed_ && !holdAll_)
     {
         prescribeMotion(deltaT);
@@ -589,10 +599,22 @@ void Foam::demCloud::refresh()
 }
 
 
+void Foam::demCloud::holdAll(const bool hold)
+{
+    if (hold && !holdAll_)
+    {
+        stop();
+    }
+    holdAll_ = hold;
+}
+
+
 void Foam::demCloud::stop()
 {
     U_ = Zero;
     omega_ = Zero;
+    Uold_ = Zero;
+    omegaOld_ = Zero;
     for (contactState& c : cs_)
     {
         c.Up = Zero;

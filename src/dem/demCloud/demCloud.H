@@ -45,7 +45,8 @@ Description
     The state is read from and written to <time>/lagrangian/<cloudName>/
     as an OpenFOAM cloud (positions and coordinates for ParaView and
     foamToVTK) with the fields centre (exact centres; a restart reads
-    these), d, U, omega, fixed (0/1), id, and contactForce, contactTorque,
+    these), d, U, omega, fixed (0/1), id, Uold and omegaOld (at the start of
+    the last evolve), and contactForce, contactTorque,
     normalDampingRate and tangentialDampingRate (the substep's carry-over),
     so that a restart continues exactly.  Without a state at the start
     time the particles come from initialParticles (see
@@ -274,6 +275,9 @@ private:
             boolList fixed_;
             vectorField fExt_;
             vectorField tExt_;
+            //- Velocity and spin at the start of the last evolve()
+            vectorField Uold_;
+            vectorField omegaOld_;
             vectorField fc_;
             vectorField tc_;
             //- Predicted velocities and damping rates
@@ -449,6 +453,9 @@ private:
             scalar maxOverlap_;
             scalar elasticEnergy_;
 
+            //- Contacts whose dashpots the damping limiter scaled down
+            scalar nLimited_;
+
 
     // Private Member Functions
 
@@ -599,11 +606,16 @@ public:
             inline const dictionary& dict() const;
             inline const contactModel& contact() const;
 
-            //- Fluid density [kg/m^3]
+            //- Particle and fluid density [kg/m^3]
+            inline scalar rhoP() const;
             inline scalar rhoF() const;
 
             //- Is every particle held fixed (holdAll)?
             inline bool holdAll() const;
+
+            //- Hold every particle fixed, or release them (a solver's
+            //  mode; the velocities of held particles are zero)
+            void holdAll(const bool hold);
 
             //- Do the mobile particles move with a given velocity
             //  (prescribedMotion)?
@@ -638,6 +650,12 @@ public:
             //- Short names of externalForce() and externalTorque()
             inline vectorField& fExt();
             inline vectorField& tExt();
+
+            //- Velocity and spin of each owned particle at the start of the
+            //  last evolve() (part of the state: a coupling's virtual mass
+            //  uses the change over the last stage)
+            inline const vectorField& Uold() const;
+            inline const vectorField& omegaOld() const;
 
             inline scalar mass(const label i) const;
             inline scalar inertia(const label i) const;

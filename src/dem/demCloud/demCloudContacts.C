@@ -227,6 +227,7 @@ void Foam::demCloud::pairForces
         nContacts_ = 0;
         maxOverlap_ = 0;
         elasticEnergy_ = 0;
+        nLimited_ = 0;
     }
 
     // A contact: its force F on the first particle, torque and damping
@@ -284,6 +285,8 @@ void Foam::demCloud::pairForces
         }
         const contactState& ci = cs_[i];
         const vector n((1/dist)*r);
+        const scalar sN = dampingScale(dt*(ci.dampN + cj.dampN));
+        const scalar sT = dampingScale(dt*(ci.dampT + cj.dampT));
         const vector F
         (
             law.pairForce
@@ -295,10 +298,14 @@ void Foam::demCloud::pairForces
                 d.mEff,
                 d.cn,
                 d.ct,
-                dampingScale(dt*(ci.dampN + cj.dampN)),
-                dampingScale(dt*(ci.dampT + cj.dampT))
+                sN,
+                sT
             )
         );
+        if (diagnose && gap < range && (sN < 1 || sT < 1))
+        {
+            nLimited_ += d.share;
+        }
         add(i, j, d, gap, n, F);
     };
 
@@ -378,6 +385,8 @@ void Foam::demCloud::pairForces
                 }
                 vector n(Zero);
                 n[d] = side ? 1 : -1;
+                const scalar sN = dampingScale(dt*ci.dampN);
+                const scalar sT = dampingScale(dt*ci.dampT);
                 const vector F
                 (
                     law.pairForce
@@ -389,11 +398,15 @@ void Foam::demCloud::pairForces
                         mass_[i],
                         wallCn_[i],
                         wallCt_[i],
-                        dampingScale(dt*ci.dampN),
-                        dampingScale(dt*ci.dampT)
+                        sN,
+                        sT
                     )
                 );
                 const bool now = gap < range;
+                if (diagnose && now && (sN < 1 || sT < 1))
+                {
+                    nLimited_ += 1;
+                }
                 wallP_.append(i);
                 wallEnds_.append(contactEnd{});
                 addEnd

@@ -95,7 +95,8 @@ void Foam::demCloud::migrate()
                 << vectorField(x_, s) << vectorField(U_, s)
                 << vectorField(omega_, s) << vectorField(fExt_, s)
                 << vectorField(tExt_, s) << vectorField(fc_, s)
-                << vectorField(tc_, s);
+                << vectorField(tc_, s) << vectorField(Uold_, s)
+                << vectorField(omegaOld_, s);
         }
     }
     labelList recvSizes;
@@ -124,7 +125,11 @@ void Foam::demCloud::migrate()
                 };
             }
             appendAll(cs_, cs);
-            vectorField* v[7] = {&x_, &U_, &omega_, &fExt_, &tExt_, &fc_, &tc_};
+            vectorField* v[9] =
+            {
+                &x_, &U_, &omega_, &fExt_, &tExt_, &fc_, &tc_, &Uold_,
+                &omegaOld_
+            };
             for (vectorField* f : v)
             {
                 appendAll<vector>(*f, vectorField(is));

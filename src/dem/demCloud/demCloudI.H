@@ -86,6 +86,24 @@ inline const Foam::vectorField& Foam::demCloud::externalTorque() const
 }
 
 
+inline const Foam::vectorField& Foam::demCloud::Uold() const
+{
+    return Uold_;
+}
+
+
+inline const Foam::vectorField& Foam::demCloud::omegaOld() const
+{
+    return omegaOld_;
+}
+
+
+inline Foam::scalar Foam::demCloud::rhoP() const
+{
+    return rhoP_;
+}
+
+
 inline Foam::scalar Foam::demCloud::rhoF() const
 {
     return rhoF_;

@@ -69,6 +69,15 @@ bool Foam::demCloud::readState()
     readField(cloud, "U", U_, n, true);
     readField(cloud, "omega", omega_, n, true);
     readField(cloud, "id", id_, n, true);
+    if
+    (
+        !readField(cloud, "Uold", Uold_, n, false)
+     || !readField(cloud, "omegaOld", omegaOld_, n, false)
+    )
+    {
+        Uold_ = U_;
+        omegaOld_ = omega_;
+    }
     labelList fixed;
     readField(cloud, "fixed", fixed, n, true);
     fixed_.setSize(n);
@@ -208,6 +217,8 @@ void Foam::demCloud::writeState()
     IOField<vector>(io("omega"), omega_).write();
     IOField<label>(io("fixed"), fixed).write();
     IOField<label>(io("id"), id_).write();
+    IOField<vector>(io("Uold"), Uold_).write();
+    IOField<vector>(io("omegaOld"), omegaOld_).write();
     IOField<vector>(io("contactForce"), fc_).write();
     IOField<vector>(io("contactTorque"), tc_).write();
     scalarField dampN(size()), dampT(size());
@@ -263,7 +274,7 @@ void Foam::demCloud::report(const label nSub) const
     // One pass and two reductions for the whole summary
     // (the same terms as kineticEnergy(), potentialEnergy() and
     // weightTimesDiameter())
-    List<scalar> sums(7, Zero);
+    List<scalar> sums(8, Zero);
     forAll(x_, i)
     {
         const vector W(weight(i));
@@ -278,6 +289,7 @@ void Foam::demCloud::report(const label nSub) const
     sums[0] = size();
     sums[5] = nContacts_;
     sums[6] = elasticEnergy_;
+    sums[7] = nLimited_;
     Pstream::listCombineGather(sums, plusEqOp<scalar>());
     Pstream::listCombineScatter(sums);
     scalar overlap = -maxOverlap_;
@@ -289,6 +301,8 @@ void Foam::demCloud::report(const label nSub) const
         << " fixed), " << nSub << " substeps, " << label(sums[5] + 0.5)
         << " contacts, max overlap/Delta_c " << -overlap/contact_->range()
         << nl
+        << "DEM dashpots: limited in " << label(sums[7] + 0.5) << " of "
+        << label(sums[5] + 0.5) << " contacts at the last substep" << nl
         << "DEM energy: kinetic " << K << " elastic " << sums[6]
         << " potential " << sums[3] << " kinetic/(weight D) "
         << (WD > 0 ? K/WD : 0) << nl

@@ -10,13 +10,19 @@ namespace Foam
     defineTypeNameAndDebug(immersedBoundary, 0);
 }
 
+const Foam::scalar Foam::immersedBoundary::minDensityRatio = 0.3;
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::immersedBoundary::readDict()
 {
     checkedInput::checkKeywords
     (
-        dict_, {"active", "cloud", "kernel", "nPasses", "retraction"}
+        dict_,
+        {
+            "active", "cloud", "kernel", "nPasses", "retraction",
+            "volumeSamples", "virtualMass"
+        }
     );
     active_ = checkedInput::getSwitch(dict_, "active");
     cloudName_ = dict_.getOrDefault<word>("cloud", "particles");
@@ -24,6 +30,10 @@ void Foam::immersedBoundary::readDict()
     nPasses_ = checkedInput::getOrDefault<label>(dict_, "nPasses", 2, 1, 20);
     retraction_ =
         checkedInput::getOrDefault<scalar>(dict_, "retraction", 0.3, 0, 0.5);
+    volumeSamples_ =
+        checkedInput::getOrDefault<label>(dict_, "volumeSamples", 4, 1, 16);
+    virtualMass_ =
+        checkedInput::getOrDefault<scalar>(dict_, "virtualMass", 1, 0, 4);
 }
 
 
@@ -148,6 +158,9 @@ Foam::immersedBoundary::immersedBoundary(const fvMesh& mesh)
     cloudName_("particles"),
     nPasses_(0),
     retraction_(0),
+    volumeSamples_(4),
+    virtualMass_(1),
+    perStage_(false),
     h_(grid_.spacing().x()),
     rCellVolume_(1/cmptProduct(grid_.spacing())),
     direct_(true),
@@ -211,54 +224,42 @@ Foam::immersedBoundary::immersedBoundary(const fvMesh& mesh)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::immersedBoundary::checkCloud(const demCloud& cloud) const
+void Foam::immersedBoundary::attach(const demCloud& cloud)
 {
-    if (cloud.holdAll() || cloud.prescribed())
+    label nFree = 0;
+    if (!cloud.holdAll() && !cloud.prescribed())
     {
-        return;
-    }
-    label nFree = 0, firstFree = labelMax;
-    forAll(cloud.fixed(), i)
-    {
-        if (!cloud.fixed()[i])
+        forAll(cloud.fixed(), i)
         {
-            ++nFree;
-            firstFree = min(firstFree, cloud.id()[i]);
+            nFree += !cloud.fixed()[i];
         }
     }
     reduce(nFree, sumOp<label>());
-    reduce(firstFree, minOp<label>());
-    if (nFree)
+    perStage_ = nFree > 0;
+    if (!perStage_)
+    {
+        return;
+    }
+    const scalar ratio = cloud.rhoP()/max(cloud.rhoF(), VSMALL);
+    if (ratio < minDensityRatio)
     {
         FatalErrorInFunction
-            << nFree << " particles of cloud " << cloud.name() << " (the first"
-            << " id " << firstFree << ") are free to move: the immersed"
-            << " boundaries take spheres held fixed (holdAll yes or the"
-            << " particle's fixed flag) or moving with prescribedMotion"
-            << " { U ...; omega ...; } in constant/" << cloud.name()
-            << "Properties" << exit(FatalError);
+            << "The density ratio rhoP/rhoF = " << ratio << " of the "
+            << nFree << " free particles of cloud " << cloud.name()
+            << " (keywords rhoP and rhoF in constant/" << cloud.name()
+            << "Properties) is below " << minDensityRatio << ", the lowest"
+            << " at which the coupling is stable" << exit(FatalError);
     }
+    Info<< "Immersed boundaries: " << nFree << " free spheres (density"
+        << " ratio " << ratio << ") move at every stage, with the fluid"
+        << " inside them sampled at " << volumeSamples_ << "^3 points per"
+        << " cut cell" << nl << endl;
 }
 
 
-void Foam::immersedBoundary::beginStep(const demCloud& cloud, const scalar dt)
+void Foam::immersedBoundary::takeBodies(const demCloud& cloud)
 {
-    clockTime clock;
     const bool holdAll = cloud.holdAll();
-
-    // A cloud held still keeps its spheres, their order and their owners:
-    // the spheres of the last step serve again (no exchange)
-    if (holdAll && markersPlaced_ && force_.size() == cloud.size())
-    {
-        still_ = true;
-        dt_ = dt;
-        force_ = Zero;
-        torque_ = Zero;
-        wallTime_[0] += clock.elapsedTime();
-        return;
-    }
-    dt_ = dt;
-
     DynamicList<body> last;
     last.transfer(bodies_);
     forAll(cloud.x(), i)
@@ -272,6 +273,7 @@ void Foam::immersedBoundary::beginStep(const demCloud& cloud, const scalar dt)
         b.x = cloud.x()[i];
         b.U = moves ? cloud.U()[i] : Zero;
         b.omega = moves ? cloud.omega()[i] : Zero;
+        b.free = moves && !cloud.prescribed();
         b.shape = shapeOf(b.d);
         b.start = 0;
         b.key = 0;
@@ -305,7 +307,91 @@ void Foam::immersedBoundary::beginStep(const demCloud& cloud, const scalar dt)
     torque_.setSize(cloud.size());
     force_ = Zero;
     torque_ = Zero;
+}
+
+
+void Foam::immersedBoundary::beginStep(const demCloud& cloud, const scalar dt)
+{
+    clockTime clock;
+    dt_ = dt;
+
+    // A cloud held still keeps its spheres, their order and their owners:
+    // the spheres of the last step serve again (no exchange)
+    if (cloud.holdAll() && markersPlaced_ && force_.size() == cloud.size())
+    {
+        still_ = true;
+        force_ = Zero;
+        torque_ = Zero;
+    }
+    else
+    {
+        takeBodies(cloud);
+    }
     wallTime_[0] += clock.elapsedTime();
+}
+
+
+void Foam::immersedBoundary::beginStage
+(
+    const demCloud& cloud,
+    const vectorField& u,
+    const scalar dt
+)
+{
+    clockTime clock;
+    dt_ = dt;
+    takeBodies(cloud);
+    wallTime_[0] += clock.timeIncrement();
+    findInnerCells();
+    innerMoments(u, innerP0_, innerL0_);
+    wallTime_[3] += clock.timeIncrement();
+}
+
+
+void Foam::immersedBoundary::endStage
+(
+    demCloud& cloud,
+    const vectorField& u,
+    const label stage,
+    const scalar dt
+)
+{
+    clockTime clock;
+    List<vector> P, L;
+    innerMoments(u, P, L);
+    forAll(P, bi)
+    {
+        P[bi] -= innerP0_[bi];
+        L[bi] -= innerL0_[bi];
+    }
+    sumShared(P, L);
+    // The stage's impulse J = rhoF (-dt sum F dV + d(int u)) with the
+    // virtual mass C, as the force held over the stage's dt_k
+    const scalar rhoF = cloud.rhoF();
+    const scalar dtk = 2*lowStorageRK3::alpha[stage]*dt;
+    const scalar massRatio = virtualMass_*rhoF/cloud.rhoP();
+    vectorField& fExt = cloud.externalForce();
+    vectorField& tExt = cloud.externalTorque();
+    forAll(bodies_, bi)
+    {
+        const body& b = bodies_[bi];
+        const label i = b.local;
+        if (i < 0 || !b.free)
+        {
+            continue;
+        }
+        const vector J(rhoF*(dt*force_[i] + P[bi]));
+        const vector H(rhoF*(dt*torque_[i] + L[bi]));
+        const scalar C = massRatio*cloud.mass(i);
+        const scalar Cr = massRatio*cloud.inertia(i);
+        const vector dU(cloud.U()[i] - cloud.Uold()[i]);
+        const vector dOmega(cloud.omega()[i] - cloud.omegaOld()[i]);
+        const vector dUs((J + C*dU + dtk*cloud.weight(i))/(cloud.mass(i) + C));
+        const vector dOmegas((H + Cr*dOmega)/(cloud.inertia(i) + Cr));
+        fExt[i] = (J + C*(dU - dUs))/dtk;
+        tExt[i] = (H + Cr*(dOmega - dOmegas))/dtk;
+    }
+    wallTime_[3] += clock.elapsedTime();
 }
 
 
@@ -318,8 +404,10 @@ void Foam::immersedBoundary::correct
 )
 {
     clockTime clock;
+    // Given motion: the markers at the stage's end time; free spheres:
+    // where the last stage left them
     scalar tau = 0;
-    for (label k = 0; k <= stage; ++k)
+    for (label k = 0; k <= stage && !perStage_; ++k)
     {
         tau += 2*lowStorageRK3::alpha[k]*dt;
     }
@@ -357,7 +445,7 @@ void Foam::immersedBoundary::correct
 
     // Force and torque of the owned spheres: each stage's forcing enters
     // the momentum with the whole dt (Uhlmann 2005), so the step's force is
-    // the sum over the stages
+    // the sum over the stages (free spheres: beginStage resets it)
     for (const body& b : bodies_)
     {
         if (b.local < 0)

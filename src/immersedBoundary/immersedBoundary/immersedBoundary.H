@@ -20,12 +20,41 @@ Description
     left out of both.
 
     The hydrodynamic force on a sphere is -rhoF sum_l F_l dV_l and its
-    torque -rhoF sum_l (X_l - x_c) x F_l dV_l, summed over the stages (each
-    stage's forcing enters the momentum with the whole dt); endStep() hands them to the cloud
-    (externalForce, externalTorque) and write() writes them with the cloud
-    as hydroForce and hydroTorque.  (The rate of change of the fluid
-    momentum inside the sphere is not included: it vanishes for the
-    spheres at rest or in uniform motion this class supports.)
+    torque -rhoF sum_l (X_l - x_c) x F_l dV_l (each stage's forcing enters
+    the momentum with the whole dt).
+
+    Spheres with given motion (held fixed: holdAll or the fixed flag, or
+    moving with the cloud's prescribedMotion) take their markers once per
+    step, at each stage's end time (x_c + u_c tau_k); endStep() hands the
+    step's force and torque to the cloud, which moves the spheres once.
+
+    Free spheres (Uhlmann 2005; Kempe & Froehlich 2012, Breugem 2012) move
+    at every stage k: beginStage() takes them where the last stage left
+    them, correct() forces the fluid towards their velocity, and after the
+    stage's projection endStage() adds to the marker force the rate of
+    change of the fluid momentum inside each sphere,
+        J = rhoF [-dt sum_l F_l dV_l + (int_V u^k - int_V u^(k-1)) dV]
+    (and the same for the angular momentum about the centre), with the
+    integrals over the cells the sphere covers, each weighted by its solid
+    volume fraction (sub-sampled in the cells the surface cuts: volumeSamples^3
+    points; the fractions of a sphere sum to its volume to ~1e-4 at 4).
+    The fluid the forcing drags along outside the sphere (its kernels
+    reach ~1.2 h beyond the surface) acts like an added mass m_a that the
+    explicit coupling sees one stage late: the stage's velocity change is
+    multiplied by -m_a/m_p, which is unstable for light spheres (m_p < m_a;
+    at D/dx = 8 about rhoP/rhoF < 0.8).  The virtual mass of Schwarz, Kempe
+    & Froehlich (2015) adds C = C_v rhoF V to both sides of the particle
+    equation, the right side with the velocity change of the last stage
+    (Du_old): (m_p + C) Du = J + C Du_old + W dt_k, so that the factor
+    becomes (C - m_a)/(m_p + C), stable for C > (m_a - m_p)/2; over a step
+    of constant acceleration the lagged term cancels.  The cloud holds the
+    force (J + C (Du_old - Du*))/dt_k, with Du* the change without contacts,
+    while its DEM substeps the stage's dt_k = 2 alpha_k dt with gravity,
+    buoyancy and the contacts (Kidanemariam & Uhlmann 2014): the contacts
+    act on the particle's own mass.  The same holds for the spin.
+
+    write() writes the force and torque the cloud holds (hydroForce,
+    hydroTorque): the step's, or the last stage's for free spheres.
 
     Parallel: every processor holds the spheres whose kernel support
     reaches its box (the cloud's owned ones plus those sent by their owners
@@ -41,11 +70,6 @@ Description
     drag converges at second order (first order on the surface); more
     passes lower the residual but not the error at a given D/dx.
 
-    Spheres held fixed (holdAll, per-particle fixed) or moving with the
-    cloud's prescribedMotion; the markers are placed at each stage's end
-    time (for a moving sphere x_c + u_c tau_k).  Freely moving particles
-    (issue 12) are refused.
-
 Usage
     constant/immersedBoundaryProperties:
     \verbatim
@@ -58,14 +82,25 @@ Usage
     retraction  0.3;        // optional: r_d, markers on the radius
                             // R - r_d h, [0, 0.5]; default 0.3 (0: on
                             // the surface)
+    volumeSamples 4;        // optional: sub-samples per direction of a
+                            // cell cut by a free sphere's surface, [1, 16]
+    virtualMass 1;          // optional: C_v of free spheres, [0, 4];
+                            // default 1 (0: none)
     \endverbatim
     In the solver (forcing.H):
     \verbatim
     immersedBoundary ibm(mesh);
-    ibm.checkCloud(cloud);                   // at the start
+    ibm.attach(cloud);                       // at the start
+    // given motion:
     ibm.beginStep(cloud, dt);                // once per step
     ibm.correct(uTilde, fIbm, stage, dt);    // each stage
     ibm.endStep(cloud);                      // force and torque to cloud
+    cloud.evolve(dt);
+    // free spheres, each stage:
+    ibm.beginStage(cloud, U, dt);            // before the stage's forcing
+    ibm.correct(uTilde, fIbm, stage, dt);
+    ibm.endStage(cloud, U, stage, dt);       // after its projection
+    cloud.evolve(2*alpha_k*dt);
     ibm.write(cloud);                        // after cloud.write()
     \endverbatim
 
@@ -73,6 +108,7 @@ SourceFiles
     immersedBoundary.C
     immersedBoundaryForcing.C
     immersedBoundaryExchange.C
+    immersedBoundaryInner.C
     immersedBoundaryIO.C
 
 \*---------------------------------------------------------------------------*/
@@ -109,6 +145,8 @@ public:
         point x;
         vector U;
         vector omega;
+        //- Does it move under the forces (a free sphere)?
+        bool free;
         //- The global cell holding its centre (the order of the bodies)
         int64_t key;
         //- Its markers: shape, first marker, count
@@ -146,6 +184,14 @@ private:
         autoPtr<deltaKernel> kernel_;
         label nPasses_;
         scalar retraction_;
+        label volumeSamples_;
+
+        //- Virtual mass of free spheres, in units of the fluid they
+        //  displace (Schwarz, Kempe & Froehlich 2015)
+        scalar virtualMass_;
+
+        //- Do the spheres move at every stage (free spheres in the cloud)?
+        bool perStage_;
 
         //- Grid spacing (cubic cells) and 1/h^3
         scalar h_;
@@ -204,10 +250,25 @@ private:
             //- Markers of the shared bodies (they come first)
             label nSharedMarkers_;
 
-        //- Hydrodynamic force [N] and torque [N m] of the step, per owned
-        //  particle of the cloud
+        //- -sum_l F_l dV_l and -sum_l (X_l - x_c) x F_l dV_l of the step
+        //  (given motion) or the stage (free spheres), per owned particle
+        //  of the cloud
         vectorField force_;
         vectorField torque_;
+
+        // Fluid inside the free spheres (perStage_)
+
+            //- Per body: its first inner cell (and one past the last)
+            labelList innerStart_;
+            //- The cells a body covers here, their solid volume and its
+            //  centroid relative to the body's centre
+            DynamicList<label> innerCell_;
+            DynamicField<scalar> innerVol_;
+            DynamicField<vector> innerR_;
+            //- Per body, its partial integrals of u and (x - x_c) x u over
+            //  its cells here at the stage's start
+            List<vector> innerP0_;
+            List<vector> innerL0_;
 
         // Diagnostics
 
@@ -217,7 +278,8 @@ private:
             //- Wall time of: placement and exchange of spheres,
             //  interpolation and the exchange of partial sums, spreading;
             //  and of the waits for partial sums (part of the second)
-            FixedList<scalar, 3> wallTime_;
+            //  and of the inner integrals and particle forces
+            FixedList<scalar, 4> wallTime_;
             scalar waitTime_;
             scalar markerPasses_;
 
@@ -290,11 +352,34 @@ private:
         //- Residual U_d - U~ of the owned bodies' markers (Ui_)
         void residual();
 
+        //- The bodies of the cloud's particles (owned, and those others
+        //  send), their markers' layout and the exchange
+        void takeBodies(const demCloud& cloud);
+
+        //- The cells each body covers here, with solid volumes
+        void findInnerCells();
+
+        //- Each body's partial integrals of u and (x - x_c) x u here
+        void innerMoments
+        (
+            const vectorField& u,
+            List<vector>& P,
+            List<vector>& L
+        ) const;
+
+        //- Complete the shared bodies' P and L with the other processors'
+        //  partial sums (in the order of the processors)
+        void sumShared(List<vector>& P, List<vector>& L) const;
+
 
 public:
 
     //- Runtime type information
     ClassName("immersedBoundary");
+
+    //- Lowest density ratio rhoP/rhoF of free spheres (the inner-fluid
+    //  term is measured stable down to it: tests/validation/hardCases)
+    static const scalar minDensityRatio;
 
 
     // Constructors
@@ -354,12 +439,39 @@ public:
 
         // Forcing
 
-            //- Stop unless every sphere of the cloud is held fixed or moves
-            //  with prescribedMotion
-            void checkCloud(const demCloud& cloud) const;
+            //- Take the cloud: free spheres (any mobile particle without
+            //  holdAll or prescribedMotion) move at every stage; their
+            //  density ratio must be at least minDensityRatio
+            void attach(const demCloud& cloud);
 
-            //- Take the cloud's spheres for a step of dt
+            //- Do the spheres move at every stage?
+            bool perStage() const
+            {
+                return perStage_;
+            }
+
+            //- Given motion: take the cloud's spheres for a step of dt
             void beginStep(const demCloud& cloud, const scalar dt);
+
+            //- Free spheres: take them at the stage's start, with the fluid
+            //  inside them (u = u^(k-1))
+            void beginStage
+            (
+                const demCloud& cloud,
+                const vectorField& u,
+                const scalar dt
+            );
+
+            //- Free spheres: after the stage's projection (u = u^k), the
+            //  stage's hydrodynamic force and torque to the cloud (to hold
+            //  over its 2 alpha_k dt)
+            void endStage
+            (
+                demCloud& cloud,
+                const vectorField& u,
+                const label stage,
+                const scalar dt
+            );
 
             //- The forcing f of a stage from the predictor u~ (f is set in
             //  the cells the kernels reach, and zeroed where they reached

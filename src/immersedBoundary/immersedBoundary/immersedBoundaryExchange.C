@@ -19,7 +19,7 @@ void Foam::immersedBoundary::distribute()
     {
         // Each sphere to the other processors its kernels reach: the data
         // both sides need to place its markers identically
-        const label nData = 11;
+        const label nData = 12;
         List<DynamicList<scalar>> out(nProcs);
         for (label bi = 0; bi < nOwned; ++bi)
         {
@@ -33,6 +33,7 @@ void Foam::immersedBoundary::distribute()
                 DynamicList<scalar>& o = out[q];
                 o.append(b.id);
                 o.append(b.d);
+                o.append(b.free);
                 for (const vector* v : {&b.x, &b.U, &b.omega})
                 {
                     o.append(v->x());
@@ -69,9 +70,10 @@ void Foam::immersedBoundary::distribute()
                 b.owner = q;
                 b.local = -1;
                 b.d = v[1];
-                b.x = vector(v[2], v[3], v[4]);
-                b.U = vector(v[5], v[6], v[7]);
-                b.omega = vector(v[8], v[9], v[10]);
+                b.free = v[2] != 0;
+                b.x = vector(v[3], v[4], v[5]);
+                b.U = vector(v[6], v[7], v[8]);
+                b.omega = vector(v[9], v[10], v[11]);
                 b.shape = shapeOf(b.d);
                 b.start = 0;
                 b.key = 0;

@@ -46,14 +46,14 @@ void Foam::immersedBoundary::writeTiming(Ostream& os) const
     {
         return;
     }
-    const char* parts[3] =
+    const char* parts[4] =
     {
         "markers and exchange of spheres", "interpolation and exchange",
-        "spreading"
+        "spreading", "fluid inside free spheres and their forces"
     };
     os  << "Immersed boundaries, wall time per marker-pass (this processor, "
         << markerPasses_ << " marker-passes):" << nl;
-    for (label i = 0; i < 3; ++i)
+    for (label i = 0; i < 4; ++i)
     {
         os  << "    " << parts[i] << ": "
             << 1e9*wallTime_[i]/markerPasses_ << " ns" << nl;
@@ -61,7 +61,8 @@ void Foam::immersedBoundary::writeTiming(Ostream& os) const
     os  << "    of which waiting for other processors' partial sums: "
         << 1e9*waitTime_/markerPasses_ << " ns" << nl
         << "    total: "
-        << 1e9*(wallTime_[0] + wallTime_[1] + wallTime_[2])/markerPasses_
+        << 1e9*(wallTime_[0] + wallTime_[1] + wallTime_[2] + wallTime_[3])
+           /markerPasses_
         << " ns" << endl;
 }
 
