@@ -6,6 +6,7 @@
 #include "UPstream.H"
 #include <algorithm>
 #include "mathematicalConstants.H"
+#include <chrono>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -30,6 +31,31 @@ Foam::label Foam::poissonFFT::share
 
 namespace
 {
+    // Wall time of the parts of the solves (debug switch poissonFFT 1)
+    enum part { pBoxSlab, pFFT, pSlabCol, pTridiag, nParts };
+    const char* partNames[nParts] =
+        {"boxes <-> slabs", "FFTs", "slabs <-> columns", "tridiagonal"};
+    double partTime[nParts] = {0, 0, 0, 0};
+    Foam::label nSolves = 0;
+
+    struct partClock
+    {
+        std::chrono::steady_clock::time_point t0;
+        bool on;
+        explicit partClock(bool on) : on(on) { if (on) t0 = now(); }
+        static std::chrono::steady_clock::time_point now()
+        {
+            return std::chrono::steady_clock::now();
+        }
+        void stop(part p)
+        {
+            if (!on) return;
+            const auto t1 = now();
+            partTime[p] += std::chrono::duration<double>(t1 - t0).count();
+            t0 = t1;
+        }
+    };
+
     // Call f(i, j, k) over box b cut to the planes [jlo, jhi), k slowest
     template<class F>
     void forCut
@@ -68,89 +94,151 @@ void Foam::poissonFFT::indexBoxesSlabs()
         jhi = min(b.start.y() + b.size.y(), share(Ny_, nProcs, q + 1));
         return jlo < jhi && b.size.x() > 0 && b.size.z() > 0;
     };
+    auto slot = [&](label i, label j, label k)
+    {
+        return (j - J0_)*Nz_*Nx_ + k*Nx_ + i;
+    };
+    auto append = [](std::vector<run>& runs, label from, label to)
+    {
+        if
+        (
+            runs.size()
+         && runs.back().from + runs.back().size == from
+         && runs.back().to + runs.back().size == to
+        )
+        {
+            ++runs.back().size;
+        }
+        else
+        {
+            runs.push_back({from, to, 1});
+        }
+    };
 
-    boxCells_.setSize(nProcs);
-    slabCells_.setSize(nProcs);
+    boxRuns_.setSize(nProcs);
+    slabRuns_.setSize(nProcs);
     label jlo, jhi;
     for (label q = 0; q < nProcs; ++q)
     {
+        label pos = 0;
         if (cut(me, q, jlo, jhi))
         {
-            DynamicList<label> cells;
             forCut(boxes[me], jlo, jhi, [&](label i, label j, label k)
             {
-                cells.append(grid_.cellLabel(labelVector(i, j, k)));
+                const label celli = grid_.cellLabel(labelVector(i, j, k));
+                if (q == me)
+                {
+                    append(ownRuns_, celli, slot(i, j, k));
+                }
+                else
+                {
+                    append(boxRuns_[q], celli, pos++);
+                }
             });
-            boxCells_[q].transfer(cells);
         }
-        if (cut(q, me, jlo, jhi))
+        pos = 0;
+        if (q != me && cut(q, me, jlo, jhi))
         {
-            DynamicList<label> slots;
             forCut(boxes[q], jlo, jhi, [&](label i, label j, label k)
             {
-                slots.append((j - J0_)*Nz_*Nx_ + k*Nx_ + i);
+                append(slabRuns_[q], pos++, slot(i, j, k));
             });
-            slabCells_[q].transfer(slots);
         }
     }
 }
 
 
-void Foam::poissonFFT::moveBoxesSlabs(scalarField& field, const bool toSlabs) const
+namespace
 {
-    const label me = Pstream::myProcNo();
-    const label nProcs = Pstream::nProcs();
+    typedef std::vector<Foam::label> offsetList;
 
-    // Own part: a permutation
+    // Values per processor of the runs, and their offsets in a buffer
+    template<class Runs>
+    Foam::labelList runSizes(const Runs& runs, offsetList& offset)
     {
-        const labelList& cells = boxCells_[me];
-        const labelList& slots = slabCells_[me];
-        if (toSlabs)
+        Foam::labelList n(runs.size(), Foam::Zero);
+        offset.assign(runs.size() + 1, 0);
+        forAll(runs, q)
         {
-            forAll(cells, n) slab_[slots[n]] = field[cells[n]];
+            for (const auto& r : runs[q]) n[q] += r.size;
+            offset[q + 1] = offset[q] + n[q];
         }
-        else
-        {
-            forAll(cells, n) field[cells[n]] = slab_[slots[n]];
-        }
+        return n;
     }
-    if (nProcs == 1)
+}
+
+
+void Foam::poissonFFT::toSlabs(const scalarField& b) const
+{
+    const double* src = b.cdata();
+    double* slab = slab_.data();
+    for (const run& r : ownRuns_)
+    {
+        std::copy(src + r.from, src + r.from + r.size, slab + r.to);
+    }
+    if (Pstream::nProcs() == 1)
     {
         return;
     }
 
     // The others: packed in processor order, one MPI_Alltoallv
-    const List<labelList>& sendIndex = toSlabs ? boxCells_ : slabCells_;
-    const List<labelList>& recvIndex = toSlabs ? slabCells_ : boxCells_;
-    UList<double>& cells = field;
-    const UList<double>& src = toSlabs ? cells : slab_;
-    UList<double>& dst = toSlabs ? slab_ : cells;
-
-    labelList sendCount(nProcs, Zero), recvCount(nProcs, Zero);
-    label n = 0;
-    for (label q = 0; q < nProcs; ++q)
-    {
-        if (q != me)
-        {
-            sendCount[q] = sendIndex[q].size();
-            recvCount[q] = recvIndex[q].size();
-        }
-    }
+    offsetList sendOffset, recvOffset;
+    const labelList sendCount(runSizes(boxRuns_, sendOffset));
+    const labelList recvCount(runSizes(slabRuns_, recvOffset));
     reserveBuffers(sendCount, recvCount);
-    for (label q = 0; q < nProcs; ++q)
+    forAll(boxRuns_, q)
     {
-        if (q != me)
+        double* buf = sendBuf_.data() + sendOffset[q];
+        for (const run& r : boxRuns_[q])
         {
-            for (const label i : sendIndex[q]) sendBuf_[n++] = src[i];
+            std::copy(src + r.from, src + r.from + r.size, buf + r.to);
         }
     }
     allToAll(sendCount, recvCount);
-    n = 0;
-    for (label p = 0; p < nProcs; ++p)
+    forAll(slabRuns_, p)
     {
-        if (p != me)
+        const double* buf = recvBuf_.cdata() + recvOffset[p];
+        for (const run& r : slabRuns_[p])
         {
-            for (const label i : recvIndex[p]) dst[i] = recvBuf_[n++];
+            std::copy(buf + r.from, buf + r.from + r.size, slab + r.to);
+        }
+    }
+}
+
+
+void Foam::poissonFFT::fromSlabs(scalarField& x) const
+{
+    double* dst = x.data();
+    const double* slab = slab_.cdata();
+    for (const run& r : ownRuns_)
+    {
+        std::copy(slab + r.to, slab + r.to + r.size, dst + r.from);
+    }
+    if (Pstream::nProcs() == 1)
+    {
+        return;
+    }
+
+    // The reverse of toSlabs
+    offsetList sendOffset, recvOffset;
+    const labelList sendCount(runSizes(slabRuns_, sendOffset));
+    const labelList recvCount(runSizes(boxRuns_, recvOffset));
+    reserveBuffers(sendCount, recvCount);
+    forAll(slabRuns_, p)
+    {
+        double* buf = sendBuf_.data() + sendOffset[p];
+        for (const run& r : slabRuns_[p])
+        {
+            std::copy(slab + r.to, slab + r.to + r.size, buf + r.from);
+        }
+    }
+    allToAll(sendCount, recvCount);
+    forAll(boxRuns_, q)
+    {
+        const double* buf = recvBuf_.cdata() + recvOffset[q];
+        for (const run& r : boxRuns_[q])
+        {
+            std::copy(buf + r.to, buf + r.to + r.size, dst + r.from);
         }
     }
 }
@@ -392,6 +480,19 @@ Foam::poissonFFT::poissonFFT(const fvMesh& mesh)
 
 Foam::poissonFFT::~poissonFFT()
 {
+    if (debug && nSolves)
+    {
+        Info<< "poissonFFT: wall time per solve over " << nSolves
+            << " solves (rank " << Pstream::myProcNo() << "):";
+        for (label p = 0; p < nParts; ++p)
+        {
+            Info<< ' ' << partNames[p] << ' ' << 1e3*partTime[p]/nSolves << " ms";
+        }
+        Info<< endl;
+        Pout<< "poissonFFT timing:";
+        for (label p = 0; p < nParts; ++p) Pout<< ' ' << partTime[p]/nSolves;
+        Pout<< endl;
+    }
     if (forward_) fftw_destroy_plan(forward_);
     if (backward_) fftw_destroy_plan(backward_);
 }
@@ -408,20 +509,24 @@ void Foam::poissonFFT::solve
     scalarField& x
 ) const
 {
-    x = b;
-    moveBoxesSlabs(x, true);
+    partClock clock(debug);
+    ++nSolves;
+    x.setSize(b.size());
+    toSlabs(b);
+    clock.stop(pBoxSlab);
     if (forward_) fftw_execute(forward_);
+    clock.stop(pFFT);
     const bool transpose = Pstream::nProcs() > 1;
     if (transpose) moveSlabsColumns(true);
+    clock.stop(pSlabCol);
     solveColumns(coeffs, layerDiag, singular);
+    clock.stop(pTridiag);
     if (transpose) moveSlabsColumns(false);
+    clock.stop(pSlabCol);
     if (backward_) fftw_execute(backward_);
-    const scalar scale = 1.0/(Nx_*Nz_);
-    for (double& v : slab_)
-    {
-        v *= scale;
-    }
-    moveBoxesSlabs(x, false);
+    clock.stop(pFFT);
+    fromSlabs(x);
+    clock.stop(pBoxSlab);
 }
 
 

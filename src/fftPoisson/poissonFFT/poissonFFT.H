@@ -39,6 +39,7 @@ SourceFiles
 #include "cartesianGrid.H"
 #include <complex>
 #include <fftw3.h>
+#include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -76,9 +77,21 @@ class poissonFFT
         //- cos(2 pi m/Nx), cos(2 pi n/Nz)
         List<scalar> cosX_, cosZ_;
 
-        //- Boxes <-> slabs: per processor, this box's cells in its planes
-        //  and the slab slots of its box, in one common order
-        List<labelList> boxCells_, slabCells_;
+        //- A copy of size consecutive values from [from] to [to]
+        struct run
+        {
+            label from;
+            label to;
+            label size;
+        };
+
+        //- Boxes <-> slabs, as runs of consecutive cells and slots (the
+        //  x rows of a box): per processor q, this box's cells in q's
+        //  planes (cell -> position in the message to q) and the slots of
+        //  q's box in this slab (position in q's message -> slot), in one
+        //  common order; this box's own part: cell -> slot
+        List<std::vector<run>> boxRuns_, slabRuns_;
+        std::vector<run> ownRuns_;
 
         //- Packed data of the exchanges
         mutable List<double> sendBuf_, recvBuf_;
@@ -97,11 +110,14 @@ class poissonFFT
 
         static label share(label n, label nProcs, label proci);
 
-        //- Build boxCells_ and slabCells_
+        //- Build boxRuns_, slabRuns_ and ownRuns_
         void indexBoxesSlabs();
 
-        //- Processor boxes <-> y-slabs; toSlabs false: the reverse
-        void moveBoxesSlabs(scalarField& field, bool toSlabs) const;
+        //- Processor boxes -> y-slabs
+        void toSlabs(const scalarField& b) const;
+
+        //- Y-slabs -> processor boxes
+        void fromSlabs(scalarField& x) const;
 
         //- Grow the exchange buffers to hold these counts of doubles
         void reserveBuffers

@@ -164,17 +164,22 @@ void Foam::poissonFFT::solveColumns
         return;
     }
 
-    // The x and z neighbours of a Fourier mode are the mode itself
+    // The x and z neighbours of a Fourier mode are the mode itself.  The
+    // operator is scaled by the size Nx Nz of the unnormalised FFT pair,
+    // so that the solve returns the normalised solution (exact for powers
+    // of two; it saves a pass over the data)
+    const scalar N = Nx_*Nz_;
     if (lambda_.size() < nc) lambda_.setSize(nc);
     for (label s = C0_; s < C1_; ++s)
     {
         lambda_[s - C0_] =
-            2*coeffs.x()*cosX_[s % Nxh_] + 2*coeffs.z()*cosZ_[s / Nxh_];
+            N*(2*coeffs.x()*cosX_[s % Nxh_] + 2*coeffs.z()*cosZ_[s / Nxh_]);
     }
+    const scalarList diag(N*layerDiag);
     complex* col = Pstream::nProcs() > 1 ? columns_.data() : spectrum_.data();
     solveBlock
     (
-        col, nc, lambda_.cdata(), coeffs.y(), layerDiag, singular && C0_ == 0
+        col, nc, lambda_.cdata(), N*coeffs.y(), diag, singular && C0_ == 0
     );
 }
 

@@ -4,6 +4,7 @@
 
 #include "cartesianStage.H"
 #include "emptyFvPatch.H"
+#include <algorithm>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -29,6 +30,18 @@ void Foam::cartesianStage::indexCells()
         const labelVector ijk(grid_.ijk(celli) - b.start);
         arrayIndex_[celli] =
             (ijk.x() + 1) + (ijk.y() + 1)*stride_[1] + (ijk.z() + 1)*stride_[2];
+        if
+        (
+            celli
+         && runs_.back().index + runs_.back().size == arrayIndex_[celli]
+        )
+        {
+            ++runs_.back().size;
+        }
+        else
+        {
+            runs_.push_back({celli, arrayIndex_[celli], 1});
+        }
     }
 }
 
@@ -107,12 +120,16 @@ Foam::tmp<Foam::Field<Type>> Foam::cartesianStage::ghostValues
 void Foam::cartesianStage::gather(const volVectorField& vf)
 {
     const vectorField& vi = vf.primitiveField();
-    forAll(vi, celli)
+    for (const cellRun& r : runs_)
     {
-        const label h = arrayIndex_[celli];
         for (direction m = 0; m < 3; ++m)
         {
-            U_[m][h] = vi[celli][m];
+            scalar* u = U_[m].data() + r.index;
+            const vector* v = vi.cdata() + r.cell;
+            for (label i = 0; i < r.size; ++i)
+            {
+                u[i] = v[i][m];
+            }
         }
     }
     gatherGhosts(vf);
@@ -138,9 +155,10 @@ void Foam::cartesianStage::gatherGhosts(const volVectorField& vf)
 void Foam::cartesianStage::gather(const volScalarField& sf)
 {
     const scalarField& si = sf.primitiveField();
-    forAll(si, celli)
+    for (const cellRun& r : runs_)
     {
-        s_[arrayIndex_[celli]] = si[celli];
+        const scalar* v = si.cdata() + r.cell;
+        std::copy(v, v + r.size, s_.data() + r.index);
     }
     for (const patchMap& pm : patches_)
     {

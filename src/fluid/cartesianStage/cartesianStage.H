@@ -72,6 +72,7 @@ SourceFiles
 #include "surfaceFields.H"
 #include "cartesianGrid.H"
 #include "poissonFFT.H"
+#include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -110,6 +111,17 @@ class cartesianStage
 
         //- Array index of each local cell
         labelList arrayIndex_;
+
+        //- Runs of cells consecutive both in cell order and in the arrays
+        //  (the x rows of a blockMesh grid): the unit of the stencil loops,
+        //  so that their inner loops are contiguous and vectorise
+        struct cellRun
+        {
+            label cell;
+            label index;
+            label size;
+        };
+        std::vector<cellRun> runs_;
 
         //- Internal faces: direction, array index of the cell above the
         //  face (fluxes are stored at the cell above) and orientation

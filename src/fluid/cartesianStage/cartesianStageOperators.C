@@ -5,6 +5,28 @@
 #include "cartesianStage.H"
 #include "lowStorageRK3.H"
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+    // f(celli, h) over the runs of cells consecutive in cell order and in
+    // the arrays: contiguous inner loops, which the compiler vectorises
+    // (ivdep: cell-order outputs never alias the ghosted inputs)
+    template<class Runs, class F>
+    inline void forRuns(const Runs& runs, F f)
+    {
+        for (const auto& r : runs)
+        {
+            const Foam::label c0 = r.cell, h0 = r.index, n = r.size;
+            #pragma GCC ivdep
+            for (Foam::label i = 0; i < n; ++i)
+            {
+                f(c0 + i, h0 + i);
+            }
+        }
+    }
+}
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::cartesianStage::faceFluxes()
@@ -19,10 +41,10 @@ void Foam::cartesianStage::faceFluxes()
         const scalar a = 0.5*area_[d];
         const scalarField& u = U_[d];
         scalarField& f = flux_[d];
-        for (const label h : arrayIndex_)
+        forRuns(runs_, [&](const label celli, const label h)
         {
             f[h] = a*(u[h - s] + u[h]);
-        }
+        });
         // The faces above the box
         for (const patchMap& pm : patches_)
         {
@@ -104,12 +126,14 @@ Foam::scalar Foam::cartesianStage::divergence()
     const scalarField& fy = flux_[1];
     const scalarField& fz = flux_[2];
     scalar maxDiv = 0;
-    forAll(arrayIndex_, celli)
+    forRuns(runs_, [&](const label celli, const label h)
     {
-        const label h = arrayIndex_[celli];
         div_[celli] =
             (fx[h + sx] - fx[h] + fy[h + sy] - fy[h] + fz[h + sz] - fz[h])*rV;
-        maxDiv = max(maxDiv, mag(div_[celli]));
+    });
+    for (const scalar d : div_)
+    {
+        maxDiv = max(maxDiv, mag(d));
     }
     return returnReduce(maxDiv, maxOp<scalar>());
 }
@@ -139,7 +163,14 @@ void Foam::cartesianStage::explicitTerms
     const scalar alpha = lowStorageRK3::alpha[stage];
     const scalar rV = 0.5/cmptProduct(grid_.spacing());
     const scalar rdt = 1/dt;
-    const scalar cLap = crankNicolson ? alpha*nu : nu;
+    // Branch-free (vectorised) forms of the two schemes, the same sums:
+    // R = nu lap - conv (explicit) or -conv; the right-hand side is
+    // u/dt + alpha nu lap + explicit part (Crank-Nicolson) or
+    // u + dt explicit part, u* itself (explicit)
+    const scalar nuR = crankNicolson ? 0 : nu;
+    const scalar cU = crankNicolson ? rdt : 1;
+    const scalar cL = crankNicolson ? alpha*nu : 0;
+    const scalar cE = crankNicolson ? 1 : dt;
     const label sx = stride_[0], sy = stride_[1], sz = stride_[2];
     const scalarField& fx = flux_[0];
     const scalarField& fy = flux_[1];
@@ -151,9 +182,8 @@ void Foam::cartesianStage::explicitTerms
         scalarField& Rold = Rold_[m];
         scalarField& rhs = rhs_[m];
         const scalar source = 2*alpha*gradP[m];
-        forAll(arrayIndex_, celli)
+        forRuns(runs_, [&](const label celli, const label h)
         {
-            const label h = arrayIndex_[celli];
             const scalar uc = u[h];
             const scalar conv =
             (
@@ -166,17 +196,12 @@ void Foam::cartesianStage::explicitTerms
               + (u[h + sy] - 2*uc + u[h - sy])*rh2_[1]
               + (u[h + sz] - 2*uc + u[h - sz])*rh2_[2];
 
-            const scalar R = crankNicolson ? -conv : nu*lap - conv;
+            const scalar R = nuR*lap - conv;
             const scalar explicitPart =
                 gamma*R + zeta*Rold[celli] + source;
             Rold[celli] = R;
-
-            // Crank-Nicolson: the Helmholtz right-hand side; explicit: u*
-            rhs[celli] =
-                crankNicolson
-              ? uc*rdt + cLap*lap + explicitPart
-              : uc + dt*explicitPart;
-        }
+            rhs[celli] = cU*uc + cL*lap + cE*explicitPart;
+        });
     }
 }
 
@@ -206,9 +231,8 @@ void Foam::cartesianStage::predictor
         const label s = stride_[m];
         const scalar g = alpha*dt*rh_[m];
         const label sx = stride_[0], sy = stride_[1], sz = stride_[2];
-        forAll(arrayIndex_, celli)
+        forRuns(runs_, [&](const label celli, const label h)
         {
-            const label h = arrayIndex_[celli];
             const scalar uc = u[h];
             const scalar lap =
                 (u[h + sx] - 2*uc + u[h - sx])*rh2_[0]
@@ -216,7 +240,7 @@ void Foam::cartesianStage::predictor
               + (u[h + sz] - 2*uc + u[h - sz])*rh2_[2];
             uTilde[celli][m] =
                 cRhs*rhs[celli] + cLap*lap - g*(s_[h + s] - s_[h - s]);
-        }
+        });
     }
 }
 
@@ -238,37 +262,40 @@ void Foam::cartesianStage::solveMomentum
 
     vectorField& Ui = U.primitiveFieldRef();
     const vectorField& fI = fIbm.primitiveField();
-    const scalar fScale = crankNicolson ? 1 : dt;
-    scalarField x(mesh_.nCells());
+    scalarField x(crankNicolson ? mesh_.nCells() : 0);
     for (direction m = 0; m < 3; ++m)
     {
+        // -2 alpha dt grad(p), central: Gauss linear on this grid
+        const label s = stride_[m];
+        const scalar g = alpha*dt*rh_[m];
         scalarField& rhs = rhs_[m];
-        forAll(rhs, celli)
-        {
-            rhs[celli] += fScale*fI[celli][m];
-        }
         if (crankNicolson)
         {
+            forAll(rhs, celli)
+            {
+                rhs[celli] += fI[celli][m];
+            }
+
             // (1/dt - c lap) u = rhs, the wall rows from U's patches
             scalarList layerDiag
             (
                 fft_.nLayers(), 1/dt + 2*c*(rh2_[0] + rh2_[1] + rh2_[2])
             );
-            wallCoeffs(U, m, c, layerDiag, rhs_[m]);
-            fft_.solve(-c*rh2_, layerDiag, false, rhs_[m], x);
+            wallCoeffs(U, m, c, layerDiag, rhs);
+            fft_.solve(-c*rh2_, layerDiag, false, rhs, x);
+            forRuns(runs_, [&](const label celli, const label h)
+            {
+                Ui[celli][m] = x[celli] - g*(s_[h + s] - s_[h - s]);
+            });
         }
         else
         {
-            x = rhs_[m];
-        }
-
-        // -2 alpha dt grad(p), central: Gauss linear on this grid
-        const label s = stride_[m];
-        const scalar g = alpha*dt*rh_[m];
-        forAll(arrayIndex_, celli)
-        {
-            const label h = arrayIndex_[celli];
-            Ui[celli][m] = x[celli] - g*(s_[h + s] - s_[h - s]);
+            // u* = rhs + dt f in the same pass
+            forRuns(runs_, [&](const label celli, const label h)
+            {
+                Ui[celli][m] =
+                    (rhs[celli] + dt*fI[celli][m]) - g*(s_[h + s] - s_[h - s]);
+            });
         }
     }
     U.correctBoundaryConditions();
@@ -335,10 +362,10 @@ void Foam::cartesianStage::correct
         const label s = stride_[d];
         const scalar a = dtk*area_[d]*rh_[d];
         scalarField& f = flux_[d];
-        for (const label h : arrayIndex_)
+        forRuns(runs_, [&](const label celli, const label h)
         {
             f[h] -= a*(s_[h] - s_[h - s]);
-        }
+        });
         for (const patchMap& pm : patches_)
         {
             if (pm.dir == d && pm.side == 1)
@@ -359,9 +386,8 @@ void Foam::cartesianStage::correct
     vectorField& Ui = U.primitiveFieldRef();
     const vector g(0.5*dtk*rh_);
     const label sx = stride_[0], sy = stride_[1], sz = stride_[2];
-    forAll(arrayIndex_, celli)
+    forRuns(runs_, [&](const label celli, const label h)
     {
-        const label h = arrayIndex_[celli];
         vector& u = Ui[celli];
         u -= vector
         (
@@ -372,7 +398,7 @@ void Foam::cartesianStage::correct
         U_[0][h] = u.x();
         U_[1][h] = u.y();
         U_[2][h] = u.z();
-    }
+    });
     U.correctBoundaryConditions();
     gatherGhosts(U);
     current_ = true;
