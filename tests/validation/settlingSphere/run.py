@@ -1,0 +1,143 @@
+#!/usr/bin/env python3
+"""A heavy sphere settling from rest, Uhlmann & Dusek (2014): Ga = 144,
+rho_p/rho_f = 1.5, terminal Re = 185.08.  Triply periodic box of
+5.34 D x L x 5.34 D with gravity along -y; the net flux along y is held at
+zero (constantFlowRate, Ubar 0), so a mean pressure gradient carries the
+net weight.  Re = |v_p - <u_f>| D/nu with <u_f> the mean velocity of the
+fluid outside the sphere.  Writes tests/results/settling-sphere.json
+(merging runs of earlier invocations at other D/dx or L).
+
+    python3 tests/validation/settlingSphere/run.py [--resolution 8,12] [--length 16,32]
+        [--time 40]
+"""
+import argparse
+import json
+import math
+import os
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "coupled"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "lib"))
+import coupledcase as cc  # noqa: E402
+import foamcase as fc  # noqa: E402
+import ibmcase as ic  # noqa: E402
+import benchutil  # noqa: E402
+
+GA, RATIO, RE_REF = 144.0, 1.5, 185.08
+U_IN = 1.285                             # their settling velocity [u_g], large box
+RESULT = os.path.join(HERE, "..", "..", "results", "settling-sphere.json")
+
+
+def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
+           name="settlingSphere", writes=40, mode="coupled"):
+    """Units D = 1, u_g = 1, rho_f = 1.  With the fringe: the fluid flows up
+    at U_IN, driven back to that uniform stream in the last quarter of the
+    box (src/fluid/fringeRegion; Uhlmann & Dusek's inflow at the estimated
+    settling speed), the sphere starts at rest 4 D above the box's bottom;
+    without: zero net flux, the sphere meets its own wake every L.
+    Returns the run's record and its Re(t) series."""
+    nu = 1.0 / Ga
+    g = 1.0 / abs(ratio - 1)             # u_g^2 = |ratio - 1| g D
+    n, L = cc.grid((width, length, width), resolution)
+    h = L[0] / n[0]
+    dt = 0.35 * h                        # Courant number 0.45 at |u| = 1.3 u_g
+    steps = writes * int(math.ceil(T / dt / writes))
+    Uin = math.copysign(U_IN, ratio - 1) if fringe else 0.0
+    case = cc.sphere_box("%s-%d-%g-%g%s-%s" % (name, resolution, length, ratio,
+                                               "-fringe" if fringe else "", mode), n, L,
+                         [(L[0] / 2, L[1] / 4 if Uin > 0 else 0.75 * L[1], L[2] / 2, 1.0)],
+                         nu, ratio, 1.0, (0, -g, 0), steps, dt, steps // writes,
+                         driving=("flowRate", ((0, 1, 0), Uin)), mode=mode,
+                         U0="uniform (0 %r 0)" % Uin)
+    if fringe:
+        start = 0.75 * L[1] if Uin > 0 else 0.0
+        fc.write(case, "constant/fringeProperties",
+                 "active yes; direction 1; start %r; length %r; rampLength %r; U (0 %r 0);\n"
+                 % (start, 0.25 * L[1], 0.08 * L[1], Uin))
+    wall = cc.run(case)
+    cc.prune_fields(case)
+    V = L[0] * L[1] * L[2]
+    Vp = cc.sphere_volume(1.0)
+    rows = []
+    for t, x, U, omega in cc.history(case):
+        if t > 0:
+            # the reference fluid velocity: the inflow (fringe), or the mean of
+            # the fluid outside the sphere, -Vp v_p/(V - Vp) at zero net flux
+            uf = [0, Uin, 0] if fringe else [-u * Vp / (V - Vp) for u in U[0]]
+            vrel = [u - f for u, f in zip(U[0], uf)]
+            rows.append((t, math.sqrt(sum(c * c for c in vrel)) / nu, U[0], x[0]))
+    Re, spread = cc.steady_value([r[1] for r in rows])
+    F = ic.read_cloud_field(case, fc.latest_time(case), "hydroForce")[0]
+    lateral = max(math.hypot(r[3][0] - L[0] / 2, r[3][2] - L[2] / 2) for r in rows)
+    record = {"D/dx": resolution, "box / D": [L[0], L[1], L[2]], "fringe": fringe,
+              "inflow [u_g]": Uin, "cells": cc.cells(n),
+              "steps": steps, "deltaT [D/u_g]": dt, "simulated time [D/u_g]": steps * dt,
+              "wall time [s]": wall, "cores": 1, "density ratio": ratio, "Ga": Ga, "mode": mode,
+              "terminal Re (mean of the last quarter)": Re,
+              "spread of Re over the last quarter": spread,
+              "settling velocity [u_g]": Re * nu,
+              "largest lateral drift [D]": lateral,
+              "hydrodynamic force against the net weight at the end": F[1] / ((ratio - 1) * g * Vp),
+              "vertical travel in the box [D]": rows[-1][3][1] - rows[0][3][1], "case": case}
+    return record, [(r[0], r[1]) for r in rows]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--resolution", default="8,12")
+    ap.add_argument("--length", default="16")
+    ap.add_argument("--nofringe", action="store_true", help="zero net flux, no inflow")
+    ap.add_argument("--time", type=float, default=30.0)
+    ap.add_argument("--held", action="store_true",
+                    help="mode fixedBed: the sphere held in the inflow at the reference velocity")
+    a = ap.parse_args()
+    load = os.getloadavg()
+    runs = []
+    for length in [float(x) for x in a.length.split(",")]:
+        for res in [int(x) for x in a.resolution.split(",")]:
+            rec, series = settle(res, length, a.time, fringe=not a.nofringe,
+                                 mode="fixedBed" if a.held else "coupled")
+            rec["command"] = " ".join(["python3"] + sys.argv)
+            rec["date"] = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
+            if a.held:
+                # Re is the inflow's: the figure is the drag at that velocity
+                for k in ("terminal Re (mean of the last quarter)", "settling velocity [u_g]",
+                          "spread of Re over the last quarter"):
+                    del rec[k]
+                rec["relative error of the drag at the reference velocity"] = \
+                    rec["hydrodynamic force against the net weight at the end"] - 1
+            else:
+                rec["relative error"] = rec["terminal Re (mean of the last quarter)"] / RE_REF - 1
+                rec["Re against time"] = series
+            runs.append(rec)
+            print(res, length, {k: v for k, v in rec.items() if k != "Re against time"},
+                  flush=True)
+    # read now: another invocation may have written runs meanwhile
+    old = json.load(open(RESULT))["runs"] if os.path.exists(RESULT) else []
+    key = ("D/dx", "box / D", "fringe", "mode")
+    keep = [r for r in old if not any(all(r.get(k) == n[k] for k in key) for n in runs)]
+    out = {"name": "settling-sphere",
+           "what": "sphere released at rest in a triply periodic box, gravity along -y; the flow "
+                   "rate along y held (the net weight carried by a mean pressure gradient): "
+                   "with the fringe, an upward inflow at 1.285 u_g driven back to uniform in "
+                   "the last quarter of the box; without, zero net flux. Re from the sphere's "
+                   "velocity relative to the inflow (or to the mean of the fluid outside it), "
+                   "mean of the last quarter of the run. mode fixedBed: the sphere held in "
+                   "the inflow, its drag against its net weight",
+           "reference": "Uhlmann & Dusek (2014), Ga = 144, rho_p/rho_f = 1.5: Re = 185.08 "
+                        "(validation-data.md; their box 5.34 D x 5.34 D x 16 D with inflow)",
+           "command (last invocation)": " ".join(["python3"] + sys.argv),
+           "settings": "kernel roma3, nPasses 2, retraction 0.3, explicit viscous "
+                       "terms, cartesian operators, FFT solves, dt = 0.35 dx/u_g",
+           "machine": benchutil.machine(load),
+           "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+           "runs": sorted(keep + runs, key=lambda r: (r["mode"], not r["fringe"], r["box / D"][1],
+                                                      r["D/dx"]))}
+    benchutil.write_json(RESULT, out)
+    print("wrote", os.path.normpath(RESULT))
+
+
+if __name__ == "__main__":
+    main()

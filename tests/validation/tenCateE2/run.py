@@ -1,0 +1,105 @@
+#!/usr/bin/env python3
+"""ten Cate et al. (2002), case E2: a sphere (D = 15 mm, rho_p = 1120 kg/m^3)
+released at rest with its centre 127.5 mm above the bottom wall settles onto
+it in silicone oil (rho_f = 965 kg/m^3, mu = 0.212 Pa s).  Reference
+u_inf = 0.060 m/s, Re = 4.1, u_max/u_inf = 0.953.  The paper's box
+(100 x 160 x 100 mm) is closed; ours has walls at the bottom and top and is
+periodic in x and z (the grid layer's only choice): the sphere sees images
+every 100 mm instead of walls 50 mm away.  A wider box shows that effect.
+SI units.  Writes tests/results/ten-cate-e2.json (merging runs of earlier
+invocations).
+
+    python3 tests/validation/tenCateE2/run.py [--cells 55] [--width 100]
+"""
+import argparse
+import json
+import math
+import os
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "coupled"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "lib"))
+import coupledcase as cc  # noqa: E402
+import foamcase as fc  # noqa: E402
+import benchutil  # noqa: E402
+
+D, RHO_P, RHO_F, MU = 0.015, 1120.0, 965.0, 0.212
+U_INF, UMAX_RATIO, RE_REF = 0.060, 0.953, 4.1
+HEIGHT, RELEASE, G = 0.160, 0.1275, 9.81
+RESULT = os.path.join(HERE, "..", "..", "results", "ten-cate-e2.json")
+
+
+def e2(nx, width=0.100, T=3.5, writes=100):
+    """nx cells across the 100 mm of the paper's box (a multiple of 5)."""
+    h = 0.100 / nx
+    n = (int(round(width / h)), int(round(HEIGHT / h)), int(round(width / h)))
+    L = (n[0] * h, n[1] * h, n[2] * h)
+    nu = MU / RHO_F
+    dt = 0.45 * h * h / (3 * nu)          # explicit viscous terms at Di 0.45
+    steps = writes * int(math.ceil(T / dt / writes))
+    case = cc.sphere_box("tenCateE2-%d-%g" % (nx, width * 1000), n, L,
+                         [(L[0] / 2, RELEASE, L[2] / 2, D)], nu, RHO_P, RHO_F, (0, -G, 0),
+                         steps, dt, steps // writes, patches=fc.channel_patches())
+    wall = cc.run(case)
+    cc.prune_fields(case)
+    rows = [(t, x[0][1], U[0][1]) for t, x, U, _ in cc.history(case)]
+    umax = max(-r[2] for r in rows)
+    tmax = next(r[0] for r in rows if -r[2] == umax)
+    gaps = [(r[0], (r[1] - D / 2) / D, r[2]) for r in rows]
+    gap_min = min(g[1] for g in gaps)
+    t_contact = next((g[0] for g in gaps if g[1] <= 1.0 / (D / h) + 1e-12), None)
+    rebound = max([g[2] for g in gaps if t_contact is not None and g[0] >= t_contact] or [0.0])
+    return {"cells across 100 mm": nx, "D/dx": D / h, "box [m]": list(L), "cells": cc.cells(n),
+            "steps": steps, "deltaT [s]": dt, "wall time [s]": wall, "cores": 1,
+            "u_max [m/s]": umax, "time of u_max [s]": tmax,
+            "u_max/u_inf": umax / U_INF, "relative error of u_max/u_inf": umax / U_INF / UMAX_RATIO - 1,
+            "Re at u_max": RHO_F * umax * D / MU,
+            "smallest gap / D": gap_min,
+            "time the gap reached one grid spacing (Delta_c) [s]": t_contact,
+            "largest upward velocity after that [m/s]": rebound,
+            "final gap / D": gaps[-1][1], "final velocity [m/s]": gaps[-1][2],
+            "gap / D and velocity [m/s] against time [s]": gaps, "case": case}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--cells", default="55")
+    ap.add_argument("--width", default="100", help="box width in x and z [mm]")
+    ap.add_argument("--time", type=float, default=3.5)
+    a = ap.parse_args()
+    load = os.getloadavg()
+    runs = []
+    for width in [float(w) / 1000 for w in a.width.split(",")]:
+        for nx in [int(c) for c in a.cells.split(",")]:
+            r = e2(nx, width, a.time)
+            runs.append(r)
+            print("D/dx %.2f, box %g mm: u_max %.4f m/s, u_max/u_inf %.3f (ref %.3f, %+.1f%%), "
+                  "smallest gap %.3f D, rebound %.2g m/s, %.0f s"
+                  % (r["D/dx"], 1000 * r["box [m]"][0], r["u_max [m/s]"], r["u_max/u_inf"],
+                     UMAX_RATIO, 100 * r["relative error of u_max/u_inf"], r["smallest gap / D"],
+                     r["largest upward velocity after that [m/s]"], r["wall time [s]"]), flush=True)
+    old = json.load(open(RESULT))["runs"] if os.path.exists(RESULT) else []
+    keep = [r for r in old if not any(abs(r["D/dx"] - n["D/dx"]) < 1e-9
+                                      and r["box [m]"] == n["box [m]"] for n in runs)]
+    out = {"name": "ten-cate-e2",
+           "what": "sphere settling from rest onto the bottom wall (ten Cate et al. 2002, E2): "
+                   "velocity against time, u_max/u_inf, the approach and the contact; walls at "
+                   "the bottom and top, periodic in x and z (the paper's box is closed)",
+           "reference": "ten Cate et al. (2002) E2: u_inf = 0.060 m/s, Re = 4.1, u_max/u_inf = "
+                        "0.953 (validation-data.md, as transcribed in FeatFloWer's tc-ref README)",
+           "command": "python3 tests/validation/tenCateE2/run.py --cells %s --width %s --time %g"
+                      % (a.cells, a.width, a.time),
+           "settings": "mode coupled, SI units, kernel roma3, nPasses 2, retraction 0.3, "
+                       "explicit viscous terms at Di 0.45, cartesian operators, contacts of the "
+                       "paper (Delta_c = dx, k_n = 17000 W/D, eps_d 0.3, mu_c 0.4), nSubSteps auto",
+           "machine": benchutil.machine(load),
+           "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+           "runs": sorted(keep + runs, key=lambda r: (r["box [m]"][0], r["D/dx"]))}
+    benchutil.write_json(RESULT, out)
+    print("wrote", os.path.normpath(RESULT))
+
+
+if __name__ == "__main__":
+    main()
