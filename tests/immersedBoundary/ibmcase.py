@@ -240,3 +240,22 @@ def inner_velocity(case, time_name, n, L, u_b=1.0):
                         inside[(i % n[0]) + n[0] * (j + n[1] * (k % n[2]))] = True
     mags = [math.sqrt(sum(c * c for c in U[c_])) for c_ in range(len(U)) if inside[c_]]
     return sum(mags) / len(mags) / u_b, max(mags) / u_b, len(mags)
+
+
+def free_particles_dict(rhoP=2.0, rhoF=1.0, g=(0.0, -1.0, 0.0), nSubSteps="auto", extra=""):
+    """A cloud of free spheres (the coupled mode moves them): linear
+    spring-dashpot contacts at the paper's parameters."""
+    return """rhoP %r; rhoF %r; g (%r %r %r); buoyancy yes; nSubSteps %s;
+%s
+contactModel linearSpringDashpot;
+linearSpringDashpotCoeffs { knByWeight 17000; epsD 0.3; muC 0.4; }
+initialParticles { type file; fileCoeffs { file "constant/particles.dat"; } }
+""" % ((rhoP, rhoF) + tuple(g) + (nSubSteps, extra))
+
+
+def cloud_state(case, time_name):
+    """{id: (centre, U, omega, hydroForce)} of the cloud at a time."""
+    ids = read_cloud_field(case, time_name, "id")
+    fields = [read_cloud_field(case, time_name, f)
+              for f in ("centre", "U", "omega", "hydroForce")]
+    return {i: tuple(f[k] for f in fields) for k, i in enumerate(ids)}

@@ -15,8 +15,12 @@ L = (2.0, 2.0, 2.0)
 GOOD = {"active": "yes", "cloud": "particles", "kernel": "roma3", "nPasses": "2",
         "retraction": "0.3"}
 
+SPHERE = [(1.0, 1.0, 1.0, 0.5)]
+
 # name: (immersedBoundaryProperties entries changed (None: removed), the
-#        particlesProperties motion, mesh cells, words the error must hold)
+#        particlesProperties motion, mesh cells, words the error must hold,
+#        optional: {file: text} written into the case, the spheres, the
+#        fluid density (particle density 2))
 CASES = {
     "kernelName": ({"kernel": "roma4"}, None, None,
                    ["immersedBoundaryProperties", "kernel", "roma4", "roma3", "peskin4"]),
@@ -28,8 +32,29 @@ CASES = {
                        ["immersedBoundaryProperties", "nPass"]),
     "activeMissing": ({"active": None}, None, None,
                       ["immersedBoundaryProperties", "active"]),
-    "freeParticles": ({}, "", None,
-                      ["free to move", "holdAll", "prescribedMotion", "particlesProperties"]),
+    "densityRatioLow": ({}, "", None,
+                        ["density ratio", "rhoP", "rhoF", "particlesProperties", "0.3"],
+                        {}, SPHERE, 10.0),
+    "virtualMassLarge": ({"virtualMass": "5"}, "", None,
+                         ["immersedBoundaryProperties", "virtualMass", "[0, 4]"]),
+    "volumeSamplesZero": ({"volumeSamples": "0"}, "", None,
+                          ["immersedBoundaryProperties", "volumeSamples", "[1, 16]"]),
+    "modeUnknown": ({}, "", None,
+                    ["couplingProperties", "mode", "coupledd", "fluid", "dem", "fixedBed",
+                     "coupled"],
+                    {"constant/couplingProperties": "mode coupledd;\n"}),
+    "modeNeedsForcing": ({"active": "no"}, "", None,
+                         ["couplingProperties", "fixedBed", "immersedBoundaryProperties",
+                          "active yes"],
+                         {"constant/couplingProperties": "mode fixedBed;\n"}),
+    "modeKeywordUnknown": ({}, "", None, ["couplingProperties", "modes"],
+                           {"constant/couplingProperties": "mode coupled; modes dem;\n"}),
+    "spheresOverlap": ({}, "", None, ["overlap", "force range"],
+                       {"constant/couplingProperties": "mode coupled;\n"},
+                       [(1.0, 1.0, 1.0, 0.5), (1.3, 1.0, 1.0, 0.5)]),
+    "sphereOutside": ({}, "", None, ["outside", "domain"],
+                      {"constant/couplingProperties": "mode coupled;\n"},
+                      [(1.0, 2.5, 1.0, 0.5)]),
     "motionOmegaMissing": ({}, "prescribedMotion { U (1 0 0); }", None,
                            ["prescribedMotion", "omega"]),
     "nonCubicCells": ({}, None, (16, 16, 20), ["cubic", "spacing"]),
@@ -38,13 +63,20 @@ CASES = {
 
 def main():
     chk = fc.Check("ibm bad input")
-    for name, (change, motion, cells, words) in CASES.items():
+    for name, spec in CASES.items():
+        change, motion, cells, words = spec[:4]
+        files, spheres, rhoF = (tuple(spec[4:]) + ({}, SPHERE, 1.0)[len(spec) - 4:])
         entries = dict(GOOD)
         entries.update(change)
         ibm = "".join("%s %s;\n" % (k, v) for k, v in entries.items() if v is not None)
         case = ic.sphere_case("ibmBad-%02d" % list(CASES).index(name), cells or n, L,
-                              [(1.0, 1.0, 1.0, 0.5)], 0.01, 1.0, 0.05, 0.01, ibm=ibm,
+                              spheres, 0.01, 1.0, 0.05, 0.01, ibm=ibm,
                               motion="holdAll yes;" if motion is None else motion)
+        if rhoF != 1.0:
+            fc.write(case, "constant/particlesProperties",
+                     ic.particles_dict(motion or "", rhoF=rhoF))
+        for path, text in files.items():
+            fc.write(case, path, text)
         before = fc.tree(case, skip=("log.ibmDemFoam",))
         proc = fc.run(case, ["ibmDemFoam"], "ibmDemFoam", check=False)
         err = fc.fatal_error(proc.stdout)

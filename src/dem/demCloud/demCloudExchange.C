@@ -838,6 +838,8 @@ void Foam::demCloud::rebuild()
     }
     migrate();
     sortSpatially();
+    // Particles arriving bring their external forces
+    setExternal();
     selectGhosts();
     updateGhosts();
     buildLists();

@@ -2,6 +2,7 @@
 #include "checkedInput.H"
 #include "lowStorageRK3.H"
 #include "clockTime.H"
+#include "IOmanip.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -244,7 +245,8 @@ void Foam::immersedBoundary::attach(const demCloud& cloud)
     if (ratio < minDensityRatio)
     {
         FatalErrorInFunction
-            << "The density ratio rhoP/rhoF = " << ratio << " of the "
+            << setprecision(6) << "The density ratio rhoP/rhoF = " << ratio
+            << " of the "
             << nFree << " free particles of cloud " << cloud.name()
             << " (keywords rhoP and rhoF in constant/" << cloud.name()
             << "Properties) is below " << minDensityRatio << ", the lowest"
