@@ -16,14 +16,23 @@ cancel; neither run writes fields.  Each repetition gives one such estimate
 and the median over the repetitions is reported.  The runs are interleaved
 (repetition, ranks, solver) so that a disturbance spreads over both solvers.
 
+With --operators cartesian, ibmDemFoam runs with Crank-Nicolson viscous terms
+("ibmDemFoam") and, as the case's diffusion number nu dt sum(1/h^2) = 0.31 is
+below the explicit scheme's bound 0.6, with explicit ones ("ibmDemFoam
+explicit": 3 direct solves per step instead of 12); the solver's own timing
+of the stage sections is recorded as well.
+
 Usage (after '. etc/bashrc', on an otherwise idle machine):
     python3 tests/benchmarks/fluid_baseline.py          # full: 128x64x64,
         # 1 and 2 ranks, 3 repetitions -> tests/results/fluid-baseline.json
+    python3 tests/benchmarks/fluid_baseline.py --operators cartesian
+        # the same -> tests/results/fluid-step.json
     python3 tests/benchmarks/fluid_baseline.py --quick  # 32x16x16, < 1 min
         # -> tests/work/benchmarks/fluid-baseline-quick.json
     python3 tests/benchmarks/fluid_baseline.py --setup-check
         # full mesh, 1 rank, 2 steps per solver: catches memory/setup problems
-Other options (--steps, --short-steps, --reps, --ranks, --output) override the
+Other options (--steps, --short-steps, --reps, --ranks, --output, --viscous,
+--decomposition) override the
 configuration; any run that is not the full configuration writes its JSON
 under tests/work/benchmarks/ only.  Work folders: tests/work/benchmarks/.
 """
@@ -54,8 +63,24 @@ NU = 0.01                           # Re_b = Ub h / nu = 100
 DT = 0.01                           # fixed; Co ~ 0.55 on the full mesh
 P_TOL = 1e-6                        # GAMG, normalised residual, relTol 0
 U_TOL = 1e-8                        # velocity solvers, relTol 0
-SOLVERS = ("ibmDemFoam", "pimpleFoam")
+SOLVERS = ("ibmDemFoam", "pimpleFoam")   # --viscous both adds "ibmDemFoam explicit"
 BASELINE = "pimpleFoam"
+DECOMPOSITION = "x"                 # --decomposition: simple (n 1 1) or (1 n 1)
+MAX_DI = 0.6                        # explicit viscous stability bound (ibmDemFoam.C)
+
+
+def binary(variant):
+    """The solver of a variant ("ibmDemFoam explicit" -> ibmDemFoam)."""
+    return variant.split()[0]
+
+
+def viscous(variant):
+    return "explicit" if variant.endswith(" explicit") else "crankNicolson"
+
+
+def diffusion_number(n):
+    """nu dt sum 1/h^2 of the benchmark grid."""
+    return NU * DT * sum((n[d] / DOMAIN[d]) ** 2 for d in range(3))
 
 FULL = {"n": (128, 64, 64), "steps": 20, "short_steps": 2, "reps": 3, "ranks": (1, 2)}
 QUICK = {"n": (32, 16, 16), "steps": 20, "short_steps": 2, "reps": 3, "ranks": (1, 2)}
@@ -73,14 +98,14 @@ IBM_P_SOLVER = "GAMG"               # --p-solver FFT: generic path with the FFT 
 IBM_OPERATORS = "generic"           # --operators cartesian: the fluid-step benchmark
 
 
-def ibm_fv_solution():
+def ibm_fv_solution(scheme="crankNicolson"):
     return """solvers
 {
     p { %s }
     U { solver PCG; preconditioner DIC; tolerance %r; relTol 0; }
 }
-RK3 { viscousScheme crankNicolson; operators %s; pRefCell 0; pRefValue 0; }
-""" % (IBM_P_SOLVERS[IBM_P_SOLVER], U_TOL, IBM_OPERATORS)
+RK3 { viscousScheme %s; operators %s; pRefCell 0; pRefValue 0; }
+""" % (IBM_P_SOLVERS[IBM_P_SOLVER], U_TOL, scheme, IBM_OPERATORS)
 
 PIMPLE_FV_SOLUTION = """solvers
 {
@@ -173,7 +198,8 @@ def initial_velocity(n):
     return "nonuniform List<vector>\n%d\n(\n%s\n)" % (len(out), "\n".join(out))
 
 
-def control_dict(solver, steps):
+def control_dict(variant, steps):
+    solver = binary(variant)
     return """application %s;
 startFrom startTime; startTime 0; stopAt endTime; endTime %r;
 deltaT %r; adjustTimeStep no; maxCo 1;
@@ -187,17 +213,18 @@ progressInterval 100000000;
 
 
 def decompose_dict(ranks):
+    n = (ranks, 1, 1) if DECOMPOSITION == "x" else (1, ranks, 1)
     return """numberOfSubdomains %d;
 method simple;
-simpleCoeffs { n (%d 1 1); delta 0.001; }
-""" % (ranks, ranks)
+simpleCoeffs { n (%d %d %d); delta 0.001; }
+""" % ((ranks,) + n)
 
 
-def prepare_solver(case, solver):
+def prepare_solver(case, variant):
     """The solver's own system and constant files."""
-    if solver == "ibmDemFoam":
+    if binary(variant) == "ibmDemFoam":
         fc.write(case, "system/fvSchemes", fc.FV_SCHEMES)
-        fc.write(case, "system/fvSolution", ibm_fv_solution())
+        fc.write(case, "system/fvSolution", ibm_fv_solution(viscous(variant)))
         fc.write(case, "constant/transportProperties",
                  "nu [0 2 -1 0 0 0 0] %r;\n" % NU)
         fc.write(case, "constant/drivingForceProperties",
@@ -234,7 +261,7 @@ def prepare(tag, n, ranks_list):
     cases = {}
     for solver in SOLVERS:
         for ranks in ranks_list:
-            case = os.path.join(root, "%s-np%d" % (solver, ranks))
+            case = os.path.join(root, "%s-np%d" % (solver.replace(" ", "-"), ranks))
             shutil.copytree(os.path.join(base, "constant"), os.path.join(case, "constant"))
             shutil.copytree(os.path.join(base, "0"), os.path.join(case, "0"))
             fc.write(case, "system/controlDict", control_dict(solver, 1))
@@ -263,7 +290,7 @@ def poiseuille_accuracy(root, n):
     U0 = fc.vector_list([(u, 0, 0) for u in exact])
     out = {}
     for solver in SOLVERS:
-        case = os.path.join(root, "poiseuille-" + solver)
+        case = os.path.join(root, "poiseuille-" + solver.replace(" ", "-"))
         fc.write(case, "system/blockMeshDict", fc.block_mesh_dict(nc, Lc, patches))
         prepare_solver(case, solver)
         steps = int(round(ACC_T / DT))
@@ -280,7 +307,7 @@ def poiseuille_accuracy(root, n):
                        "steps": steps, "wall": fig(wall, "s")}
         print("  Poiseuille accuracy %-10s 4x%dx4, %d steps of %g: L2 error %.4e"
               % (solver, n[1], steps, DT, err), flush=True)
-    e = [out[s]["L2 error of u"]["value"] for s in SOLVERS]
+    e = [out[s]["L2 error of u"]["value"] for s in ("ibmDemFoam", BASELINE)]
     out["relative difference of the errors"] = fig(abs(e[0] - e[1]) / e[1], "1")
     return out
 
@@ -290,13 +317,37 @@ def poiseuille_accuracy(root, n):
 
 SOLVE_RE = re.compile(r"^(\w+):\s+Solving for (\w+), Initial residual = (\S+), "
                       r"Final residual = (\S+), No Iterations (\d+)", re.M)
+SECTION_RE = re.compile(r"^    ([A-Za-z][A-Za-z -]+): (\S+) s \(\d+%\)$", re.M)
 
 
-def timed_run(case, solver, ranks, steps, label, control=None):
-    """Run solver for steps from time 0; return (wall seconds, log path)."""
+def section_times(log):
+    """ibmDemFoam's own wall time per step of each part of the stages."""
+    with open(log) as f:
+        text = f.read()
+    part = text[text.rfind("Timing of the time steps"):]
+    return {name: fig(float(v), "s per step") for name, v in SECTION_RE.findall(part)}
+
+
+def timed_run(case, solver, ranks, steps, label, control=None, retries=3):
+    """Run solver for steps from time 0; return (wall seconds, log path).
+    A run that finds a library half-written (another process rebuilding it
+    on this shared machine) is retried after a minute."""
+    for attempt in range(retries + 1):
+        try:
+            return timed_run_once(case, solver, ranks, steps, label, control)
+        except fc.RunError as e:
+            if attempt == retries or not re.search(
+                    r"error while loading shared libraries|undefined symbol", str(e)):
+                raise
+            print("  (library being rebuilt: retrying in 60 s)", flush=True)
+            time.sleep(60)
+
+
+def timed_run_once(case, solver, ranks, steps, label, control=None):
     fc.write(case, "system/controlDict", control or control_dict(solver, steps))
     shutil.rmtree(os.path.join(case, "postProcessing"), ignore_errors=True)
-    cmd = [solver] if ranks == 1 else ["mpirun", "-np", str(ranks), solver, "-parallel"]
+    exe = binary(solver)
+    cmd = [exe] if ranks == 1 else ["mpirun", "-np", str(ranks), exe, "-parallel"]
     log = os.path.join(case, "log.%s" % label)
     env = dict(os.environ, PWD=os.path.abspath(case))
     with open(log, "w") as f:
@@ -326,7 +377,7 @@ def log_summary(case, solver, log, steps):
         out["%s solves per step" % field] = {"value": len(its) / steps, "unit": "1"}
         out["%s mean iterations per solve" % field] = {
             "value": round(sum(its) / len(its), 3), "unit": "1"}
-    if solver == "pimpleFoam":
+    if binary(solver) == "pimpleFoam":
         g = re.findall(r"uncorrected Ubar = (\S+), pressure gradient = (\S+)", text)
         gradP, ubulk = float(g[-1][1]), float(g[-1][0].rstrip(","))
     else:
@@ -364,10 +415,19 @@ def main():
                     help="ibmDemFoam's Poisson solver (generic operators)")
     ap.add_argument("--operators", choices=("generic", "cartesian"), default="generic",
                     help="ibmDemFoam's stage operators; cartesian writes fluid-step.json")
+    ap.add_argument("--viscous", choices=("crankNicolson", "both"), default="both",
+                    help="ibmDemFoam's viscous scheme: both adds the explicit scheme "
+                         "as 'ibmDemFoam explicit' (the case's diffusion number allows it)")
+    ap.add_argument("--decomposition", choices=("x", "y"), default="x",
+                    help="simple (n 1 1) or (1 n 1) for n ranks")
     args = ap.parse_args()
-    global IBM_P_SOLVER, IBM_OPERATORS
+    global IBM_P_SOLVER, IBM_OPERATORS, SOLVERS, DECOMPOSITION
     IBM_P_SOLVER = args.p_solver
     IBM_OPERATORS = args.operators
+    DECOMPOSITION = args.decomposition
+    if args.viscous == "both":
+        SOLVERS = ("ibmDemFoam", "ibmDemFoam explicit", "pimpleFoam")
+        SETTINGS["ibmDemFoam explicit"] = {}
     if IBM_OPERATORS == "cartesian":
         IBM_P_SOLVER = "FFT"
         SETTINGS["ibmDemFoam"]["operators"] = (
@@ -377,6 +437,11 @@ def main():
     SETTINGS["ibmDemFoam"]["p"] = (
         "FFT (direct), tolerance %g reported against" % P_TOL if IBM_P_SOLVER == "FFT"
         else SETTINGS["ibmDemFoam"]["p"])
+    if "ibmDemFoam explicit" in SETTINGS:
+        ex = SETTINGS["ibmDemFoam explicit"] = dict(SETTINGS["ibmDemFoam"])
+        ex["algorithm"] = ex["algorithm"].replace("Crank-Nicolson viscous terms",
+                                                  "explicit viscous terms (RK3 weights)")
+        ex["U"] = "none: u* is explicit (1 Poisson solve per stage, 3 per step)"
 
     cfg = dict(QUICK if args.quick else SETUP_CHECK if args.setup_check else FULL)
     for key in ("steps", "short_steps", "reps", "ranks"):
@@ -384,14 +449,14 @@ def main():
             cfg[key] = tuple(args.ranks) if key == "ranks" else getattr(args, key)
     if not 0 <= cfg["short_steps"] < cfg["steps"]:
         ap.error("need 0 <= --short-steps < --steps")
-    full = cfg == FULL
+    full = cfg == FULL and DECOMPOSITION == "x" and args.viscous == "both"
     name = "fluid-step" if IBM_OPERATORS == "cartesian" else "fluid-baseline"
     tag = (name if full else name + "-quick" if cfg == QUICK
            else name + "-setup-check" if cfg == SETUP_CHECK
            else name + "-custom")
     output = args.output or (os.path.join(RESULTS, tag + ".json") if full
                              else os.path.join(BENCH_WORK, tag + ".json"))
-    for tool in SOLVERS + ("blockMesh", "decomposePar", "mpirun"):
+    for tool in tuple(map(binary, SOLVERS)) + ("blockMesh", "decomposePar", "mpirun"):
         if shutil.which(tool) is None:
             sys.exit("%s not on PATH: run '. etc/bashrc' first" % tool)
 
@@ -407,7 +472,7 @@ def main():
     root, cases = prepare(tag, n, ranks_list)
     accuracy = poiseuille_accuracy(root, n)
 
-    runs, per_step, summaries = [], {}, {}
+    runs, per_step, summaries, sections = [], {}, {}, {}
     for rep in range(1, reps + 1):
         for ranks in ranks_list:
             for solver in SOLVERS:
@@ -421,6 +486,8 @@ def main():
                              "long run": {"steps": steps, "wall": fig(w_long, "s")},
                              "time per step": fig(est, "s")})
                 summaries[(solver, ranks)] = log_summary(case, solver, log, steps)
+                if binary(solver) == "ibmDemFoam":
+                    sections.setdefault((solver, ranks), []).append(section_times(log))
                 print("  rep %d  %-10s %d rank%s  %6.2f s (%d steps) - %6.2f s (%d steps)"
                       "  -> %.4f s/step" % (rep, solver, ranks, "s" if ranks > 1 else " ",
                                             w_long, steps, w_short, short, est), flush=True)
@@ -438,12 +505,23 @@ def main():
             "per repetition time per step": fig(ests, "s"),
             "log summary (last long run)": summaries[(solver, ranks)],
         }
+        if (solver, ranks) in sections:
+            reps_ = sections[(solver, ranks)]
+            results[solver]["%d ranks" % ranks][
+                "stage sections (solver's own timing, median over the long runs)"] = {
+                k: fig(statistics.median(r[k]["value"] for r in reps_), "s per step")
+                for k in reps_[0]}
     ratios = {}
     for ranks in ranks_list:
         tb = results[BASELINE]["%d ranks" % ranks]["time per step"]["value"]
-        ti = results["ibmDemFoam"]["%d ranks" % ranks]["time per step"]["value"]
-        ratios["%d ranks" % ranks] = fig(tb / ti, "1 (pimpleFoam time / ibmDemFoam time; "
-                                                 "> 1: ibmDemFoam faster)")
+        for solver in SOLVERS:
+            if solver == BASELINE:
+                continue
+            ti = results[solver]["%d ranks" % ranks]["time per step"]["value"]
+            key = "%d ranks" % ranks if solver == "ibmDemFoam" else "%d ranks, %s" % (
+                ranks, solver)
+            ratios[key] = fig(tb / ti, "1 (pimpleFoam time / %s time; > 1: ibmDemFoam "
+                                       "faster)" % solver)
     speedup = {}
     if len(ranks_list) > 1:
         r0, r1 = ranks_list[0], ranks_list[-1]
@@ -461,7 +539,7 @@ def main():
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "machine": machine(load_before),
         "project commit": git_commit(),
-        "solver binaries": {s: shutil.which(s) for s in SOLVERS},
+        "solver binaries": {s: shutil.which(binary(s)) for s in SOLVERS},
         "OpenFOAM": "Debian's OpenFOAM v1912 packages (pimpleFoam, blockMesh, "
                     "decomposePar); ibmDemFoam built against them with wmake",
         "case": {
@@ -474,10 +552,13 @@ def main():
             "bulk Reynolds number Ub h / nu": fig(UB * H / NU, "1"),
             "deltaT": fig(DT, "s"), "adjustTimeStep": False,
             "initial field": " ".join(initial_velocity.__doc__.split()),
+            "diffusion number nu dt sum(1/h^2)": fig(diffusion_number(n), "1"),
+            "explicit viscous stability bound on it": fig(MAX_DI, "1"),
             "steps of long runs": steps, "steps of short runs": short,
             "simulated time of long runs": fig(steps * DT, "s"),
-            "decomposition": "decomposePar simple (n 1 1) for n ranks; 1 rank: serial "
-                             "run without mpirun",
+            "decomposition": "decomposePar simple %s for n ranks; 1 rank: serial "
+                             "run without mpirun" % ("(n 1 1)" if DECOMPOSITION == "x"
+                                                     else "(1 n 1)"),
             "writing": "no fields written during the timed runs",
         },
         "solvers": SETTINGS,
@@ -511,9 +592,8 @@ def main():
                 solver, ranks, r["time per step"]["value"],
                 r["time per cell-step (ns)"]["value"],
                 r["rank-time per cell-step (ns)"]["value"]))
-    for ranks in ranks_list:
-        print("pimpleFoam/ibmDemFoam at %d rank%s: %.3f" % (
-            ranks, "s" if ranks > 1 else "", ratios["%d ranks" % ranks]["value"]))
+    for key, r in ratios.items():
+        print("pimpleFoam/ibmDemFoam at %s: %.3f" % (key, r["value"]))
     for solver, s in speedup.items():
         print("speed-up %s %s: %.3f" % (solver, s["ranks"], s["speed-up"]["value"]))
     print("written %s (%.0f s)" % (os.path.relpath(output, fc.PROJECT),
