@@ -93,6 +93,11 @@ const wordList sectionNames
     "particle equations", "DEM"
 });
 scalarList sectionTime(sectionNames.size(), Zero);
+// The parts the mode solves, for the report
+boolList sectionSolved(sectionNames.size(), coupling.fluid());
+sectionSolved[5] = forcing;
+sectionSolved[6] = immersed;
+sectionSolved[7] = coupling.particles();
 clockTime sectionClock;
 auto section = [&](const label i)
 {

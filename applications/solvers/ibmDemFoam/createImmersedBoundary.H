@@ -28,5 +28,11 @@ fringeRegion fringe(mesh);
 vectorField uTilde;
 const bool forcing = immersed || fringe.active();
 
-// Mode dem takes no fluid stages
+// Mode dem takes no fluid stages and writes no fluid fields
 const label nFluidStages = coupling.fluid() ? lowStorageRK3::nStages : 0;
+if (!coupling.fluid())
+{
+    U.writeOpt() = IOobject::NO_WRITE;
+    p.writeOpt() = IOobject::NO_WRITE;
+    phi.writeOpt() = IOobject::NO_WRITE;
+}

@@ -5,6 +5,10 @@
     Info<< nl << "Timing of the time steps (wall clock, per step):" << nl;
     forAll(sectionNames, i)
     {
+        if (!sectionSolved[i])
+        {
+            continue;
+        }
         Info<< "    " << sectionNames[i].c_str() << ": "
             << sectionTime[i]/nSteps << " s ("
             << label(100*sectionTime[i]/total + 0.5) << "%)" << nl;
