@@ -259,3 +259,26 @@ def cloud_state(case, time_name):
     fields = [read_cloud_field(case, time_name, f)
               for f in ("centre", "U", "omega", "hydroForce")]
     return {i: tuple(f[k] for f in fields) for k, i in enumerate(ids)}
+
+
+STEP_PARTS = ("explicit terms", "momentum solve", "flux and divergence", "Poisson solve",
+              "corrections", "immersed-boundary forcing", "particle equations", "DEM")
+
+
+def step_parts(case, log="ibmDemFoam"):
+    """The step time by part [s per step] of the run's timing report, and
+    the wall time per cell-step [ns]."""
+    text = open(os.path.join(case, "log." + log)).read()
+    text = text[text.rindex("Timing of the time steps"):]
+    parts = {p: float(m.group(1)) for p in STEP_PARTS
+             for m in [re.search(r"    %s: (\S+) s" % re.escape(p), text)] if m}
+    return parts, float(re.search(r"per cell-step: (\S+) ns", text).group(1))
+
+
+def release_bed(case):
+    """Free the bed of fixed_bed_case: the coupled mode, no holdAll."""
+    path = os.path.join(case, "constant", "particlesProperties")
+    props = open(path).read().replace(" holdAll yes;", "")
+    with open(path, "w") as f:
+        f.write(props)
+    fc.write(case, "constant/couplingProperties", "mode coupled;\n")

@@ -1,0 +1,78 @@
+#!/usr/bin/env python3
+"""Hard case of issue 12: the bed of tests/validation/fixedBed (188 spheres
+settled by demFoam at D/dx = 10, density ratio 2.5, the paper's contact
+parameters) released under the laminar closed-channel flow of LC1 (Re_b =
+700 over the fluid above the bed) in 64 x 174 x 64 cells: 1000 coupled steps
+at CFL 0.5 on one core.  Records: no blow-up, every particle kept, the flow
+rate held, the largest particle speed and overlap, how often the dashpot
+limiter acted, the step time by part.  Writes tests/results/released-bed.json.
+
+    python3 tests/validation/releasedBed/run.py [--steps N]
+"""
+import json
+import os
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "immersedBoundary"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "lib"))
+import ibmcase as ic  # noqa: E402
+import foamcase as fc  # noqa: E402
+import benchutil  # noqa: E402
+
+n = (64, 174, 64)
+
+
+def main():
+    steps = int(sys.argv[sys.argv.index("--steps") + 1]) if "--steps" in sys.argv else 1000
+    case, info, L = ic.fixed_bed_case("releasedBed-full", n, 1.0, 188, steps=steps)
+    ic.release_bed(case)
+    start = time.time()
+    fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
+    wall = time.time() - start
+    t = fc.latest_time(case)
+    U = fc.read_internal(case, t, "U")
+    umax = max(max(abs(c) for c in u) for u in U)
+    ub = [float(l.split()[4]) for l in open(os.path.join(
+        case, "postProcessing", "drivingForce", "0", "drivingForce.dat")) if l[0] != "#"]
+    S = ic.cloud_state(case, t)
+    x0 = ic.cloud_state(case, "0")
+    speeds = [max(abs(c) for c in s[1]) for s in S.values()]
+    moved = max(max(abs(a - b) for a, b in zip(S[i][0], x0[i][0])) for i in S)
+    overlap = max(fc.log_values(case, "ibmDemFoam", r"max overlap/Delta_c (\S+)"))
+    limited = fc.log_values(case, "ibmDemFoam", r"DEM dashpots: limited in (\d+) of")
+    contacts = fc.log_values(case, "ibmDemFoam", r"limited in \d+ of (\d+) contacts")
+    parts, ns = ic.step_parts(case)
+    total = sum(parts.values())
+    result = {
+        "name": "released-bed",
+        "what": "bed settled by demFoam, released (mode coupled) under the laminar channel "
+                "flow of LC1, D/dx = 10, closed channel, explicit viscous terms, CFL 0.5, "
+                "roma3, nPasses 2, retraction 0.3, virtualMass 1, nSubSteps auto",
+        "reference": "goals of issue 12: no blow-up over 1000 steps, every particle kept",
+        "command": "python3 tests/validation/releasedBed/run.py",
+        "machine": benchutil.machine(),
+        "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+        "grid": list(n), "steps": len(ub), "cores": 1, "wall time [s]": wall,
+        "bed": info,
+        "particles at the start": len(x0), "particles at the end": len(S),
+        "largest |u| of the fluid at the end / u_b": umax,
+        "largest deviation of the bulk velocity from its target (relative)":
+            max(abs(u / info["Ubar (whole box)"] - 1) for u in ub),
+        "largest particle velocity component at the end / u_b": max(speeds),
+        "largest displacement of a particle / D": moved,
+        "largest overlap / Delta_c over the run": overlap,
+        "contacts with dashpots limited, share over the run":
+            sum(limited) / max(1.0, sum(contacts)),
+        "wall time per cell-step [ns]": ns,
+        "step time by part [s]": parts,
+        "step time by part [%]": {k: 100 * v / total for k, v in parts.items()},
+    }
+    with open(os.path.join(HERE, "..", "..", "results", "released-bed.json"), "w") as f:
+        json.dump(result, f, indent=1)
+    print(json.dumps(result, indent=1))
+
+
+if __name__ == "__main__":
+    main()
