@@ -46,7 +46,7 @@ VARIANTS = ("ibmDemFoam", "ibmDemFoam explicit")
 CONFIGS = ((1, "x"), (2, "x"), (2, "y"))        # (ranks, decomposition)
 DT_128 = 0.01                                    # fluid_baseline's dt at h = 1/32
 FFT_RE = re.compile(r"poissonFFT: wall time per solve over (\d+) solves \(rank 0\):(.*)$", re.M)
-FFT_PART_RE = re.compile(r" ([a-z<> -]+?) (\S+) ms")
+FFT_PART_RE = re.compile(r"\s*([A-Za-z<> -]+?) ([0-9.e+-]+) ms")
 
 
 def fft_parts(log):

@@ -1,0 +1,213 @@
+#!/usr/bin/env python3
+"""Cost model (not a test) of the communication of the cartesian fluid step:
+bytes and messages per step per rank of poissonFFT's transposes and of the
+halo exchanges, as functions of the grid, the rank count and the processor
+boxes; calibrated and checked against tests/results/fluid-scaling.json
+(1 and 2 ranks), then projected to the paper's case TO1 (3072 x 384 x 768
+cells on 576 cores).
+
+Per direct solve (a Poisson solve, or a Helmholtz solve of one velocity
+component) poissonFFT moves the field twice each way:
+  boxes -> y-slabs: the part of the rank's box outside its own slab,
+      8 bytes per cell, one message per slab owner it overlaps;
+  slab spectrum -> columns: (Ny/P) Nz (Nx/2+1) complex values (16 bytes)
+      less the rank's own share, one message to every other rank;
+and back.  With P > Ny only Ny ranks own a plane (slabs of one plane).
+Per stage the halo exchanges are OpenFOAM's processor-patch updates:
+3 of U (3 components) and 1 each of psi and p, 8 bytes per patch face.
+A step is 3 stages; Crank-Nicolson: 4 solves per stage, explicit: 1.
+
+Time model of one exchange: t = c_local / beta_copy + c_sent / beta_net
++ messages * alpha, with c_local the bytes packed or copied locally.
+beta_copy comes from the 1-rank runs (only local copies), beta_net from the
+2-rank runs split in x, alpha from the cluster's figure below.  The check:
+the 2-rank runs split in y (no box -> slab traffic) and the other grid.
+
+Usage: python3 tests/benchmarks/fluid_costmodel.py   # -> tests/results/fluid-costmodel.json
+"""
+import argparse
+import datetime
+import json
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "lib"))
+from benchutil import PROJECT, fig, git_commit, write_json  # noqa: E402
+
+RESULTS = os.path.join(PROJECT, "tests", "results")
+SOLVES_PER_STEP = {"ibmDemFoam": 12, "ibmDemFoam explicit": 3}
+HALO_FIELDS_PER_STEP = 3 * (3 * 3 + 2)      # scalar fields exchanged, per step
+# TO1 and an assumed cluster (stated in the output)
+TO1 = {"cells": (3072, 384, 768), "ranks": 576, "boxes": (24, 1, 24)}
+CLUSTER = {"cores per node": 48, "injection bandwidth per node (GB/s)": 12.5,
+           "latency per message (s)": 2e-6,
+           "memory bandwidth per core relative to this machine's 1-core run": 0.5}
+
+
+def share(n, P, p):
+    return n * p // P
+
+
+def solve_traffic(n, P, boxes):
+    """Per rank, the busiest (a slab owner), one solve, both directions of both
+    moves: bytes sent or received (the larger), bytes copied locally (own part,
+    packing, unpacking), messages."""
+    Nx, Ny, Nz = n
+    px, py, pz = boxes
+    C = Nz * (Nx // 2 + 1)
+    cells = Nx * Ny * Nz / P
+    bx, by, bz = Nx / px, Ny / py, Nz / pz
+    planes = -(-Ny // P)                          # ceil: slab of the busiest owner
+    slab_owners = min(P, Ny)
+    own = min(planes, by) * bx * bz
+    box_send, box_recv = 8 * (cells - own), 8 * (planes * Nx * Nz - own)
+    box_msgs = max(-(-by // planes), px * pz * -(-planes // by)) - 1 if P > 1 else 0
+    spec = 16.0 * planes * C
+    cols = -(-C // P)
+    col_send = spec * (1 - 1 / P)
+    col_recv = 16.0 * Ny * cols * (1 - 1 / slab_owners) if P > 1 else 0.0
+    col_msgs = P - 1
+    box, col = max(box_send, box_recv), max(col_send, col_recv) if P > 1 else 0.0
+    local = 8 * cells + box_recv + (spec + col_recv if P > 1 else 0)
+    return {"bytes sent": 2 * (box + col), "bytes copied locally": 2 * local,
+            "messages": 2 * (box_msgs + col_msgs),
+            "box <-> slab bytes sent": 2 * box, "slab <-> column bytes sent": 2 * col}
+
+
+def halo_traffic(n, boxes):
+    """Per rank per step: bytes sent and messages of the halo exchanges."""
+    Nx, Ny, Nz = n
+    px, py, pz = boxes
+    bx, by, bz = Nx / px, Ny / py, Nz / pz
+    faces, msgs = 0.0, 0
+    # x and z periodic: two neighbours from 2 ranks on; y walls: one at 2
+    for p, area, sides in ((px, by * bz, 2), (py, bx * bz, 1 if py == 2 else 2),
+                           (pz, bx * by, 2)):
+        if p > 1:
+            faces += sides * area
+            msgs += sides
+    return {"bytes sent": HALO_FIELDS_PER_STEP * 8 * faces,
+            "messages": HALO_FIELDS_PER_STEP * msgs}
+
+
+def parts(entry):
+    p = entry["poissonFFT parts, rank 0 (last repetition)"]
+    return {k: v["value"] * 1e-3 for k, v in p.items() if isinstance(v, dict)}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--scaling", default=os.path.join(RESULTS, "fluid-scaling.json"),
+                    help="the measurements (default: tests/results/fluid-scaling.json)")
+    args = ap.parse_args()
+    with open(args.scaling) as f:
+        scaling = json.load(f)
+    official = os.path.abspath(args.scaling) == os.path.join(RESULTS, "fluid-scaling.json")
+    v = "ibmDemFoam"
+    # calibration on the first grid
+    g0 = scaling["grids"][0]
+    n0 = tuple(g0["cells"])
+    one = parts(g0["results"][v]["1 rank"])
+    two = parts(g0["results"][v]["2 ranks, split in x"])
+    t1 = solve_traffic(n0, 1, (1, 1, 1))
+    beta_copy = t1["bytes copied locally"] / one["boxes <-> slabs"]
+    t2 = solve_traffic(n0, 2, (2, 1, 1))
+    measured2 = two["boxes <-> slabs"] + two["slabs <-> columns"]
+    copy2 = t2["bytes copied locally"] / beta_copy
+    beta_net = t2["bytes sent"] / max(measured2 - copy2, 1e-9)
+    alpha_local = 0.0
+
+    def model(n, P, boxes):
+        t = solve_traffic(n, P, boxes)
+        return (t["bytes copied locally"] / beta_copy + t["bytes sent"] / beta_net
+                + t["messages"] * alpha_local)
+
+    checks = []
+    for g in scaling["grids"]:
+        n = tuple(g["cells"])
+        for label, P, boxes in (("1 rank", 1, (1, 1, 1)), ("2 ranks, split in x", 2, (2, 1, 1)),
+                                ("2 ranks, split in y", 2, (1, 2, 1))):
+            pm = parts(g["results"][v][label])
+            meas = pm.get("boxes <-> slabs", 0) + pm.get("slabs <-> columns", 0)
+            pred = model(n, P, boxes)
+            tr = solve_traffic(n, P, boxes)
+            checks.append({
+                "grid": list(n), "configuration": label,
+                "per solve": {k: fig(val, "bytes" if "bytes" in k else "1") for k, val in tr.items()},
+                "per step (Crank-Nicolson, 12 solves)": {
+                    "bytes sent": fig(12 * tr["bytes sent"], "bytes"),
+                    "messages": fig(12 * tr["messages"], "1"),
+                    "halo bytes sent": fig(halo_traffic(n, boxes)["bytes sent"], "bytes"),
+                    "halo messages": fig(halo_traffic(n, boxes)["messages"], "1")},
+                "exchange time per solve, model": fig(pred, "s"),
+                "exchange time per solve, measured (rank 0)": fig(meas, "s"),
+                "model / measured": fig(pred / meas if meas else None, "1"),
+                "used for calibration": g is g0 and label != "2 ranks, split in y",
+            })
+
+    # TO1: compute from this machine's 1-rank time per cell-step less its
+    # exchanges, scaled by the cluster's memory bandwidth per core
+    n, P, boxes = TO1["cells"], TO1["ranks"], TO1["boxes"]
+    cells = n[0] * n[1] * n[2]
+    big = scaling["grids"][-1]
+    proj = {}
+    for var, solves in SOLVES_PER_STEP.items():
+        r1 = big["results"][var]["1 rank"]
+        ns = r1["time per cell-step"]["value"]
+        pm = parts(r1)
+        nb = big["total cells"]
+        exch1 = solves * pm["boxes <-> slabs"] / nb * 1e9      # ns per cell-step
+        compute = (ns - exch1) * 1e-9 * cells / P / CLUSTER[
+            "memory bandwidth per core relative to this machine's 1-core run"]
+        tr = solve_traffic(n, P, boxes)
+        halo = halo_traffic(n, boxes)
+        node_share = CLUSTER["injection bandwidth per node (GB/s)"] * 1e9 / CLUSTER["cores per node"]
+        off_node = 1 - CLUSTER["cores per node"] / P
+        comm = (solves * tr["bytes sent"] * off_node / node_share
+                + solves * tr["bytes copied locally"] / beta_copy
+                + (solves * tr["messages"] + halo["messages"]) * CLUSTER["latency per message (s)"]
+                + halo["bytes sent"] / node_share)
+        proj[var] = {
+            "solves per step": solves,
+            "per rank per step: transpose bytes sent": fig(solves * tr["bytes sent"], "bytes"),
+            "per rank per step: transpose messages": fig(solves * tr["messages"], "1"),
+            "per rank per step: halo bytes sent": fig(halo["bytes sent"], "bytes"),
+            "per rank per step: halo messages": fig(halo["messages"], "1"),
+            "compute per step": fig(compute, "s"),
+            "communication per step": fig(comm, "s"),
+            "time per step": fig(compute + comm, "s"),
+            "communication share": fig(comm / (compute + comm), "1"),
+        }
+    report = {
+        "model": " ".join(__doc__.split("\n\n")[1].split()) + " " + " ".join(
+            __doc__.split("\n\n")[2].split()),
+        "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        "project commit": git_commit(),
+        "measurements": "%s of %s" % (os.path.relpath(args.scaling, PROJECT), scaling["date"]),
+        "calibration": {"beta_copy (local packing and copies)": fig(beta_copy / 1e9, "GB/s"),
+                        "beta_net (2 ranks, shared memory MPI)": fig(beta_net / 1e9, "GB/s")},
+        "checks against the measurements": checks,
+        "TO1 projection": {
+            "grid": list(n), "ranks": P, "processor boxes": list(boxes),
+            "assumed cluster": CLUSTER,
+            "note": "only %d of the %d ranks own a y-plane (slabs of one plane): the plane "
+                    "FFTs run on %d ranks" % (min(n[1], P), P, min(n[1], P)),
+            "results": proj,
+        },
+    }
+    write_json(os.path.join(RESULTS, "fluid-costmodel.json") if official else
+               os.path.join(PROJECT, "tests", "work", "benchmarks", "fluid-costmodel.json"),
+               report)
+    for c in checks:
+        print("%-12s %-22s model %.3f ms measured %.3f ms" % (
+            "x".join(map(str, c["grid"])), c["configuration"],
+            1e3 * c["exchange time per solve, model"]["value"],
+            1e3 * c["exchange time per solve, measured (rank 0)"]["value"]))
+    for var, p in proj.items():
+        print("TO1 %s: %.3f s/step, communication %.0f%%" % (
+            var, p["time per step"]["value"], 100 * p["communication share"]["value"]))
+
+
+if __name__ == "__main__":
+    main()
