@@ -87,7 +87,8 @@ def sphere_box(name, n, L, spheres, nu, rhoP, rhoF, g, steps, deltaT, writeEvery
 def run(case, np=1):
     """ibmDemFoam in case (niced); returns its wall time [s]."""
     start = time.time()
-    fc.run(case, ["nice", "-n", "10", "ibmDemFoam"] if np == 1 else ["ibmDemFoam"],
+    fc.run(case, ["nice", "-n", "10", "ibmDemFoam"] if np == 1 and os.nice(0) < 10
+           else ["ibmDemFoam"],
            "ibmDemFoam", np=np)
     return time.time() - start
 
