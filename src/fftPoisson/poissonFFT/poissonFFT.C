@@ -386,7 +386,8 @@ Foam::poissonFFT::poissonFFT(const fvMesh& mesh)
     Nz_(grid_.nCells().z()),
     Nxh_(Nx_/2 + 1),
     forward_(nullptr),
-    backward_(nullptr)
+    backward_(nullptr),
+    direct_(false)
 {
     for (const direction d : {vector::X, vector::Z})
     {
@@ -457,20 +458,41 @@ Foam::poissonFFT::poissonFFT(const fvMesh& mesh)
 
     indexBoxesSlabs();
 
+    // Direct: cell (i, j, k) of the box at i + Nx (j - J0 + nPlanes k)
+    const cartesianGrid::box& b = grid_.localBox();
+    direct_ =
+        nPlanes && b.size.x() == Nx_ && b.size.z() == Nz_
+     && b.start.y() == J0_ && b.size.y() == nPlanes;
+    for (label k = 0; direct_ && k < Nz_; ++k)
+    {
+        for (label j = J0_; direct_ && j < J1_; ++j)
+        {
+            for (label i = 0; direct_ && i < Nx_; ++i)
+            {
+                direct_ = grid_.cellLabel(labelVector(i, j, k))
+                    == i + Nx_*(j - J0_ + nPlanes*k);
+            }
+        }
+    }
+    reduce(direct_, andOp<bool>());     // all or none skip the collective moves
+
     if (nPlanes)
     {
+        // Planes of Nz rows of Nx: the rows Nx nPlanes apart in a direct box
         const int n[2] = {int(Nz_), int(Nx_)};
+        const int embed[2] = {int(Nz_), int(direct_ ? Nx_*nPlanes : Nx_)};
+        const int dist = direct_ ? Nx_ : Nz_*Nx_;
         double* in = slab_.data();
         fftw_complex* out = reinterpret_cast<fftw_complex*>(spectrum_.data());
         forward_ = fftw_plan_many_dft_r2c
         (
-            2, n, nPlanes, in, nullptr, 1, Nz_*Nx_,
+            2, n, nPlanes, in, embed, 1, dist,
             out, nullptr, 1, Nz_*Nxh_, FFTW_MEASURE
         );
         backward_ = fftw_plan_many_dft_c2r
         (
             2, n, nPlanes, out, nullptr, 1, Nz_*Nxh_,
-            in, nullptr, 1, Nz_*Nx_, FFTW_MEASURE
+            in, embed, 1, dist, FFTW_MEASURE
         );
     }
 }
@@ -512,9 +534,25 @@ void Foam::poissonFFT::solve
     partClock clock(debug);
     ++nSolves;
     x.setSize(b.size());
-    toSlabs(b);
-    clock.stop(pBoxSlab);
-    if (forward_) fftw_execute(forward_);
+    fftw_complex* spec = reinterpret_cast<fftw_complex*>(spectrum_.data());
+
+    // Direct: the plans run on b and x when FFTW's alignment of them is that
+    // of slab_ they were planned on, else on a plain copy in slab_
+    double* in = const_cast<double*>(b.cdata());
+    const int align = fftw_alignment_of(slab_.data());
+    const bool directIn = direct_ && fftw_alignment_of(in) == align;
+    const bool directOut = direct_ && fftw_alignment_of(x.data()) == align;
+    if (directIn)
+    {
+        fftw_execute_dft_r2c(forward_, in, spec);
+    }
+    else
+    {
+        if (direct_) std::copy(b.cbegin(), b.cend(), slab_.begin());
+        else toSlabs(b);
+        clock.stop(pBoxSlab);
+        if (forward_) fftw_execute(forward_);
+    }
     clock.stop(pFFT);
     const bool transpose = Pstream::nProcs() > 1;
     if (transpose) moveSlabsColumns(true);
@@ -523,10 +561,19 @@ void Foam::poissonFFT::solve
     clock.stop(pTridiag);
     if (transpose) moveSlabsColumns(false);
     clock.stop(pSlabCol);
-    if (backward_) fftw_execute(backward_);
-    clock.stop(pFFT);
-    fromSlabs(x);
-    clock.stop(pBoxSlab);
+    if (directOut)
+    {
+        fftw_execute_dft_c2r(backward_, spec, x.data());
+        clock.stop(pFFT);
+    }
+    else
+    {
+        if (backward_) fftw_execute(backward_);
+        clock.stop(pFFT);
+        if (direct_) std::copy(slab_.cbegin(), slab_.cend(), x.begin());
+        else fromSlabs(x);
+        clock.stop(pBoxSlab);
+    }
 }
 
 

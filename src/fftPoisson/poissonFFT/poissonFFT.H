@@ -99,6 +99,11 @@ class poissonFFT
         fftw_plan forward_;
         fftw_plan backward_;
 
+        //- The box is the slab, its cells in x-z plane order but for the
+        //  plane index: the plans read and write the cell fields in place
+        //  of slab_ (no box <-> slab moves)
+        bool direct_;
+
         //- Direction (0, 1, 2) of each internal face and of each patch
         labelList faceDir_;
         List<labelList> facesByDir_;
