@@ -32,7 +32,7 @@ void Foam::immersedBoundary::readDict()
     retraction_ =
         checkedInput::getOrDefault<scalar>(dict_, "retraction", 0.3, 0, 0.5);
     volumeSamples_ =
-        checkedInput::getOrDefault<label>(dict_, "volumeSamples", 4, 1, 16);
+        checkedInput::getOrDefault<label>(dict_, "volumeSamples", 8, 1, 16);
     virtualMass_ =
         checkedInput::getOrDefault<scalar>(dict_, "virtualMass", 1, 0, 4);
 }
@@ -159,7 +159,7 @@ Foam::immersedBoundary::immersedBoundary(const fvMesh& mesh)
     cloudName_("particles"),
     nPasses_(0),
     retraction_(0),
-    volumeSamples_(4),
+    volumeSamples_(8),
     virtualMass_(1),
     perStage_(false),
     h_(grid_.spacing().x()),
@@ -255,7 +255,7 @@ void Foam::immersedBoundary::attach(const demCloud& cloud)
     Info<< "Immersed boundaries: " << nFree << " free spheres (density"
         << " ratio " << ratio << ") move at every stage, with the fluid"
         << " inside them sampled at " << volumeSamples_ << "^3 points per"
-        << " cut cell" << nl << endl;
+        << " cell" << nl << endl;
 }
 
 

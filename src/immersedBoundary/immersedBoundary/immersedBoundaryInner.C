@@ -8,16 +8,39 @@ void Foam::immersedBoundary::findInnerCells()
     const label stride[3] = {1, bx.size.x(), bx.size.x()*bx.size.y()};
     const labelVector& nc = grid_.nCells();
     const point& o = grid_.origin();
-    const scalar h = h_, h3 = h*h*h;
+    const scalar h = h_;
     const label n = volumeSamples_;
-    // A cell whose centre is within half its diagonal of the surface may
-    // be cut by it
-    const scalar halfDiagonal = 0.5*std::sqrt(3.0)*h;
+    const scalar hs = h/n;
+    const scalar pointVolume = hs*hs*hs;
 
     innerStart_.setSize(bodies_.size() + 1);
     innerCell_.clear();
     innerVol_.clear();
     innerR_.clear();
+
+    // Local box index of a global cell index (periodic wrap); -1 if beyond
+    // a wall or outside this box
+    auto local = [&](const direction d, label i)
+    {
+        if (grid_.periodic(d))
+        {
+            i = ((i % nc[d]) + nc[d]) % nc[d];
+        }
+        const label li = i - bx.start[d];
+        return i >= 0 && i < nc[d] && li >= 0 && li < bx.size[d] ? li : -1;
+    };
+
+    // Per cell of a grid line along x: points inside, and their sum
+    // relative to the centre
+    DynamicList<label> count;
+    DynamicList<vector> sum;
+    DynamicList<label> fullRows;
+    DynamicList<vector> fullYZ;
+    auto floorDiv = [](const label a, const label b)
+    {
+        return a >= 0 ? a/b : -((-a + b - 1)/b);
+    };
+
     forAll(bodies_, bi)
     {
         const body& b = bodies_[bi];
@@ -33,100 +56,134 @@ void Foam::immersedBoundary::findInnerCells()
             lo[d] = label(std::floor((b.x[d] - R - o[d])/h));
             hi[d] = label(std::floor((b.x[d] + R - o[d])/h));
         }
-        // Local box index of a global cell index (periodic wrap); -1 if
-        // beyond a wall or outside this box
-        auto local = [&](const direction d, label i)
-        {
-            if (grid_.periodic(d))
-            {
-                i = ((i % nc[d]) + nc[d]) % nc[d];
-            }
-            const label li = i - bx.start[d];
-            return i >= 0 && i < nc[d] && li >= 0 && li < bx.size[d] ? li : -1;
-        };
+        const label nx = hi.x() - lo.x() + 1;
+        count.setSize(nx);
+        sum.setSize(nx);
+        fullRows.setSize(nx + 1);
+        fullYZ.setSize(nx + 1);
+
+        // The sub-sample points (n per cell and direction) inside the
+        // sphere: along each row of points in x they are those within the
+        // row's half-chord, found in closed form, then shared out to the
+        // row's cells
         for (label k = lo.z(); k <= hi.z(); ++k)
         {
             const label lk = local(2, k);
             for (label j = lo.y(); j <= hi.y() && lk >= 0; ++j)
             {
                 const label lj = local(1, j);
-                for (label i = lo.x(); i <= hi.x() && lj >= 0; ++i)
+                if (lj < 0)
                 {
-                    const label li = local(0, i);
-                    if (li < 0)
+                    continue;
+                }
+                count = 0;
+                sum = Zero;
+                fullRows = 0;
+                fullYZ = Zero;
+                for (label c = 0; c < n; ++c)
+                {
+                    const scalar rz = o.z() + (k*n + c + 0.5)*hs - b.x.z();
+                    for (label a = 0; a < n; ++a)
                     {
-                        continue;
-                    }
-                    const vector r
-                    (
-                        o.x() + (i + 0.5)*h - b.x.x(),
-                        o.y() + (j + 0.5)*h - b.x.y(),
-                        o.z() + (k + 0.5)*h - b.x.z()
-                    );
-                    const scalar dist = mag(r);
-                    scalar vol = h3;
-                    vector rc = r;
-                    if (dist >= R + halfDiagonal)
-                    {
-                        continue;
-                    }
-                    if (dist > R - halfDiagonal)
-                    {
-                        // n^2 rows of n points along x: the points of a
-                        // row inside the sphere are those within its
-                        // half-chord, counted and summed in closed form
-                        label count = 0;
-                        vector sum(Zero);
-                        for (label c = 0; c < n; ++c)
-                        {
-                            const scalar rz = r.z() + ((c + 0.5)/n - 0.5)*h;
-                            for (label a = 0; a < n; ++a)
-                            {
-                                const scalar ry =
-                                    r.y() + ((a + 0.5)/n - 0.5)*h;
-                                const scalar w2 = R2 - ry*ry - rz*rz;
-                                if (w2 <= 0)
-                                {
-                                    continue;
-                                }
-                                const scalar w = std::sqrt(w2);
-                                // Points rx_m = r.x + ((m + 0.5)/n - 0.5) h,
-                                // m = 0..n-1, with |rx_m| < w
-                                const scalar t = 0.5*n - 0.5 - r.x()/h*n;
-                                const label m0 = max
-                                (
-                                    label(std::floor(t - w/h*n)) + 1,
-                                    label(0)
-                                );
-                                const label m1 = min
-                                (
-                                    label(std::ceil(t + w/h*n)) - 1,
-                                    n - 1
-                                );
-                                if (m1 < m0)
-                                {
-                                    continue;
-                                }
-                                const label m = m1 - m0 + 1;
-                                count += m;
-                                sum.x() += m*(r.x() + (0.5*(m0 + m1) + 0.5)*h/n - 0.5*h);
-                                sum.y() += m*ry;
-                                sum.z() += m*rz;
-                            }
-                        }
-                        if (count == 0)
+                        const scalar ry = o.y() + (j*n + a + 0.5)*hs - b.x.y();
+                        const scalar w2 = R2 - ry*ry - rz*rz;
+                        if (w2 <= 0)
                         {
                             continue;
                         }
-                        vol = h3*count/(n*n*n);
-                        rc = sum/count;
+                        // Points m (global) at x = o + (m + 0.5) hs with
+                        // |x - x_c| < w
+                        const scalar w = std::sqrt(w2);
+                        const label m0 = max
+                        (
+                            label(std::floor((b.x.x() - w - o.x())/hs - 0.5)) + 1,
+                            lo.x()*n
+                        );
+                        const label m1 = min
+                        (
+                            label(std::ceil((b.x.x() + w - o.x())/hs - 0.5)) - 1,
+                            hi.x()*n + n - 1
+                        );
+                        if (m1 < m0)
+                        {
+                            continue;
+                        }
+                        // The cells the row covers whole (a difference
+                        // list: O(1) per row), and its partial end cells
+                        const label c0 = floorDiv(m0, n), c1 = floorDiv(m1, n);
+                        const label f0 = m0 == c0*n ? c0 : c0 + 1;
+                        const label f1 = m1 == c1*n + n - 1 ? c1 : c1 - 1;
+                        if (f0 <= f1)
+                        {
+                            fullRows[f0 - lo.x()] += 1;
+                            fullRows[f1 + 1 - lo.x()] -= 1;
+                            fullYZ[f0 - lo.x()] += vector(0, ry, rz);
+                            fullYZ[f1 + 1 - lo.x()] -= vector(0, ry, rz);
+                        }
+                        auto partial = [&](const label i)
+                        {
+                            const label p0 = max(m0, i*n), p1 = min(m1, i*n + n - 1);
+                            const label m = p1 - p0 + 1;
+                            count[i - lo.x()] += m;
+                            sum[i - lo.x()] += vector
+                            (
+                                m*(o.x() + (0.5*(p0 + p1) + 0.5)*hs - b.x.x()),
+                                m*ry,
+                                m*rz
+                            );
+                        };
+                        if (c0 == c1)
+                        {
+                            if (f0 > f1)
+                            {
+                                partial(c0);
+                            }
+                        }
+                        else
+                        {
+                            if (c0 < f0)
+                            {
+                                partial(c0);
+                            }
+                            if (c1 > f1)
+                            {
+                                partial(c1);
+                            }
+                        }
+                    }
+                }
+                // Whole rows: n points each, about the cell's centre in x
+                label rows = 0;
+                vector yz(Zero);
+                for (label i = lo.x(); i <= hi.x(); ++i)
+                {
+                    rows += fullRows[i - lo.x()];
+                    yz += fullYZ[i - lo.x()];
+                    if (rows)
+                    {
+                        count[i - lo.x()] += n*rows;
+                        sum[i - lo.x()] += vector
+                        (
+                            n*rows*(o.x() + (i + 0.5)*h - b.x.x()),
+                            n*yz.y(),
+                            n*yz.z()
+                        );
+                    }
+                }
+                for (label i = lo.x(); i <= hi.x(); ++i)
+                {
+                    const label li = local(0, i);
+                    const label m = count[i - lo.x()];
+                    if (li < 0 || m == 0)
+                    {
+                        continue;
                     }
                     innerCell_.append
                     (
                         cellOfBox_[li*stride[0] + lj*stride[1] + lk*stride[2]]
                     );
-                    innerVol_.append(vol);
-                    innerR_.append(rc);
+                    innerVol_.append(m*pointVolume);
+                    innerR_.append(sum[i - lo.x()]/m);
                 }
             }
         }
