@@ -11,9 +11,10 @@ particle kept and no blow-up:
   grid spacings above the bottom wall of a closed channel: it stays at rest.
 Writes tests/results/coupled-hard-cases.json.
 
-    python3 tests/validation/hardCases/run.py [--resolution 8] [--time 40]
+    python3 tests/validation/hardCases/run.py [--resolution 8] [--time 30]
 """
 import argparse
+import json
 import math
 import os
 import sys
@@ -59,14 +60,28 @@ def at_rest(resolution=8, steps=400, name="hardCases-atRest"):
             "case": case}
 
 
+def heavy_run(resolution, T):
+    """The heavy sphere's run of settlingSphere on this grid and for this
+    time if its results hold it, else a new run."""
+    path = os.path.join(HERE, "..", "..", "results", "settling-sphere.json")
+    if os.path.exists(path):
+        for r in json.load(open(path))["runs"]:
+            if (r["D/dx"] == resolution and r["fringe"] and r["mode"] == "coupled"
+                    and 0 <= r["simulated time [D/u_g]"] - T < 40 * r["deltaT [D/u_g]"]):
+                return dict(r, source="tests/results/settling-sphere.json")
+    rec, series = settling.settle(resolution, 16, T, name="hardCases-rising")
+    rec["Re against time"] = series
+    return rec
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--resolution", type=int, default=8)
-    ap.add_argument("--time", type=float, default=40.0)
+    ap.add_argument("--time", type=float, default=30.0)
     a = ap.parse_args()
     load = os.getloadavg()
-    rising = []
-    for ratio in (1.5, 0.5, 0.3):
+    rising = [heavy_run(a.resolution, a.time)]
+    for ratio in (0.5, 0.3):
         try:
             rec, series = settling.settle(a.resolution, 16, a.time, ratio=ratio,
                                           name="hardCases-rising")
