@@ -148,3 +148,15 @@ def prune_fields(case):
         for f in os.listdir(os.path.join(case, d)):
             if os.path.isfile(os.path.join(case, d, f)):
                 os.remove(os.path.join(case, d, f))
+
+
+def finished_wall_time(case):
+    """The wall time [s] of a finished ibmDemFoam run in case (its log's last
+    ClockTime), None if there is none."""
+    try:
+        with open(os.path.join(case, "log.ibmDemFoam")) as f:
+            text = f.read()
+    except OSError:
+        return None
+    clocks = re.findall(r"ClockTime = (\S+) s", text)
+    return float(clocks[-1]) if clocks and re.search(r"^End\s*$", text, re.M) else None

@@ -73,6 +73,7 @@ def main():
             for res in [int(r) for r in a.resolution.split(",")]:
                 rec, series = couette(res, box, ops)
                 rec["omega_z/(-G/2) and y - y0 against time"] = series
+                rec["commit"] = benchutil.git_commit()
                 runs.append(rec)
                 print("D/dx %d, H %g D, %s: omega/(-G/2) = %.4f (%+.2f%%), drift %.1e D, "
                       "%d cells, %.0f s" % (res, box, ops, rec["omega_z / (-G/2) (mean of the last quarter)"],

@@ -16,6 +16,7 @@ Writes tests/results/coupled-hard-cases.json.
 import argparse
 import json
 import math
+import re
 import os
 import sys
 import time
@@ -46,7 +47,12 @@ def at_rest(resolution=8, steps=400, name="hardCases-atRest"):
     wall = cc.run(case)
     hist = cc.history(case)
     last = fc.latest_time(case)
-    Uf = fc.read_internal(case, last, "U")
+    try:
+        Uf = fc.read_internal(case, last, "U")
+    except ValueError:                   # written as uniform: still exactly at rest
+        text = open(os.path.join(case, last, "U")).read()
+        Uf = [tuple(float(c) for c in re.search(
+            r"internalField\s+uniform\s+\(([^)]*)\)", text).group(1).split())]
     return {"D/dx": resolution, "cells": cc.cells(n), "steps": steps, "wall time [s]": wall,
             "cores": 1, "particles at the end": len(hist[-1][1]),
             "largest |u_p| [sqrt(g D)]": max(math.sqrt(sum(c * c for c in U[0]))
@@ -78,13 +84,14 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--resolution", type=int, default=8)
     ap.add_argument("--time", type=float, default=30.0)
+    ap.add_argument("--reuse", action="store_true", help="read finished runs, do not repeat them")
     a = ap.parse_args()
     load = os.getloadavg()
     rising = [heavy_run(a.resolution, a.time)]
     for ratio in (0.5, 0.3):
         try:
             rec, series = settling.settle(a.resolution, 16, a.time, ratio=ratio,
-                                          name="hardCases-rising")
+                                          name="hardCases-rising", reuse=a.reuse)
             rec["Re against time"] = series
             rec["blew up"] = cc.blew_up(rec["case"])
         except fc.RunError as e:

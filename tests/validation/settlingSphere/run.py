@@ -31,12 +31,13 @@ RESULT = os.path.join(HERE, "..", "..", "results", "settling-sphere.json")
 
 
 def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
-           name="settlingSphere", writes=40, mode="coupled"):
+           name="settlingSphere", writes=40, mode="coupled", reuse=False):
     """Units D = 1, u_g = 1, rho_f = 1.  With the fringe: the fluid flows up
     at U_IN, driven back to that uniform stream in the last quarter of the
     box (src/fluid/fringeRegion; Uhlmann & Dusek's inflow at the estimated
     settling speed), the sphere starts at rest 4 D above the box's bottom;
-    without: zero net flux, the sphere meets its own wake every L.
+    without: zero net flux, the sphere meets its own wake every L.  reuse:
+    read a finished run of the same case instead of running it again.
     Returns the run's record and its Re(t) series."""
     nu = 1.0 / Ga
     g = 1.0 / abs(ratio - 1)             # u_g^2 = |ratio - 1| g D
@@ -45,19 +46,23 @@ def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
     dt = 0.35 * h                        # Courant number 0.45 at |u| = 1.3 u_g
     steps = writes * int(math.ceil(T / dt / writes))
     Uin = math.copysign(U_IN, ratio - 1) if fringe else 0.0
-    case = cc.sphere_box("%s-%d-%g-%g%s-%s" % (name, resolution, length, ratio,
-                                               "-fringe" if fringe else "", mode), n, L,
-                         [(L[0] / 2, L[1] / 4 if Uin > 0 else 0.75 * L[1], L[2] / 2, 1.0)],
-                         nu, ratio, 1.0, (0, -g, 0), steps, dt, steps // writes,
-                         driving=("flowRate", ((0, 1, 0), Uin)), mode=mode,
-                         U0="uniform (0 %r 0)" % Uin)
-    if fringe:
-        start = 0.75 * L[1] if Uin > 0 else 0.0
-        fc.write(case, "constant/fringeProperties",
-                 "active yes; direction 1; start %r; length %r; rampLength %r; U (0 %r 0);\n"
-                 % (start, 0.25 * L[1], 0.08 * L[1], Uin))
-    wall = cc.run(case)
-    cc.prune_fields(case)
+    case_name = "%s-%d-%g-%g%s-%s" % (name, resolution, length, ratio,
+                                      "-fringe" if fringe else "", mode)
+    case = os.path.join(fc.WORK, case_name)
+    wall = cc.finished_wall_time(case) if reuse else None
+    if wall is None:
+        cc.sphere_box(case_name, n, L,
+                      [(L[0] / 2, L[1] / 4 if Uin > 0 else 0.75 * L[1], L[2] / 2, 1.0)],
+                      nu, ratio, 1.0, (0, -g, 0), steps, dt, steps // writes,
+                      driving=("flowRate", ((0, 1, 0), Uin)), mode=mode,
+                      U0="uniform (0 %r 0)" % Uin)
+        if fringe:
+            start = 0.75 * L[1] if Uin > 0 else 0.0
+            fc.write(case, "constant/fringeProperties",
+                     "active yes; direction 1; start %r; length %r; rampLength %r; U (0 %r 0);\n"
+                     % (start, 0.25 * L[1], 0.08 * L[1], Uin))
+        wall = cc.run(case)
+        cc.prune_fields(case)
     V = L[0] * L[1] * L[2]
     Vp = cc.sphere_volume(1.0)
     rows = []
@@ -101,6 +106,7 @@ def main():
                                  mode="fixedBed" if a.held else "coupled")
             rec["command"] = " ".join(["python3"] + sys.argv)
             rec["date"] = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
+            rec["commit"] = benchutil.git_commit()
             if a.held:
                 # Re is the inflow's: the figure is the drag at that velocity
                 for k in ("terminal Re (mean of the last quarter)", "settling velocity [u_g]",

@@ -74,6 +74,7 @@ def main():
     for width in [float(w) / 1000 for w in a.width.split(",")]:
         for nx in [int(c) for c in a.cells.split(",")]:
             r = e2(nx, width, a.time)
+            r["commit"] = benchutil.git_commit()
             runs.append(r)
             print("D/dx %.2f, box %g mm: u_max %.4f m/s, u_max/u_inf %.3f (ref %.3f, %+.1f%%), "
                   "smallest gap %.3f D, rebound %.2g m/s, %.0f s"
