@@ -160,3 +160,11 @@ def finished_wall_time(case):
         return None
     clocks = re.findall(r"ClockTime = (\S+) s", text)
     return float(clocks[-1]) if clocks and re.search(r"^End\s*$", text, re.M) else None
+
+
+def quarter_drift(series):
+    """Relative change of the mean from the third to the last quarter of a
+    series: near zero once it is steady (noise averages out)."""
+    q = len(series) // 4
+    third, last = series[-2 * q:-q], series[-q:]
+    return (sum(last) / len(last)) / (sum(third) / len(third)) - 1
