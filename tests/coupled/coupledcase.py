@@ -1,5 +1,6 @@
 """Cases of the coupled (free-particle) validation runs and tests: free spheres
 in a box of cubic cells under gravity, with ibmDemFoam in `mode coupled`."""
+import json
 import math
 import os
 import re
@@ -93,19 +94,19 @@ def run(case, np=1):
     return time.time() - start
 
 
+def written_times(case):
+    """[(t, folder name)] of the time folders in case, in order."""
+    return sorted((float(d), d) for d in os.listdir(case)
+                  if re.fullmatch(r"[0-9]+(\.[0-9]*)?(e[+-]?[0-9]+)?", d))
+
+
 def history(case, cloud="particles"):
     """[(t, centres, U, omega)] over the written times that hold the cloud."""
-    out = []
-    for d in os.listdir(case):
-        try:
-            t = float(d)
-        except ValueError:
-            continue
-        if os.path.isdir(os.path.join(case, d, "lagrangian", cloud)):
-            out.append((t, ic.read_cloud_field(case, d, "centre", cloud),
-                        ic.read_cloud_field(case, d, "U", cloud),
-                        ic.read_cloud_field(case, d, "omega", cloud)))
-    return sorted(out, key=lambda r: r[0])
+    return [(t, ic.read_cloud_field(case, d, "centre", cloud),
+             ic.read_cloud_field(case, d, "U", cloud),
+             ic.read_cloud_field(case, d, "omega", cloud))
+            for t, d in written_times(case)
+            if os.path.isdir(os.path.join(case, d, "lagrangian", cloud))]
 
 
 def blew_up(case):
@@ -119,6 +120,15 @@ def steady_value(series, fraction=0.25):
     tail = series[-max(2, int(len(series) * fraction)):]
     mean = sum(tail) / len(tail)
     return mean, (max(tail) - min(tail)) / abs(mean) if mean else float("inf")
+
+
+def merged_runs(path, runs, key):
+    """The runs of the results file at path (read now: another invocation
+    may have written meanwhile) that no new run replaces (same values of
+    the keys), and the new runs."""
+    old = json.load(open(path))["runs"] if os.path.exists(path) else []
+    same = lambda a, b: all(a.get(k) == b[k] for k in key)  # noqa: E731
+    return [r for r in old if not any(same(r, n) for n in runs)] + runs
 
 
 def cells(n):
@@ -138,13 +148,7 @@ def sphere_volume(d):
 def prune_fields(case):
     """Remove the volume fields of every written time but the last (the
     cloud stays): a run written every few steps would fill the disk."""
-    times = []
-    for d in os.listdir(case):
-        try:
-            times.append((float(d), d))
-        except ValueError:
-            pass
-    for _, d in sorted(times)[1:-1]:
+    for _, d in written_times(case)[1:-1]:
         for f in os.listdir(os.path.join(case, d)):
             if os.path.isfile(os.path.join(case, d, f)):
                 os.remove(os.path.join(case, d, f))

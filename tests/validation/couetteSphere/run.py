@@ -10,7 +10,6 @@ tests/results/couette-sphere.json (merging runs of earlier invocations).
         [--operators cartesian,generic]
 """
 import argparse
-import json
 import math
 import os
 import sys
@@ -79,9 +78,7 @@ def main():
                       "%d cells, %.0f s" % (res, box, ops, rec["omega_z / (-G/2) (mean of the last quarter)"],
                                             100 * rec["relative error"], rec["largest |y - y0| / D"],
                                             rec["cells"], rec["wall time [s]"]), flush=True)
-    old = json.load(open(RESULT))["runs"] if os.path.exists(RESULT) else []
-    keep = [r for r in old if not any(r["D/dx"] == n["D/dx"] and r["H/D"] == n["H/D"]
-                                      and r["operators"] == n["operators"] for n in runs)]
+    runs = cc.merged_runs(RESULT, runs, ("D/dx", "H/D", "operators"))
     out = {"name": "couette-sphere",
            "what": "neutrally buoyant free sphere on the centreline of plane Couette flow "
                    "(moving walls: 0/U fixedValue -U, +U), periodic in x and z, Re_p 0.025: "
@@ -94,7 +91,7 @@ def main():
                        "terms at Di 0.45, FFT solves, 1 D^2/nu from the linear profile",
            "machine": benchutil.machine(load),
            "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
-           "runs": sorted(keep + runs, key=lambda r: (r["H/D"], r["operators"], r["D/dx"]))}
+           "runs": sorted(runs, key=lambda r: (r["H/D"], r["operators"], r["D/dx"]))}
     benchutil.write_json(RESULT, out)
     print("wrote", os.path.normpath(RESULT))
 

@@ -11,7 +11,6 @@ fluid outside the sphere.  Writes tests/results/settling-sphere.json
         [--time 40]
 """
 import argparse
-import json
 import math
 import os
 import sys
@@ -120,10 +119,7 @@ def main():
             runs.append(rec)
             print(res, length, {k: v for k, v in rec.items() if k != "Re against time"},
                   flush=True)
-    # read now: another invocation may have written runs meanwhile
-    old = json.load(open(RESULT))["runs"] if os.path.exists(RESULT) else []
-    key = ("D/dx", "box / D", "fringe", "mode")
-    keep = [r for r in old if not any(all(r.get(k) == n[k] for k in key) for n in runs)]
+    runs = cc.merged_runs(RESULT, runs, ("D/dx", "box / D", "fringe", "mode"))
     out = {"name": "settling-sphere",
            "what": "sphere released at rest in a triply periodic box, gravity along -y; the flow "
                    "rate along y held (the net weight carried by a mean pressure gradient): "
@@ -139,7 +135,7 @@ def main():
                        "terms, cartesian operators, FFT solves, dt = 0.35 dx/u_g",
            "machine": benchutil.machine(load),
            "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
-           "runs": sorted(keep + runs, key=lambda r: (r["mode"], not r["fringe"], r["box / D"][1],
+           "runs": sorted(runs, key=lambda r: (r["mode"], not r["fringe"], r["box / D"][1],
                                                       r["D/dx"]))}
     benchutil.write_json(RESULT, out)
     print("wrote", os.path.normpath(RESULT))

@@ -12,7 +12,6 @@ invocations).
     python3 tests/validation/tenCateE2/run.py [--cells 55] [--width 100]
 """
 import argparse
-import json
 import math
 import os
 import sys
@@ -81,9 +80,7 @@ def main():
                   % (r["D/dx"], 1000 * r["box [m]"][0], r["u_max [m/s]"], r["u_max/u_inf"],
                      UMAX_RATIO, 100 * r["relative error of u_max/u_inf"], r["smallest gap / D"],
                      r["largest upward velocity after that [m/s]"], r["wall time [s]"]), flush=True)
-    old = json.load(open(RESULT))["runs"] if os.path.exists(RESULT) else []
-    keep = [r for r in old if not any(abs(r["D/dx"] - n["D/dx"]) < 1e-9
-                                      and r["box [m]"] == n["box [m]"] for n in runs)]
+    runs = cc.merged_runs(RESULT, runs, ("cells across 100 mm", "box [m]"))
     out = {"name": "ten-cate-e2",
            "what": "sphere settling from rest onto the bottom wall (ten Cate et al. 2002, E2): "
                    "velocity against time, u_max/u_inf, the approach and the contact; walls at "
@@ -97,7 +94,7 @@ def main():
                        "paper (Delta_c = dx, k_n = 17000 W/D, eps_d 0.3, mu_c 0.4), nSubSteps auto",
            "machine": benchutil.machine(load),
            "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
-           "runs": sorted(keep + runs, key=lambda r: (r["box [m]"][0], r["D/dx"]))}
+           "runs": sorted(runs, key=lambda r: (r["box [m]"][0], r["D/dx"]))}
     benchutil.write_json(RESULT, out)
     print("wrote", os.path.normpath(RESULT))
 
