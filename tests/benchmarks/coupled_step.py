@@ -3,8 +3,9 @@
 (188 spheres at D/dx = 10 in 64 x 174 x 64 cells, LC1's ratio of markers to
 cells) released under the LC1 flow (mode coupled), 1 and 2 ranks (split in
 x), the step time split into fluid, immersed-boundary forcing, particle
-equations (the fluid inside the free spheres, their forces) and DEM; medians
-of repeated runs, with the fixed bed (mode fixedBed) of the same case as the
+equations (the fluid inside the free spheres, their forces) and DEM, with the
+inner fluid integrated (default) and rigid (innerFluid rigid); medians of
+repeated runs, with the fixed bed (mode fixedBed) of the same case as the
 baseline in the same invocation.  Writes tests/results/coupled-step.json.
 
     python3 tests/benchmarks/coupled_step.py [--steps 30] [--repeat 3]
@@ -28,7 +29,11 @@ FLUID = ic.STEP_PARTS[:5]
 
 def run(case, mode, ranks):
     clean(case)
-    fc.write(case, "constant/couplingProperties", "mode %s;\n" % mode)
+    ibm = os.path.join(case, "constant", "immersedBoundaryProperties")
+    text = open(ibm).read().replace("innerFluid rigid;\n", "")
+    with open(ibm, "w") as f:
+        f.write(text + ("innerFluid rigid;\n" if mode.endswith("rigid") else ""))
+    fc.write(case, "constant/couplingProperties", "mode %s;\n" % mode.split(",")[0])
     if ranks > 1:
         fc.run(case, ["decomposePar", "-force", "-time", "0"], "decomposePar")
     fc.run(case, ["ibmDemFoam"], "ibmDemFoam", np=ranks)
@@ -51,7 +56,7 @@ def main():
     recs = {}
     for rep in range(repeat):
         for ranks in (1, 2):
-            for mode in ("fixedBed", "coupled"):
+            for mode in ("fixedBed", "coupled", "coupled, innerFluid rigid"):
                 r = run(case, mode, ranks)
                 recs.setdefault((mode, ranks), []).append(r)
                 print(mode, ranks, "rank(s):", r, flush=True)

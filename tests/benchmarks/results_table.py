@@ -75,6 +75,22 @@ def main():
                                          r["ranks"], r["forcing cost"]["value"],
                                          r["share of the step"]["value"], r["step"]["value"],
                                          r["ratio to the goal"], d["date"][:10])))
+    d = load("coupled-step")
+    if d:
+        for r in d["results"]:
+            print("| coupled step (`coupled-step.json`) | released bed at D/dx 10, %d x %d x %d "
+                  "cells, %.3f markers per cell (LC1 %.3f), mode %s, %d rank(s) | %.3f s per step: "
+                  "fluid %.3f, forcing %.3f, particle equations %.3f, DEM %.3f | immersed "
+                  "boundary + particles %.0f%% of the step (goal 50%%); %.2f x the fixed bed | %s |"
+                  % (tuple(d["grid"]) + (d["markers per cell"], d["LC1 markers per cell"],
+                                         r["mode"], r["ranks"], r["step"]["value"],
+                                         r["fluid"]["value"],
+                                         r["immersed-boundary forcing"]["value"],
+                                         r["particle equations"]["value"], r["DEM"]["value"],
+                                         r["immersed boundary + particle equations + DEM, share "
+                                           "of the step"]["value"],
+                                         r["step against the fixed bed (baseline, same "
+                                           "invocation)"], d["date"][:10])))
     d = load("bed-analysis-cost")
     if d:
         f = d["figures"]
@@ -141,6 +157,17 @@ def validation_table():
               % ((d["bed"]["particles"], d["steps"]) + tuple(d["grid"]) + (
                   d["velocity inside the spheres, mean / u_b"],
                   d["velocity inside the spheres, largest / u_b"],
+                  d["largest deviation of the bulk velocity from its target (relative)"],
+                  d["wall time [s]"])))
+    d = load("released-bed")
+    if d:
+        print("| released bed (`released-bed.json`), %d spheres free, %d steps | D/dx 10, %d x %d "
+              "x %d | %d of %d particles kept, largest particle speed %.2g u_b, largest overlap "
+              "%.2g Delta_c, flow rate to %.1g | robustness: no blow-up, none lost | | %.0f s, 1 |"
+              % ((d["bed"]["particles"], d["steps"]) + tuple(d["grid"]) + (
+                  d["particles at the end"], d["particles at the start"],
+                  d["largest particle velocity component at the end / u_b"],
+                  d["largest overlap / Delta_c over the run"],
                   d["largest deviation of the bulk velocity from its target (relative)"],
                   d["wall time [s]"])))
 

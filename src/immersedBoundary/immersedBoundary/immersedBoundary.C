@@ -12,6 +12,13 @@ namespace Foam
 }
 
 const Foam::scalar Foam::immersedBoundary::minDensityRatio = 0.3;
+const Foam::scalar Foam::immersedBoundary::minRigidRatio = 1.2;
+
+namespace
+{
+    //- The treatments of the fluid inside free spheres
+    const Foam::Enum<int> innerFluidNames({{0, "integral"}, {1, "rigid"}});
+}
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -22,7 +29,7 @@ void Foam::immersedBoundary::readDict()
         dict_,
         {
             "active", "cloud", "kernel", "nPasses", "retraction",
-            "volumeSamples", "virtualMass"
+            "volumeSamples", "virtualMass", "innerFluid"
         }
     );
     active_ = checkedInput::getSwitch(dict_, "active");
@@ -35,6 +42,9 @@ void Foam::immersedBoundary::readDict()
         checkedInput::getOrDefault<label>(dict_, "volumeSamples", 8, 1, 16);
     virtualMass_ =
         checkedInput::getOrDefault<scalar>(dict_, "virtualMass", 1, 0, 4);
+    rigidInner_ =
+        dict_.found("innerFluid", keyType::LITERAL)
+     && checkedInput::getEnum(dict_, "innerFluid", innerFluidNames) == 1;
 }
 
 
@@ -161,6 +171,7 @@ Foam::immersedBoundary::immersedBoundary(const fvMesh& mesh)
     retraction_(0),
     volumeSamples_(8),
     virtualMass_(1),
+    rigidInner_(false),
     perStage_(false),
     h_(grid_.spacing().x()),
     rCellVolume_(1/cmptProduct(grid_.spacing())),
@@ -242,6 +253,16 @@ void Foam::immersedBoundary::attach(const demCloud& cloud)
         return;
     }
     const scalar ratio = cloud.rhoP()/max(cloud.rhoF(), VSMALL);
+    if (rigidInner_ && ratio < minRigidRatio)
+    {
+        FatalErrorInFunction
+            << setprecision(6) << "The density ratio rhoP/rhoF = " << ratio
+            << " of the free particles of cloud " << cloud.name()
+            << " (keywords rhoP and rhoF in constant/" << cloud.name()
+            << "Properties) is below " << minRigidRatio << ", the lowest"
+            << " at which 'innerFluid rigid' (" << dict_.name() << ") is"
+            << " stable: use innerFluid integral" << exit(FatalError);
+    }
     if (ratio < minDensityRatio)
     {
         FatalErrorInFunction
@@ -253,9 +274,17 @@ void Foam::immersedBoundary::attach(const demCloud& cloud)
             << " at which the coupling is stable" << exit(FatalError);
     }
     Info<< "Immersed boundaries: " << nFree << " free spheres (density"
-        << " ratio " << ratio << ") move at every stage, with the fluid"
-        << " inside them sampled at " << volumeSamples_ << "^3 points per"
-        << " cell" << nl << endl;
+        << " ratio " << ratio << ") move at every stage, the fluid inside"
+        << " them ";
+    if (rigidInner_)
+    {
+        Info<< "moving with them (innerFluid rigid)" << nl << endl;
+    }
+    else
+    {
+        Info<< "sampled at " << volumeSamples_ << "^3 points per cell,"
+            << " virtual mass " << virtualMass_ << nl << endl;
+    }
 }
 
 
@@ -344,8 +373,11 @@ void Foam::immersedBoundary::beginStage
     dt_ = dt;
     takeBodies(cloud);
     wallTime_[0] += clock.timeIncrement();
-    findInnerCells();
-    innerMoments(u, innerP0_, innerL0_);
+    if (!rigidInner_)
+    {
+        findInnerCells();
+        innerMoments(u, innerP0_, innerL0_);
+    }
     wallTime_[3] += clock.timeIncrement();
 }
 
@@ -359,14 +391,17 @@ void Foam::immersedBoundary::endStage
 )
 {
     clockTime clock;
-    List<vector> P, L;
-    innerMoments(u, P, L);
-    forAll(P, bi)
+    List<vector> P(bodies_.size(), Zero), L(bodies_.size(), Zero);
+    if (!rigidInner_)
     {
-        P[bi] -= innerP0_[bi];
-        L[bi] -= innerL0_[bi];
+        innerMoments(u, P, L);
+        forAll(P, bi)
+        {
+            P[bi] -= innerP0_[bi];
+            L[bi] -= innerL0_[bi];
+        }
+        sumShared(P, L);
     }
-    sumShared(P, L);
     // The stage's impulse J = rhoF (-dt sum F dV + d(int u)) with the
     // virtual mass C, as the force held over the stage's dt_k
     const scalar rhoF = cloud.rhoF();
@@ -382,16 +417,21 @@ void Foam::immersedBoundary::endStage
         {
             continue;
         }
+        // (M) Du* = J + C Du_old + W dt_k with M = m_p + C (- m_f with
+        // the rigid inner fluid), and the force that gives Du* on m_p
         const vector J(rhoF*(dt*force_[i] + P[bi]));
         const vector H(rhoF*(dt*torque_[i] + L[bi]));
-        const scalar C = massRatio*cloud.mass(i);
-        const scalar Cr = massRatio*cloud.inertia(i);
+        const scalar m = cloud.mass(i), I = cloud.inertia(i);
+        const scalar C = massRatio*m, Cr = massRatio*I;
+        const scalar mf = rigidInner_ ? rhoF/cloud.rhoP()*m : 0;
+        const scalar If = rigidInner_ ? rhoF/cloud.rhoP()*I : 0;
+        const vector W(dtk*cloud.weight(i));
         const vector dU(cloud.U()[i] - cloud.Uold()[i]);
         const vector dOmega(cloud.omega()[i] - cloud.omegaOld()[i]);
-        const vector dUs((J + C*dU + dtk*cloud.weight(i))/(cloud.mass(i) + C));
-        const vector dOmegas((H + Cr*dOmega)/(cloud.inertia(i) + Cr));
-        fExt[i] = (J + C*(dU - dUs))/dtk;
-        tExt[i] = (H + Cr*(dOmega - dOmegas))/dtk;
+        const vector dUs((J + C*dU + W)/(m + C - mf));
+        const vector dOmegas((H + Cr*dOmega)/(I + Cr - If));
+        fExt[i] = (m*dUs - W)/dtk;
+        tExt[i] = I*dOmegas/dtk;
     }
     wallTime_[3] += clock.elapsedTime();
 }

@@ -54,6 +54,12 @@ Description
     buoyancy and the contacts (Kidanemariam & Uhlmann 2014): the contacts
     act on the particle's own mass.  The same holds for the spin.
 
+    innerFluid rigid takes Uhlmann's (2005) approximation instead: the fluid
+    inside moves with the sphere, int_V u = V u_c, which turns the mass on
+    the left into m_p - rhoF V + C (no integrals: cheaper; without the
+    virtual mass it diverged at rhoP/rhoF = 1.5 and D/dx = 8; ratios below
+    1.2 are refused).
+
     write() writes the force and torque the cloud holds (hydroForce,
     hydroTorque): the step's, or the last stage's for free spheres.
 
@@ -88,6 +94,7 @@ Usage
                             // [1, 16]; default 8
     virtualMass 1;          // optional: C_v of free spheres, [0, 4];
                             // default 1 (0: none)
+    innerFluid  integral;   // optional: integral (default) or rigid
     \endverbatim
     In the solver (forcing.H):
     \verbatim
@@ -191,6 +198,10 @@ private:
         //- Virtual mass of free spheres, in units of the fluid they
         //  displace (Schwarz, Kempe & Froehlich 2015)
         scalar virtualMass_;
+
+        //- The fluid inside free spheres moves with them (Uhlmann 2005's
+        //  approximation: no integrals; density ratio >= minRigidRatio)
+        bool rigidInner_;
 
         //- Do the spheres move at every stage (free spheres in the cloud)?
         bool perStage_;
@@ -382,6 +393,9 @@ public:
     //- Lowest density ratio rhoP/rhoF of free spheres (the inner-fluid
     //  term is measured stable down to it: tests/validation/hardCases)
     static const scalar minDensityRatio;
+
+    //- Lowest density ratio with innerFluid rigid
+    static const scalar minRigidRatio;
 
 
     // Constructors

@@ -7,10 +7,13 @@ at CFL 0.5 on one core.  Records: no blow-up, every particle kept, the flow
 rate held, the largest particle speed and overlap, how often the dashpot
 limiter acted, the step time by part.  Writes tests/results/released-bed.json.
 
-    python3 tests/validation/releasedBed/run.py [--steps N]
+    python3 tests/validation/releasedBed/run.py [--steps N] [--reuse]
+
+--reuse reports on the finished run in tests/work/releasedBed-full.
 """
 import json
 import os
+import re
 import sys
 import time
 
@@ -26,20 +29,31 @@ n = (64, 174, 64)
 
 def main():
     steps = int(sys.argv[sys.argv.index("--steps") + 1]) if "--steps" in sys.argv else 1000
-    case, info, L = ic.fixed_bed_case("releasedBed-full", n, 1.0, 188, steps=steps)
-    ic.release_bed(case)
-    start = time.time()
-    fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
-    wall = time.time() - start
+    if "--reuse" in sys.argv:
+        case = os.path.join(HERE, "..", "..", "work", "releasedBed-full")
+        L = tuple(x * 0.1 for x in n)
+        d = ic.read_cloud_field(case, "0", "d")
+        hb = ic.bed_profile(ic.read_cloud_field(case, "0", "centre"), d, L, 0.1)[1]
+        info = {"bed height / D": hb, "fluid height 2H / D": L[1] - hb,
+                "Ubar (whole box)": (L[1] - hb) / L[1], "particles": len(d), "D/dx": 10,
+                "cells": n[0] * n[1] * n[2]}
+        log = open(os.path.join(case, "log.ibmDemFoam")).read()
+        wall = float(re.findall(r"ClockTime = (\S+) s", log)[-1])
+    else:
+        case, info, L = ic.fixed_bed_case("releasedBed-full", n, 1.0, 188, steps=steps)
+        ic.release_bed(case)
+        start = time.time()
+        fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
+        wall = time.time() - start
     t = fc.latest_time(case)
     U = fc.read_internal(case, t, "U")
     umax = max(max(abs(c) for c in u) for u in U)
     ub = [float(l.split()[4]) for l in open(os.path.join(
         case, "postProcessing", "drivingForce", "0", "drivingForce.dat")) if l[0] != "#"]
     S = ic.cloud_state(case, t)
-    x0 = ic.cloud_state(case, "0")
+    x0 = dict(zip(ic.read_cloud_field(case, "0", "id"), ic.read_cloud_field(case, "0", "centre")))
     speeds = [max(abs(c) for c in s[1]) for s in S.values()]
-    moved = max(max(abs(a - b) for a, b in zip(S[i][0], x0[i][0])) for i in S)
+    moved = max(max(abs(a - b) for a, b in zip(S[i][0], x0[i])) for i in S)
     overlap = max(fc.log_values(case, "ibmDemFoam", r"max overlap/Delta_c (\S+)"))
     limited = fc.log_values(case, "ibmDemFoam", r"DEM dashpots: limited in (\d+) of")
     contacts = fc.log_values(case, "ibmDemFoam", r"limited in \d+ of (\d+) contacts")
