@@ -3,8 +3,8 @@
 inflow and fringe of tests/validation/settlingSphere, 20 D/u_g):
 - a light sphere (rho_p/rho_f 0.5) rises to a steady velocity without
   blow-up, kept in the cloud, with the heavy sphere's (1.5) terminal Re on
-  the same grid within TOL_LIGHT: the steady Re does not depend on the
-  density ratio (TOL_LIGHT from tests/results/coupled-hard-cases.json);
+  the same grid within TOL_LIGHT (1%): the steady Re does not depend on the
+  density ratio;
 - a neutrally buoyant sphere at rest near the bottom wall under gravity
   stays at rest (exact: speed, spin and displacement below 1e-10)."""
 import os
@@ -17,7 +17,10 @@ import run as settling  # noqa: E402  (settlingSphere/run.py)
 import coupledcase as cc  # noqa: E402
 import foamcase as fc  # noqa: E402
 
-TOL_LIGHT = 0.02
+# Full runs at D/dx 8 (tests/results/coupled-hard-cases.json): the light
+# spheres' Re is the heavy one's to -0.06% (0.5) and -0.07% (0.3); this
+# coarse case +0.14%
+TOL_LIGHT = 0.01
 RATIO_LIGHT = 0.5
 
 
