@@ -41,7 +41,7 @@ def main():
         drift = cc.quarter_drift([r[1] for r in series])
         Re[ratio] = rec["terminal Re (mean of the last quarter)"]
         print("  ratio %.1f: Re %.2f, change from the third to the last quarter %+.2e, "
-              "travel %.2f D" % (ratio, Re[ratio], drift, rec["vertical travel in the box [D]"]))
+              "travel %.2f D" % (ratio, Re[ratio], drift, rec["vertical travel [D]"]))
         chk.that(not cc.blew_up(rec["case"]), "ratio %g: no nan or inf in the log" % ratio)
         chk.that(len(cc.history(rec["case"])[-1][1]) == 1, "ratio %g: the sphere is kept" % ratio)
         chk.that(abs(drift) < 0.01, "ratio %g: steady velocity (mean Re of the last quarter "

@@ -84,8 +84,14 @@ def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
               "settling velocity [u_g]": Re * nu,
               "largest lateral drift [D]": lateral,
               "hydrodynamic force against the net weight at the end": F[1] / ((ratio - 1) * g * Vp),
-              "vertical travel in the box [D]": rows[-1][3][1] - rows[0][3][1], "case": case}
+              "vertical travel [D]": travel(rows), "case": case}
     return record, [(r[0], r[1]) for r in rows]
+
+
+def travel(rows):
+    """Distance along y from the first to the last write, integrated from the
+    velocities (the positions wrap around the periodic box)."""
+    return sum((b[0] - a[0]) * (a[2][1] + b[2][1]) / 2 for a, b in zip(rows, rows[1:]))
 
 
 def main():
@@ -94,6 +100,7 @@ def main():
     ap.add_argument("--length", default="16")
     ap.add_argument("--nofringe", action="store_true", help="zero net flux, no inflow")
     ap.add_argument("--time", type=float, default=30.0)
+    ap.add_argument("--reuse", action="store_true", help="read finished runs, do not repeat them")
     ap.add_argument("--held", action="store_true",
                     help="mode fixedBed: the sphere held in the inflow at the reference velocity")
     a = ap.parse_args()
@@ -102,7 +109,7 @@ def main():
     for length in [float(x) for x in a.length.split(",")]:
         for res in [int(x) for x in a.resolution.split(",")]:
             rec, series = settle(res, length, a.time, fringe=not a.nofringe,
-                                 mode="fixedBed" if a.held else "coupled")
+                                 mode="fixedBed" if a.held else "coupled", reuse=a.reuse)
             rec["command"] = " ".join(["python3"] + sys.argv)
             rec["date"] = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
             rec["commit"] = benchutil.git_commit()
