@@ -39,7 +39,7 @@ void Foam::immersedBoundary::readDict()
     retraction_ =
         checkedInput::getOrDefault<scalar>(dict_, "retraction", 0.3, 0, 0.5);
     volumeSamples_ =
-        checkedInput::getOrDefault<label>(dict_, "volumeSamples", 8, 1, 16);
+        checkedInput::getOrDefault<label>(dict_, "volumeSamples", 4, 1, 16);
     virtualMass_ =
         checkedInput::getOrDefault<scalar>(dict_, "virtualMass", 1, 0, 4);
     rigidInner_ =
@@ -169,7 +169,7 @@ Foam::immersedBoundary::immersedBoundary(const fvMesh& mesh)
     cloudName_("particles"),
     nPasses_(0),
     retraction_(0),
-    volumeSamples_(8),
+    volumeSamples_(4),
     virtualMass_(1),
     rigidInner_(false),
     perStage_(false),
@@ -282,7 +282,7 @@ void Foam::immersedBoundary::attach(const demCloud& cloud)
     }
     else
     {
-        Info<< "sampled at " << volumeSamples_ << "^3 points per cell,"
+        Info<< "sampled at " << volumeSamples_ << "^2 chords per cell,"
             << " virtual mass " << virtualMass_ << nl << endl;
     }
 }

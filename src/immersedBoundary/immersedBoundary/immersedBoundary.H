@@ -36,9 +36,9 @@ Description
         J = rhoF [-dt sum_l F_l dV_l + (int_V u^k - int_V u^(k-1)) dV]
     (and the same for the angular momentum about the centre), with the
     integrals over the cells the sphere covers, each weighted by its solid
-    volume fraction (sub-sampled at volumeSamples^3 points per cell; at the
-    default 8 the fractions of a sphere of D = 8 h sum to its volume within
-    0.1%, at 4 within 0.6%).
+    volume fraction (the sphere's exact chords along x through volumeSamples^2
+    rows per cell in y and z; at the default 4 the fractions of a sphere of
+    D = 8 h sum to its volume within 0.2%, at 8 within 0.02%).
     The fluid the forcing drags along outside the sphere (its kernels
     reach ~1.2 h beyond the surface) acts like an added mass m_a that the
     explicit coupling sees one stage late: the stage's velocity change is
@@ -89,9 +89,9 @@ Usage
     retraction  0.3;        // optional: r_d, markers on the radius
                             // R - r_d h, [0, 0.5]; default 0.3 (0: on
                             // the surface)
-    volumeSamples 8;        // optional: sub-samples per direction of a
+    volumeSamples 4;        // optional: rows per direction (y, z) of a
                             // cell for the fluid inside free spheres,
-                            // [1, 16]; default 8
+                            // [1, 16]; default 4
     virtualMass 1;          // optional: C_v of free spheres, [0, 4];
                             // default 1 (0: none)
     innerFluid  integral;   // optional: integral (default) or rigid

@@ -8,10 +8,11 @@ void Foam::immersedBoundary::findInnerCells()
     const label stride[3] = {1, bx.size.x(), bx.size.x()*bx.size.y()};
     const labelVector& nc = grid_.nCells();
     const point& o = grid_.origin();
-    const scalar h = h_;
+    const scalar h = h_, rh = 1/h_;
     const label n = volumeSamples_;
     const scalar hs = h/n;
-    const scalar pointVolume = hs*hs*hs;
+    // A row's chord of length l (in units of h) in a cell: volume l h hs^2
+    const scalar rowVolume = h*hs*hs;
 
     innerStart_.setSize(bodies_.size() + 1);
     innerCell_.clear();
@@ -30,16 +31,12 @@ void Foam::immersedBoundary::findInnerCells()
         return i >= 0 && i < nc[d] && li >= 0 && li < bx.size[d] ? li : -1;
     };
 
-    // Per cell of a grid line along x: points inside, and their sum
-    // relative to the centre
-    DynamicList<label> count;
-    DynamicList<vector> sum;
+    // Per cell of a grid line along x: the rows' chord lengths in it [h]
+    // and their moments about the centre; whole rows as difference lists
+    DynamicList<scalar> length;
+    DynamicList<vector> moment;
     DynamicList<label> fullRows;
     DynamicList<vector> fullYZ;
-    auto floorDiv = [](const label a, const label b)
-    {
-        return a >= 0 ? a/b : -((-a + b - 1)/b);
-    };
 
     forAll(bodies_, bi)
     {
@@ -53,19 +50,20 @@ void Foam::immersedBoundary::findInnerCells()
         labelVector lo, hi;
         for (direction d = 0; d < 3; ++d)
         {
-            lo[d] = label(std::floor((b.x[d] - R - o[d])/h));
-            hi[d] = label(std::floor((b.x[d] + R - o[d])/h));
+            lo[d] = label(std::floor((b.x[d] - R - o[d])*rh));
+            hi[d] = label(std::floor((b.x[d] + R - o[d])*rh));
         }
         const label nx = hi.x() - lo.x() + 1;
-        count.setSize(nx);
-        sum.setSize(nx);
+        length.setSize(nx);
+        moment.setSize(nx);
         fullRows.setSize(nx + 1);
         fullYZ.setSize(nx + 1);
+        // The centre in units of h from the origin
+        const scalar sx = (b.x.x() - o.x())*rh;
 
-        // The sub-sample points (n per cell and direction) inside the
-        // sphere: along each row of points in x they are those within the
-        // row's half-chord, found in closed form, then shared out to the
-        // row's cells
+        // Rows along x, n x n per cell in y and z: the chord of each is
+        // exact, shared out to the line's cells (the cells it covers whole
+        // through the difference lists: O(1) per row)
         for (label k = lo.z(); k <= hi.z(); ++k)
         {
             const label lk = local(2, k);
@@ -76,10 +74,18 @@ void Foam::immersedBoundary::findInnerCells()
                 {
                     continue;
                 }
-                count = 0;
-                sum = Zero;
+                length = 0;
+                moment = Zero;
                 fullRows = 0;
                 fullYZ = Zero;
+                auto partial = [&](const label i, const scalar s0,
+                                   const scalar s1, const scalar ry, const scalar rz)
+                {
+                    const scalar l = s1 - s0;
+                    length[i - lo.x()] += l;
+                    moment[i - lo.x()] +=
+                        l*vector((0.5*(s0 + s1) - sx)*h, ry, rz);
+                };
                 for (label c = 0; c < n; ++c)
                 {
                     const scalar rz = o.z() + (k*n + c + 0.5)*hs - b.x.z();
@@ -91,99 +97,50 @@ void Foam::immersedBoundary::findInnerCells()
                         {
                             continue;
                         }
-                        // Points m (global) at x = o + (m + 0.5) hs with
-                        // |x - x_c| < w
-                        const scalar w = std::sqrt(w2);
-                        const label m0 = max
-                        (
-                            label(std::floor((b.x.x() - w - o.x())/hs - 0.5)) + 1,
-                            lo.x()*n
-                        );
-                        const label m1 = min
-                        (
-                            label(std::ceil((b.x.x() + w - o.x())/hs - 0.5)) - 1,
-                            hi.x()*n + n - 1
-                        );
-                        if (m1 < m0)
+                        const scalar w = std::sqrt(w2)*rh;
+                        const scalar ta = max(sx - w, scalar(lo.x()));
+                        const scalar tb = min(sx + w, scalar(hi.x() + 1));
+                        const label ia = min(label(std::floor(ta)), hi.x());
+                        const label ib = min(label(std::floor(tb)), hi.x());
+                        if (ia == ib)
                         {
+                            partial(ia, ta, tb, ry, rz);
                             continue;
                         }
-                        // The cells the row covers whole (a difference
-                        // list: O(1) per row), and its partial end cells
-                        const label c0 = floorDiv(m0, n), c1 = floorDiv(m1, n);
-                        const label f0 = m0 == c0*n ? c0 : c0 + 1;
-                        const label f1 = m1 == c1*n + n - 1 ? c1 : c1 - 1;
-                        if (f0 <= f1)
+                        partial(ia, ta, ia + 1, ry, rz);
+                        partial(ib, ib, tb, ry, rz);
+                        if (ia + 1 < ib)
                         {
-                            fullRows[f0 - lo.x()] += 1;
-                            fullRows[f1 + 1 - lo.x()] -= 1;
-                            fullYZ[f0 - lo.x()] += vector(0, ry, rz);
-                            fullYZ[f1 + 1 - lo.x()] -= vector(0, ry, rz);
-                        }
-                        auto partial = [&](const label i)
-                        {
-                            const label p0 = max(m0, i*n), p1 = min(m1, i*n + n - 1);
-                            const label m = p1 - p0 + 1;
-                            count[i - lo.x()] += m;
-                            sum[i - lo.x()] += vector
-                            (
-                                m*(o.x() + (0.5*(p0 + p1) + 0.5)*hs - b.x.x()),
-                                m*ry,
-                                m*rz
-                            );
-                        };
-                        if (c0 == c1)
-                        {
-                            if (f0 > f1)
-                            {
-                                partial(c0);
-                            }
-                        }
-                        else
-                        {
-                            if (c0 < f0)
-                            {
-                                partial(c0);
-                            }
-                            if (c1 > f1)
-                            {
-                                partial(c1);
-                            }
+                            fullRows[ia + 1 - lo.x()] += 1;
+                            fullRows[ib - lo.x()] -= 1;
+                            fullYZ[ia + 1 - lo.x()] += vector(0, ry, rz);
+                            fullYZ[ib - lo.x()] -= vector(0, ry, rz);
                         }
                     }
                 }
-                // Whole rows: n points each, about the cell's centre in x
                 label rows = 0;
                 vector yz(Zero);
                 for (label i = lo.x(); i <= hi.x(); ++i)
                 {
                     rows += fullRows[i - lo.x()];
                     yz += fullYZ[i - lo.x()];
-                    if (rows)
-                    {
-                        count[i - lo.x()] += n*rows;
-                        sum[i - lo.x()] += vector
-                        (
-                            n*rows*(o.x() + (i + 0.5)*h - b.x.x()),
-                            n*yz.y(),
-                            n*yz.z()
-                        );
-                    }
-                }
-                for (label i = lo.x(); i <= hi.x(); ++i)
-                {
+                    scalar l = length[i - lo.x()] + rows;
                     const label li = local(0, i);
-                    const label m = count[i - lo.x()];
-                    if (li < 0 || m == 0)
+                    if (li < 0 || l <= 0)
                     {
                         continue;
                     }
+                    const vector m
+                    (
+                        moment[i - lo.x()]
+                      + vector(rows*(i + 0.5 - sx)*h, yz.y(), yz.z())
+                    );
                     innerCell_.append
                     (
                         cellOfBox_[li*stride[0] + lj*stride[1] + lk*stride[2]]
                     );
-                    innerVol_.append(m*pointVolume);
-                    innerR_.append(sum[i - lo.x()]/m);
+                    innerVol_.append(l*rowVolume);
+                    innerR_.append(m/l);
                 }
             }
         }
