@@ -17,11 +17,12 @@ Per stage the halo exchanges are OpenFOAM's processor-patch updates:
 3 of U (3 components) and 1 each of psi and p, 8 bytes per patch face.
 A step is 3 stages; Crank-Nicolson: 4 solves per stage, explicit: 1.
 
-Time model of one exchange: t = c_local / beta_copy + c_sent / beta_net
-+ messages * alpha, with c_local the bytes packed or copied locally.
-beta_copy comes from the 1-rank runs (only local copies), beta_net from the
-2-rank runs split in x, alpha from the cluster's figure below.  The check:
-the 2-rank runs split in y (no box -> slab traffic) and the other grid.
+Time model of one exchange: t = (c_sent + c_local) / beta + messages * alpha,
+with c_local the bytes packed or copied locally; beta is fitted to the
+2-rank runs split in y of the first grid (the slab <-> column exchange
+alone), alpha is the cluster's figure below; the 2-rank runs split in x and
+the other grid are the check.  On the cluster the sent bytes go at the
+node's share of the network instead (TO1 below).
 
 Usage: python3 tests/benchmarks/fluid_costmodel.py   # -> tests/results/fluid-costmodel.json
 """
@@ -42,7 +43,8 @@ HALO_FIELDS_PER_STEP = 3 * (3 * 3 + 2)      # scalar fields exchanged, per step
 TO1 = {"cells": (3072, 384, 768), "ranks": 576, "boxes": (24, 1, 24)}
 CLUSTER = {"cores per node": 48, "injection bandwidth per node (GB/s)": 12.5,
            "latency per message (s)": 2e-6,
-           "memory bandwidth per core relative to this machine's 1-core run": 0.5}
+           "memory bandwidth per core relative to this machine's 1-core run": 0.5,
+           "local copy bandwidth per core (GB/s)": 5.0}
 
 
 def share(n, P, p):
@@ -69,7 +71,9 @@ def solve_traffic(n, P, boxes):
     col_recv = 16.0 * Ny * cols * (1 - 1 / slab_owners) if P > 1 else 0.0
     col_msgs = P - 1
     box, col = max(box_send, box_recv), max(col_send, col_recv) if P > 1 else 0.0
-    local = 8 * cells + box_recv + (spec + col_recv if P > 1 else 0)
+    # a box that is its slab in plane order is transformed in place
+    direct = px == 1 and pz == 1 and py == P and Ny % P == 0
+    local = (0 if direct else 8 * cells + box_recv) + (spec + col_recv if P > 1 else 0)
     return {"bytes sent": 2 * (box + col), "bytes copied locally": 2 * local,
             "messages": 2 * (box_msgs + col_msgs),
             "box <-> slab bytes sent": 2 * box, "slab <-> column bytes sent": 2 * col}
@@ -105,22 +109,19 @@ def main():
         scaling = json.load(f)
     official = os.path.abspath(args.scaling) == os.path.join(RESULTS, "fluid-scaling.json")
     v = "ibmDemFoam"
-    # calibration on the first grid
+    # calibration: one effective bandwidth for all bytes an exchange moves
+    # (sent and copied locally), from the 2-rank runs split in y of the first
+    # grid (the slab <-> column exchange alone); the rest are predictions
     g0 = scaling["grids"][0]
     n0 = tuple(g0["cells"])
-    one = parts(g0["results"][v]["1 rank"])
-    two = parts(g0["results"][v]["2 ranks, split in x"])
-    t1 = solve_traffic(n0, 1, (1, 1, 1))
-    beta_copy = t1["bytes copied locally"] / one["boxes <-> slabs"]
-    t2 = solve_traffic(n0, 2, (2, 1, 1))
-    measured2 = two["boxes <-> slabs"] + two["slabs <-> columns"]
-    copy2 = t2["bytes copied locally"] / beta_copy
-    beta_net = t2["bytes sent"] / max(measured2 - copy2, 1e-9)
+    y2 = parts(g0["results"][v]["2 ranks, split in y"])
+    ty = solve_traffic(n0, 2, (1, 2, 1))
+    beta = (ty["bytes sent"] + ty["bytes copied locally"]) / y2["slabs <-> columns"]
     alpha_local = 0.0
 
     def model(n, P, boxes):
         t = solve_traffic(n, P, boxes)
-        return (t["bytes copied locally"] / beta_copy + t["bytes sent"] / beta_net
+        return ((t["bytes copied locally"] + t["bytes sent"]) / beta
                 + t["messages"] * alpha_local)
 
     checks = []
@@ -143,29 +144,29 @@ def main():
                 "exchange time per solve, model": fig(pred, "s"),
                 "exchange time per solve, measured (rank 0)": fig(meas, "s"),
                 "model / measured": fig(pred / meas if meas else None, "1"),
-                "used for calibration": g is g0 and label != "2 ranks, split in y",
+                "used for calibration": g is g0 and label == "2 ranks, split in y",
             })
 
-    # TO1: compute from this machine's 1-rank time per cell-step less its
-    # exchanges, scaled by the cluster's memory bandwidth per core
+    # TO1: compute from this machine's least disturbed 1-rank time per
+    # cell-step of the large grid (no exchanges: its box is its slab), scaled
+    # by the cluster's memory bandwidth per core
     n, P, boxes = TO1["cells"], TO1["ranks"], TO1["boxes"]
     cells = n[0] * n[1] * n[2]
     big = scaling["grids"][-1]
     proj = {}
     for var, solves in SOLVES_PER_STEP.items():
         r1 = big["results"][var]["1 rank"]
-        ns = r1["time per cell-step"]["value"]
-        pm = parts(r1)
         nb = big["total cells"]
-        exch1 = solves * pm["boxes <-> slabs"] / nb * 1e9      # ns per cell-step
-        compute = (ns - exch1) * 1e-9 * cells / P / CLUSTER[
+        ns = 1e9 * min(r1["per repetition"]["value"]) / nb   # least disturbed run
+        compute = ns * 1e-9 * cells / P / CLUSTER[
             "memory bandwidth per core relative to this machine's 1-core run"]
         tr = solve_traffic(n, P, boxes)
         halo = halo_traffic(n, boxes)
         node_share = CLUSTER["injection bandwidth per node (GB/s)"] * 1e9 / CLUSTER["cores per node"]
         off_node = 1 - CLUSTER["cores per node"] / P
         comm = (solves * tr["bytes sent"] * off_node / node_share
-                + solves * tr["bytes copied locally"] / beta_copy
+                + solves * tr["bytes copied locally"] / (
+                    1e9 * CLUSTER["local copy bandwidth per core (GB/s)"])
                 + (solves * tr["messages"] + halo["messages"]) * CLUSTER["latency per message (s)"]
                 + halo["bytes sent"] / node_share)
         proj[var] = {
@@ -185,8 +186,8 @@ def main():
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "project commit": git_commit(),
         "measurements": "%s of %s" % (os.path.relpath(args.scaling, PROJECT), scaling["date"]),
-        "calibration": {"beta_copy (local packing and copies)": fig(beta_copy / 1e9, "GB/s"),
-                        "beta_net (2 ranks, shared memory MPI)": fig(beta_net / 1e9, "GB/s")},
+        "calibration": {"effective bandwidth of an exchange (bytes sent + copied locally "
+                        "per second), 2 ranks split in y, first grid": fig(beta / 1e9, "GB/s")},
         "checks against the measurements": checks,
         "TO1 projection": {
             "grid": list(n), "ranks": P, "processor boxes": list(boxes),

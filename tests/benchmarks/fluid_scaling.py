@@ -130,6 +130,7 @@ def main():
             med = statistics.median(e)
             entry = {
                 "time per step": fig(med, "s"),
+                "best time per step (least disturbed repetition)": fig(min(e), "s"),
                 "per repetition": fig(e, "s per step"),
                 "time per cell-step": fig(1e9 * med / cells, "ns"),
                 "stage sections (median over repetitions)": {
@@ -141,6 +142,8 @@ def main():
                 t1 = statistics.median(est[(v, 1, "x")])
                 entry["speed-up over 1 rank"] = fig(t1 / med, "1")
                 entry["parallel efficiency"] = fig(t1 / med / ranks, "1")
+                entry["parallel efficiency of the best repetitions"] = fig(
+                    min(est[(v, 1, "x")]) / min(e) / ranks, "1")
             label = "1 rank" if ranks == 1 else "%d ranks, split in %s" % (ranks, dec)
             res.setdefault(v, {})[label] = entry
         for v in VARIANTS:
