@@ -2,10 +2,10 @@
 """A neutrally buoyant free sphere on the centreline of plane Couette flow
 (walls moving at -U and +U: 0/U fixedValue, cartesian operators), D/dx 8,
 H = 5 D, Re_p = 0.025: it turns at G/2 (Stokes, validation-data.md) within
-2% (the issue's goal; the full run at this grid,
-tests/validation/couetteSphere, gives the error in
-tests/results/couette-sphere.json) and stays on the centreline (symmetry):
-drift and speed below 1e-3 D and 1e-3 G D."""
+2% (the issue's goal; the full runs of tests/validation/couetteSphere give
+-0.16% at D/dx 8 and -0.15% at 12, tests/results/couette-sphere.json) and
+stays on the centreline (symmetry): drift and speed below 1e-3 D and
+1e-3 G D (the full runs: 4e-6 D, 7e-5 G D)."""
 import os
 import sys
 
