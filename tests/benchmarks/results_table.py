@@ -159,6 +159,38 @@ def validation_table():
                   d["velocity inside the spheres, largest / u_b"],
                   d["largest deviation of the bulk velocity from its target (relative)"],
                   d["wall time [s]"])))
+    d = load("settling-sphere")
+    for r in (d or {}).get("runs", []):
+        Re = r.get("terminal Re (mean of the last quarter)")
+        if Re is None:
+            continue
+        print("| settling sphere Ga 144, density ratio 1.5 (`settling-sphere.json`)%s | D/dx %d, "
+              "box %s D | Re = %.1f | 185.08 (Uhlmann & Dusek 2014) | %+.1f%% | %.0f s, %d |"
+              % (", inflow + fringe" if r.get("fringe") else ", periodic (the wake re-enters)",
+                 r["D/dx"], "x".join("%.3g" % b for b in r["box / D"]), Re,
+                 100 * (Re / 185.08 - 1), r["wall time [s]"], r["cores"]))
+    d = load("ten-cate-e2")
+    for r in (d or {}).get("runs", []):
+        print("| ten Cate E2, sphere settling onto a wall (`ten-cate-e2.json`) | D/dx %.2f, box "
+              "%s m (periodic in x, z) | u_max/u_inf = %.3f | 0.953 (ten Cate et al. 2002) | "
+              "%+.1f%% | %.0f s, %d |"
+              % (r["D/dx"], "x".join("%.3g" % b for b in r["box [m]"]), r["u_max/u_inf"],
+                 100 * (r["u_max/u_inf"] / 0.953 - 1), r["wall time [s]"], r["cores"]))
+    d = load("couette-sphere")
+    for r in (d or {}).get("runs", []):
+        print("| free sphere in Couette flow (`couette-sphere.json`), %s operators | D/dx %d, "
+              "box %s D | omega = %.4f G/2 | G/2 (Stokes) | %+.2f%% | %.0f s, %d |"
+              % (r["operators"], r["D/dx"], "x".join("%.3g" % b for b in r["box / D"]),
+                 r["omega_z / (-G/2) (mean of the last quarter)"], 100 * r["relative error"],
+                 r["wall time [s]"], r["cores"]))
+    d = load("coupled-hard-cases")
+    for r in (d or {}).get("rising", []):
+        Re = r.get("terminal Re (mean of the last quarter)")
+        if Re is None or r.get("density ratio", 1.5) == 1.5:
+            continue
+        print("| light sphere rising, density ratio %.1f (`coupled-hard-cases.json`) | D/dx %d | "
+              "Re = %.1f | the heavy sphere's (same Ga, same grid) | see the JSON | %.0f s, %d |"
+              % (r["density ratio"], r["D/dx"], Re, r["wall time [s]"], r["cores"]))
     d = load("released-bed")
     if d:
         print("| released bed (`released-bed.json`), %d spheres free, %d steps | D/dx 10, %d x %d "
