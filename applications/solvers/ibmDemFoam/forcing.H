@@ -13,7 +13,10 @@ if (immersed)
     // them now; given motion: once per step
     if (ibm.perStage())
     {
-        ibm.beginStage(particles(), U.primitiveField(), runTime.deltaTValue());
+        ibm.beginStage
+        (
+            particles(), U.primitiveField(), stage, runTime.deltaTValue()
+        );
     }
     else if (stage == 0)
     {

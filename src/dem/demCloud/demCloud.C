@@ -234,6 +234,8 @@ void Foam::demCloud::subset(const labelUList& keep)
     permute(tExt_, keep, scratchV_);
     permute(Uold_, keep, scratchV_);
     permute(omegaOld_, keep, scratchV_);
+    permute(impulseF_, keep, scratchV_);
+    permute(impulseT_, keep, scratchV_);
     permute(fc_, keep, scratchV_);
     permute(tc_, keep, scratchV_);
     permute(cs_, keep, scratchC_);
@@ -408,6 +410,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
         Uold_ = U_;
         omegaOld_ = omega_;
     }
+    clearExternalImpulse();
     forAll(cs_, i)
     {
         cs_[i].Up = U_[i];
@@ -482,10 +485,21 @@ void Foam::demCloud::evolve(const scalar deltaT)
 }
 
 
+void Foam::demCloud::clearExternalImpulse()
+{
+    impulseF_.setSize(size());
+    impulseT_.setSize(size());
+    impulseF_ = Zero;
+    impulseT_ = Zero;
+}
+
+
 void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
 {
     Uold_ = U_;
     omegaOld_ = omega_;
+    impulseF_ += deltaT*fExt_;
+    impulseT_ += deltaT*tExt_;
     if (prescribed_ && !holdAll_)
     {
         prescribeMotion(deltaT);

@@ -278,6 +278,10 @@ private:
             //- Velocity and spin at the start of the last evolve()
             vectorField Uold_;
             vectorField omegaOld_;
+            //- Impulse of the external force and torque since the last
+            //  clearExternalImpulse()
+            vectorField impulseF_;
+            vectorField impulseT_;
             vectorField fc_;
             vectorField tc_;
             //- Predicted velocities and damping rates
@@ -656,6 +660,13 @@ public:
             //  uses the change over the last stage)
             inline const vectorField& Uold() const;
             inline const vectorField& omegaOld() const;
+
+            //- Time integral of externalForce() and externalTorque() over
+            //  the evolve() calls since clearExternalImpulse() (zero after
+            //  construction), per owned particle; and its reset
+            inline const vectorField& externalImpulse() const;
+            inline const vectorField& externalAngularImpulse() const;
+            void clearExternalImpulse();
 
             inline scalar mass(const label i) const;
             inline scalar inertia(const label i) const;

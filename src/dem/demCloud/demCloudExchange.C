@@ -96,7 +96,8 @@ void Foam::demCloud::migrate()
                 << vectorField(omega_, s) << vectorField(fExt_, s)
                 << vectorField(tExt_, s) << vectorField(fc_, s)
                 << vectorField(tc_, s) << vectorField(Uold_, s)
-                << vectorField(omegaOld_, s);
+                << vectorField(omegaOld_, s) << vectorField(impulseF_, s)
+                << vectorField(impulseT_, s);
         }
     }
     labelList recvSizes;
@@ -125,10 +126,10 @@ void Foam::demCloud::migrate()
                 };
             }
             appendAll(cs_, cs);
-            vectorField* v[9] =
+            vectorField* v[11] =
             {
                 &x_, &U_, &omega_, &fExt_, &tExt_, &fc_, &tc_, &Uold_,
-                &omegaOld_
+                &omegaOld_, &impulseF_, &impulseT_
             };
             for (vectorField* f : v)
             {

@@ -98,6 +98,19 @@ inline const Foam::vectorField& Foam::demCloud::omegaOld() const
 }
 
 
+inline const Foam::vectorField& Foam::demCloud::externalImpulse() const
+{
+    return impulseF_;
+}
+
+
+inline const Foam::vectorField&
+Foam::demCloud::externalAngularImpulse() const
+{
+    return impulseT_;
+}
+
+
 inline Foam::scalar Foam::demCloud::rhoP() const
 {
     return rhoP_;

@@ -364,12 +364,17 @@ void Foam::immersedBoundary::beginStep(const demCloud& cloud, const scalar dt)
 
 void Foam::immersedBoundary::beginStage
 (
-    const demCloud& cloud,
+    demCloud& cloud,
     const vectorField& u,
+    const label stage,
     const scalar dt
 )
 {
     clockTime clock;
+    if (stage == 0)
+    {
+        cloud.clearExternalImpulse();
+    }
     dt_ = dt;
     takeBodies(cloud);
     wallTime_[0] += clock.timeIncrement();

@@ -60,8 +60,9 @@ Description
     virtual mass it diverged at rhoP/rhoF = 1.5 and D/dx = 8; ratios below
     1.2 are refused).
 
-    write() writes the force and torque the cloud holds (hydroForce,
-    hydroTorque): the step's, or the last stage's for free spheres.
+    write() writes the step's hydrodynamic force and torque (hydroForce,
+    hydroTorque): for free spheres the mean over the stages of the force the
+    cloud held (its impulse over the step / dt).
 
     Parallel: every processor holds the spheres whose kernel support
     reaches its box (the cloud's owned ones plus those sent by their owners
@@ -106,7 +107,7 @@ Usage
     ibm.endStep(cloud);                      // force and torque to cloud
     cloud.evolve(dt);
     // free spheres, each stage:
-    ibm.beginStage(cloud, U, dt);            // before the stage's forcing
+    ibm.beginStage(cloud, U, stage, dt);     // before the stage's forcing
     ibm.correct(uTilde, fIbm, stage, dt);
     ibm.endStage(cloud, U, stage, dt);       // after its projection
     cloud.evolve(2*alpha_k*dt);
@@ -473,8 +474,9 @@ public:
             //  inside them (u = u^(k-1))
             void beginStage
             (
-                const demCloud& cloud,
+                demCloud& cloud,
                 const vectorField& u,
+                const label stage,
                 const scalar dt
             );
 

@@ -23,8 +23,20 @@ void Foam::immersedBoundary::write(const demCloud& cloud) const
             false
         );
     };
-    IOField<vector>(io("hydroForce"), cloud.externalForce()).write();
-    IOField<vector>(io("hydroTorque"), cloud.externalTorque()).write();
+    // Free spheres: the mean over the step's stages
+    const scalar rdt = 1/mesh_.time().deltaTValue();
+    IOField<vector>
+    (
+        io("hydroForce"),
+        perStage_ ? vectorField(rdt*cloud.externalImpulse()) : cloud.externalForce()
+    ).write();
+    IOField<vector>
+    (
+        io("hydroTorque"),
+        perStage_
+      ? vectorField(rdt*cloud.externalAngularImpulse())
+      : cloud.externalTorque()
+    ).write();
 }
 
 
