@@ -484,15 +484,19 @@ Foam::poissonFFT::poissonFFT(const fvMesh& mesh)
         const int dist = direct_ ? Nx_ : Nz_*Nx_;
         double* in = slab_.data();
         fftw_complex* out = reinterpret_cast<fftw_complex*>(spectrum_.data());
+        // FFTW_ESTIMATE: the same plan in every run, so that two runs and a
+        // restart agree to the bit (FFTW_MEASURE times its candidates at
+        // start-up and may pick another algorithm each run: round-off
+        // differences; it was 10-25% faster in the solves at 128x64x64)
         forward_ = fftw_plan_many_dft_r2c
         (
             2, n, nPlanes, in, embed, 1, dist,
-            out, nullptr, 1, Nz_*Nxh_, FFTW_MEASURE
+            out, nullptr, 1, Nz_*Nxh_, FFTW_ESTIMATE
         );
         backward_ = fftw_plan_many_dft_c2r
         (
             2, n, nPlanes, out, nullptr, 1, Nz_*Nxh_,
-            in, embed, 1, dist, FFTW_MEASURE
+            in, embed, 1, dist, FFTW_ESTIMATE
         );
     }
 }
