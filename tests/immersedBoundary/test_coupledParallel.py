@@ -14,13 +14,11 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import ibmcase as ic  # noqa: E402
 import foamcase as fc  # noqa: E402
+from test_parallel import n, L, D, SPHERES as HELD  # noqa: E402
 
-n = (32, 24, 16)
-h = 0.125
-L = tuple(x * h for x in n)
-D = 0.75
-SPHERES = [(1.95, 1.2, 1.0, D), (0.1, 1.5, 0.3, D), (3.0, D / 2 + 0.01, 1.0, D),
-           (1.0, 2.0, 1.0, D), (1.0 + 1.1 * D, 2.0, 1.0, D)]
+# Those of test_parallel, sphere 0 just before the processor boundary of the
+# x split (x = 2), which it crosses
+SPHERES = [(1.95,) + HELD[0][1:]] + HELD[1:]
 
 
 def run(split):

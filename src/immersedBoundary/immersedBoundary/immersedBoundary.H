@@ -334,6 +334,20 @@ private:
         //- touched_ from the markers' kernels
         void findTouchedCells();
 
+        //- This box's index in direction d of the global cell index i
+        //  (periodic directions wrap); -1 beyond a wall or outside the box
+        inline label localIndex(const direction d, label i) const
+        {
+            const label nd = grid_.nCells()[d];
+            if (grid_.periodic(d))
+            {
+                i = ((i % nd) + nd) % nd;
+            }
+            const cartesianGrid::box& bx = grid_.localBox();
+            const label li = i - bx.start[d];
+            return i >= 0 && i < nd && li >= 0 && li < bx.size[d] ? li : -1;
+        }
+
         //- Kernel cells and weights of a point
         void kernelAt(const point& X, markerKernel& k) const;
 

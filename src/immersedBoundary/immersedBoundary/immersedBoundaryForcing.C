@@ -11,18 +11,11 @@ void Foam::immersedBoundary::kernelAt(const point& X, markerKernel& k) const
     {
         label i0;
         kernel_->weights((X[d] - grid_.origin()[d])/h_ - 0.5, i0, k.w[d]);
-        const label nd = grid_.nCells()[d];
         for (label a = 0; a < deltaKernel::maxWidth; ++a)
         {
-            label i = i0 + a;
-            if (grid_.periodic(d))
-            {
-                i = ((i % nd) + nd) % nd;
-            }
-            const label li = i - bx.start[d];
             // Cells beyond a wall or outside this box take no part here
-            const bool inside =
-                a < n && i >= 0 && i < nd && li >= 0 && li < bx.size[d];
+            const label li = a < n ? localIndex(d, i0 + a) : -1;
+            const bool inside = li >= 0;
             k.idx[d][a] = inside ? li*stride[d] : 0;
             if (!inside)
             {

@@ -6,7 +6,6 @@ void Foam::immersedBoundary::findInnerCells()
 {
     const cartesianGrid::box& bx = grid_.localBox();
     const label stride[3] = {1, bx.size.x(), bx.size.x()*bx.size.y()};
-    const labelVector& nc = grid_.nCells();
     const point& o = grid_.origin();
     const scalar h = h_, rh = 1/h_;
     const label n = volumeSamples_;
@@ -18,18 +17,6 @@ void Foam::immersedBoundary::findInnerCells()
     innerCell_.clear();
     innerVol_.clear();
     innerR_.clear();
-
-    // Local box index of a global cell index (periodic wrap); -1 if beyond
-    // a wall or outside this box
-    auto local = [&](const direction d, label i)
-    {
-        if (grid_.periodic(d))
-        {
-            i = ((i % nc[d]) + nc[d]) % nc[d];
-        }
-        const label li = i - bx.start[d];
-        return i >= 0 && i < nc[d] && li >= 0 && li < bx.size[d] ? li : -1;
-    };
 
     // Per cell of a grid line along x: the rows' chord lengths in it [h]
     // and their moments about the centre; whole rows as difference lists
@@ -66,10 +53,10 @@ void Foam::immersedBoundary::findInnerCells()
         // through the difference lists: O(1) per row)
         for (label k = lo.z(); k <= hi.z(); ++k)
         {
-            const label lk = local(2, k);
+            const label lk = localIndex(2, k);
             for (label j = lo.y(); j <= hi.y() && lk >= 0; ++j)
             {
-                const label lj = local(1, j);
+                const label lj = localIndex(1, j);
                 if (lj < 0)
                 {
                     continue;
@@ -125,7 +112,7 @@ void Foam::immersedBoundary::findInnerCells()
                     rows += fullRows[i - lo.x()];
                     yz += fullYZ[i - lo.x()];
                     scalar l = length[i - lo.x()] + rows;
-                    const label li = local(0, i);
+                    const label li = localIndex(0, i);
                     if (li < 0 || l <= 0)
                     {
                         continue;
