@@ -38,14 +38,14 @@ def main():
     if "LC1" in results and results["LC1"][0] is not None:
         # An interrupted coupled stage (its last write removed) restarts from
         # the write before; the earlier stages are not redone
-        stages, before, after, first, rerun = tu.restart("LC1")
+        stages, dU, first, rerun = tu.restart("LC1")
         check.that(stages == ["ibmDemFoam-coupled"], "LC1 rerun: only the coupled stage runs %s"
                    % stages)
         check.that(0 < rerun < 0.75 * first, "LC1 rerun: %d steps from the write before the "
                    "last (the whole stage: %d)" % (rerun, first))
-        check.that(after is not None and abs(after - before) <= 1e-10 * abs(before),
-                   "LC1 restarted from the write before the last: driving gradient %.12g, "
-                   "uninterrupted %.12g" % (after or 0, before))
+        check.that(dU is not None and dU <= 1e-10,
+                   "LC1 restarted from the write before the last: U at the last write as in "
+                   "the uninterrupted run (%s relative)" % ("%.2e" % dU if dU is not None else "-"))
         case = os.path.join(tu.WORK, "LC1")
         subprocess.run(["./Allclean"], cwd=case)
         left = sorted(os.listdir(case))

@@ -89,28 +89,39 @@ def allrun(case, args=()):
 
 
 def driving(case):
-    """The last row of the driving force (of its latest start time):
-    (gradient_x, bulk velocity_x)."""
-    folder = max(glob.glob(os.path.join(case, "postProcessing", "drivingForce", "*")),
-                 key=lambda p: float(os.path.basename(p)))
-    rows = [l.split() for l in open(os.path.join(folder, "drivingForce.dat")) if l[0] != "#"]
-    return float(rows[-1][1]), float(rows[-1][4])
+    """The row of the latest time over every start-time folder of the
+    driving force: (gradient_x, bulk velocity_x)."""
+    rows = [l.split() for f in glob.glob(os.path.join(case, "postProcessing", "drivingForce",
+                                                      "*", "drivingForce.dat"))
+            for l in open(f) if l[0] != "#"]
+    last = max(rows, key=lambda r: float(r[0]))
+    return float(last[1]), float(last[4])
 
 
 def restart(name):
     """Remove the last written time of the paper case's finished test run
-    and run Allrun -test again: (the stages it ran, the driving gradient
-    before and after, the steps of the first run and of the rerun)."""
+    and run Allrun -test again: (the stages it ran, the largest difference
+    of U at that time between the rerun and the first run relative to the
+    largest |U| (None if the rerun failed), the steps of the first run and
+    of the rerun)."""
     case = os.path.join(WORK, name)
-    before = driving(case)[0]
     times = [d for d in os.listdir(case) if re.match(r"^[0-9.]+$", d) and float(d) > 0]
-    shutil.rmtree(os.path.join(case, max(times, key=float)))
+    last = max(times, key=float)
+    before = flat(fc.read_internal(case, last, "U"))
+    shutil.rmtree(os.path.join(case, last))
     log = os.path.join(case, "log.ibmDemFoam-coupled")
     steps = lambda: len(re.findall(r"(?m)^Courant number max", open(log).read()))
     first = steps()
     rc, out, wall = allrun(case, ["-test"])
-    return (re.findall(r"(?m)^Running (\S+)", out), before,
-            driving(case)[0] if rc == 0 else None, first, steps() - first)
+    dU = None
+    if rc == 0 and os.path.isdir(os.path.join(case, last)):
+        after = flat(fc.read_internal(case, last, "U"))
+        dU = max(abs(a - b) for a, b in zip(before, after)) / max(abs(b) for b in before)
+    return re.findall(r"(?m)^Running (\S+)", out), dU, first, steps() - first
+
+
+def flat(field):
+    return [c for v in field for c in (v if isinstance(v, tuple) else (v,))]
 
 
 def paper(name):

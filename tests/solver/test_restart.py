@@ -11,9 +11,15 @@ and with the cartesian stage operators.
   the current time value, which differs in its last bits between an
   accumulated and a re-read time; U must agree to 1e-12 and the time-step
   history to 1e-12 relative.
+The first part runs one write interval beyond the write it restarts from
+(that write removed, as if the run had been killed), so its driving-force
+file already holds the rows of the redone steps: the series over both
+start-time folders must still have each time once and equal the
+uninterrupted run's.
 """
 import os
 import re
+import shutil
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
@@ -31,19 +37,26 @@ def case(name, endTime, control, operators):
 
 
 def gradP(c):
+    """(time, driving gradient) rows of every start-time folder, in order"""
     rows = []
-    for t in sorted(os.listdir(os.path.join(c, "postProcessing/drivingForce"))):
+    for t in sorted(os.listdir(os.path.join(c, "postProcessing/drivingForce")), key=float):
         with open(os.path.join(c, "postProcessing/drivingForce", t, "drivingForce.dat")) as f:
-            rows += [float(line.split()[1]) for line in f if not line.startswith("#")]
+            rows += [tuple(map(float, line.split()[:2])) for line in f if not line.startswith("#")]
     return rows
 
 
 def deltaTs(c, logs):
+    """deltaT by step, a later log's steps replacing an earlier's from
+    the time it restarted at"""
     out = []
     for log in logs:
         with open(os.path.join(c, "log." + log)) as f:
-            out += [float(x) for x in re.findall(r"^deltaT = (\S+)", f.read(), re.M)]
-    return out
+            steps = [(float(t), float(d)) for d, t in
+                     re.findall(r"^deltaT = (\S+)\nTime = (\S+)", f.read(), re.M)]
+        if steps:
+            start = steps[0][0] - steps[0][1]
+            out = [s for s in out if s[0] < start + 1e-9] + steps
+    return [d for t, d in out]
 
 
 def flat(f):
@@ -63,8 +76,9 @@ def main():
         print("  operators %s" % operators)
         whole = case("restart-%s-%s-whole" % (operators, tag), 0.3, control, operators)
         fc.run(whole, ["ibmDemFoam"], "ibmDemFoam")
-        split = case("restart-%s-%s-split" % (operators, tag), 0.1, control, operators)
+        split = case("restart-%s-%s-split" % (operators, tag), 0.2, control, operators)
         fc.run(split, ["ibmDemFoam"], "ibmDemFoam")
+        shutil.rmtree(os.path.join(split, fc.latest_time(split)))
         fc.write(split, "system/controlDict", fc.control_dict(0.3, 0.005, 0.1, control))
         fc.run(split, ["ibmDemFoam"], "ibmDemFoam.restart")
 
@@ -76,7 +90,9 @@ def main():
         check.that(dU <= tolU, "%s: U after restart equals the uninterrupted run (%g)" % (tag, tolU))
         if tolp:
             check.that(dp <= tolp, "%s: p after restart equals the uninterrupted run (%g)" % (tag, tolp))
-        gw, gs = gradP(whole), gradP(split)
+        (tw_, gw), (ts_, gs) = zip(*gradP(whole)), zip(*gradP(split))
+        check.that(all(b > a for a, b in zip(ts_, ts_[1:])),
+                   "%s: each time once in the driving-force files after the restart" % tag)
         check.that(len(gw) == len(gs) and rel(gw, gs) <= 1e-10,
                    "%s: driving gradient history the same (%d steps)" % (tag, len(gw)))
         if tag == "adjustable":

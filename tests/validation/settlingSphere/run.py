@@ -58,6 +58,7 @@ def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
     Uin = math.copysign(U_IN, ratio - 1) if fringe else 0.0
     forcing = "" if (retraction, passes) == (0.3, 2) else "-r%g-p%d" % (retraction, passes)
     forcing += "-released%g" % release if release else ""
+    forcing += "" if width == 5.34 else "-w%g" % width
     case_name = "%s-%d-%g-%g%s-%s%s" % (name, resolution, length, ratio,
                                         "-fringe" if fringe else "", mode, forcing)
     case = os.path.join(fc.WORK, case_name)
@@ -163,6 +164,8 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--resolution", default="8,12")
     ap.add_argument("--length", default="16")
+    ap.add_argument("--width", type=float, default=5.34,
+                    help="lateral size of the box [D] (the reference's 5.34)")
     ap.add_argument("--nofringe", action="store_true", help="zero net flux, no inflow")
     ap.add_argument("--time", type=float, default=30.0)
     ap.add_argument("--extend", action="store_true",
@@ -179,7 +182,7 @@ def main():
     runs = []
     for length in [float(x) for x in a.length.split(",")]:
         for res in [int(x) for x in a.resolution.split(",")]:
-            rec, series = settle(res, length, a.time, fringe=not a.nofringe,
+            rec, series = settle(res, length, a.time, width=a.width, fringe=not a.nofringe,
                                  mode="fixedBed" if a.held else "coupled", reuse=a.reuse,
                                  retraction=a.retraction, passes=a.passes,
                                  release=a.release, extend=a.extend)

@@ -31,7 +31,14 @@ Foam::drivingForce::drivingForce(const fvMesh& mesh, const dictionary& dict)
     gradP_(Zero),
     stepImpulse_(Zero),
     stepTime_(0),
-    startTimeName_(mesh.time().timeName())
+    file_
+    (
+        mesh.time(),
+        "drivingForce",
+        "drivingForce",
+        "Time  gradPx gradPy gradPz (step average, m/s^2)"
+        "  Ubulkx Ubulky Ubulkz (m/s)"
+    )
 {
     // State saved at the start time by an earlier run
     IOdictionary state
@@ -74,29 +81,14 @@ void Foam::drivingForce::write(const volVectorField& U)
 
     Info<< "drivingForce: gradP " << mean << " Ubulk " << Ub << endl;
 
-    // Opened at the first step, not at construction: input that stops the
-    // run before its first step leaves no file behind
-    if (Pstream::master() && !file_.valid())
+    const scalar t = mesh_.time().value();
+    if (file_.isNew(t))
     {
-        const fileName dir
+        file_.write
         (
-            mesh_.time().globalPath()/"postProcessing"/"drivingForce"
-           /startTimeName_
+            t,
+            scalarList({mean.x(), mean.y(), mean.z(), Ub.x(), Ub.y(), Ub.z()})
         );
-        mkDir(dir);
-        file_.reset(new OFstream(dir/"drivingForce.dat"));
-        file_().precision(12);
-        file_()
-            << "# Time  gradPx gradPy gradPz (step average, m/s^2)"
-            << "  Ubulkx Ubulky Ubulkz (m/s)" << endl;
-    }
-
-    if (file_.valid())
-    {
-        file_()
-            << mesh_.time().timeName() << tab
-            << mean.x() << tab << mean.y() << tab << mean.z() << tab
-            << Ub.x() << tab << Ub.y() << tab << Ub.z() << endl;
     }
 
     if (mesh_.time().writeTime())

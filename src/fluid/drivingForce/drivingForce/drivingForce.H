@@ -10,7 +10,8 @@ Description
     stage's momentum step correct() may adjust it (constantFlowRate holds
     the bulk velocity).  Each step the step-averaged force and the bulk
     velocity are written to postProcessing/drivingForce/<startTime>/
-    drivingForce.dat; at write times the current force goes to
+    drivingForce.dat (a restarted run continues it without duplicate
+    times); at write times the current force goes to
     <time>/uniform/drivingForceProperties, so that a restart continues the
     same physics.
 
@@ -43,7 +44,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "volFields.H"
 #include "IOdictionary.H"
-#include "OFstream.H"
+#include "seriesFile.H"
 #include "runTimeSelectionTables.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -71,10 +72,10 @@ protected:
         //- Sum of this step's stage time steps
         scalar stepTime_;
 
-        //- postProcessing/drivingForce/<startTime>/drivingForce.dat,
-        //  opened at the first write
-        const word startTimeName_;
-        autoPtr<OFstream> file_;
+        //- postProcessing/drivingForce/<startTime>/drivingForce.dat;
+        //  after a restart it writes only times later than the earlier
+        //  files hold
+        seriesFile file_;
 
 
     // Protected Member Functions
