@@ -25,6 +25,11 @@ CASES = [
     # (what, file, old text, new text, words the FatalError's own text must contain)
     ("maxCo", "system/controlDict", "runTimeModifiable false;",
      "runTimeModifiable false; adjustTimeStep yes; maxCo -1;", ["maxCo", "allowed range", "(0, 1.7]"]),
+    # a time step driven below minDeltaT: the run stops as diverged (here at
+    # once; tutorials/ibmDemFoam/TO1/README.md has a real divergence)
+    ("minDeltaT", "system/controlDict", "runTimeModifiable false;",
+     "runTimeModifiable false; adjustTimeStep yes; minDeltaT 1;",
+     ["diverges", "minDeltaT", "virtualMass"]),
     ("maxDi", "system/fvSolution", "viscousScheme crankNicolson", "viscousScheme explicit", None),
     ("viscousScheme", "system/fvSolution", "viscousScheme crankNicolson",
      "viscousScheme implicit", ["viscousScheme", "implicit", "allowed values", "crankNicolson",

@@ -1,5 +1,7 @@
 // Settings fixed for the run: the RK3 dictionary of fvSolution
 
+const scalar startDeltaT = runTime.deltaTValue();
+
 const dictionary& rk3Dict = mesh.solutionDict().subDict("RK3");
 
 enum class viscousSchemeType { explicitEuler, crankNicolson };

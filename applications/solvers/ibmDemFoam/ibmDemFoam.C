@@ -55,6 +55,8 @@ Usage
     maxCo            1;       // convective CFL, (0, 1.7]
     maxDi            0.5;     // viscous number dt nu sum(1/h^2); explicit only
     maxDeltaT        1;
+    minDeltaT        1e-9;    // optional: below it the run stops as diverged
+                              // (default 1e-6 of the first deltaT)
     progressInterval 10;      // steps between progress lines
     \endverbatim
 

@@ -16,5 +16,11 @@ const scalar maxDi = checkedInput::getOrDefault<scalar>
 const scalar maxDeltaT =
     checkedInput::getOrDefault<scalar>(controls, "maxDeltaT", GREAT, 0, GREAT, true);
 
+// A time step this small means the solution diverges: stop, not crawl on
+const scalar minDeltaT = checkedInput::getOrDefault<scalar>
+(
+    controls, "minDeltaT", 1e-6*startDeltaT, 0, GREAT, true
+);
+
 const label progressInterval =
     checkedInput::getOrDefault<label>(controls, "progressInterval", 10, 1, labelMax);

@@ -17,6 +17,20 @@
         runTime.setDeltaT(min(min(dtMax, 1.2*dt), maxDeltaT));
         Info<< "deltaT = " << runTime.deltaTValue() << endl;
     }
+    if (!std::isfinite(CoPerDt) || runTime.deltaTValue() < minDeltaT)
+    {
+        FatalErrorInFunction
+            << "The solution diverges at time " << runTime.timeName()
+            << ": the largest velocity is " << CoPerDt/cmptMax(rSpacing)
+            << " and the time step " << runTime.deltaTValue()
+            << " fell below minDeltaT " << minDeltaT
+            << " (system/controlDict; default 1e-6 of the first deltaT, "
+            << startDeltaT << "). With free spheres in a dense bed at a "
+            << "coarse D/dx, a larger virtualMass in "
+            << "constant/immersedBoundaryProperties stabilises the coupling "
+            << "(tutorials/ibmDemFoam/TO1/README.md)."
+            << exit(FatalError);
+    }
     else if (CoPerDt*dt > maxCo || DiPerDt*dt > maxDi)
     {
         WarningInFunction
