@@ -31,7 +31,8 @@
             << "(tutorials/ibmDemFoam/TO1/README.md)."
             << exit(FatalError);
     }
-    else if (CoPerDt*dt > maxCo || DiPerDt*dt > maxDi)
+
+    if (!adjustTimeStep && (CoPerDt*dt > maxCo || DiPerDt*dt > maxDi))
     {
         WarningInFunction
             << "deltaT " << dt << " exceeds the stability limits maxCo "

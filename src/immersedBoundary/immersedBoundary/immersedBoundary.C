@@ -243,14 +243,17 @@ Foam::immersedBoundary::immersedBoundary(const fvMesh& mesh)
 void Foam::immersedBoundary::attach(const demCloud& cloud)
 {
     label nFree = 0;
+    scalar dMin = GREAT;
     if (!cloud.holdAll() && !cloud.prescribed())
     {
         forAll(cloud.fixed(), i)
         {
             nFree += !cloud.fixed()[i];
+            dMin = cloud.fixed()[i] ? dMin : min(dMin, cloud.d()[i]);
         }
     }
     reduce(nFree, sumOp<label>());
+    reduce(dMin, minOp<scalar>());
     perStage_ = nFree > 0;
     if (!perStage_)
     {
@@ -276,6 +279,16 @@ void Foam::immersedBoundary::attach(const demCloud& cloud)
             << " (keywords rhoP and rhoF in constant/" << cloud.name()
             << "Properties) is below " << minDensityRatio << ", the lowest"
             << " at which the coupling is stable" << exit(FatalError);
+    }
+    // Measured (tutorials/ibmDemFoam/TO1/README.md): a released bed at
+    // D/h 5 diverges with virtual mass 1, not with 2 or 3; at D/h 10 1 holds
+    if (!rigidInner_ && dMin/h_ < 8 && virtualMass_ < 2)
+    {
+        WarningInFunction
+            << "Free spheres of " << dMin/h_ << " cells per diameter with "
+            << "virtualMass " << virtualMass_ << " (" << dict_.name()
+            << "): in a dense bed below 8 cells per diameter the coupling "
+            << "can diverge; virtualMass 2-3 kept such a bed stable" << endl;
     }
     Info<< "Immersed boundaries: " << nFree << " free spheres (density"
         << " ratio " << ratio << ") move at every stage, the fluid inside"
