@@ -36,7 +36,7 @@ RESULT = os.path.join(HERE, "..", "..", "results", "settling-sphere.json")
 
 def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
            name="settlingSphere", writes=40, mode="coupled", reuse=False,
-           retraction=0.3, passes=2, release=None, extend=False):
+           retraction=0.3, passes=2, release=None, extend=False, dtFactor=1.0):
     """Units D = 1, u_g = 1, rho_f = 1.  With the fringe: the fluid flows up
     at U_IN, driven back to that uniform stream in the last quarter of the
     box (src/fluid/fringeRegion; Uhlmann & Dusek's inflow at the estimated
@@ -53,12 +53,13 @@ def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
     g = 1.0 / abs(ratio - 1)             # u_g^2 = |ratio - 1| g D
     n, L = cc.grid((width, length, width), resolution)
     h = L[0] / n[0]
-    dt = 0.35 * h                        # Courant number 0.45 at |u| = 1.3 u_g
+    dt = 0.35 * h * dtFactor             # Courant number 0.45 at |u| = 1.3 u_g
     steps = writes * int(math.ceil(T / dt / writes))
     Uin = math.copysign(U_IN, ratio - 1) if fringe else 0.0
     forcing = "" if (retraction, passes) == (0.3, 2) else "-r%g-p%d" % (retraction, passes)
     forcing += "-released%g" % release if release else ""
     forcing += "" if width == 5.34 else "-w%g" % width
+    forcing += "" if dtFactor == 1.0 else "-dt%g" % dtFactor
     case_name = "%s-%d-%g-%g%s-%s%s" % (name, resolution, length, ratio,
                                         "-fringe" if fringe else "", mode, forcing)
     case = os.path.join(fc.WORK, case_name)
@@ -173,6 +174,8 @@ def main():
     ap.add_argument("--reuse", action="store_true", help="read finished runs, do not repeat them")
     ap.add_argument("--retraction", type=float, default=0.3, help="markers at R - r_d dx")
     ap.add_argument("--passes", type=int, default=2, help="forcing passes per stage")
+    ap.add_argument("--dtfactor", type=float, default=1.0,
+                    help="time step as a multiple of 0.35 dx/u_g")
     ap.add_argument("--release", type=float, default=None,
                     help="hold the sphere in the inflow until then [D/u_g], then release it")
     ap.add_argument("--held", action="store_true",
@@ -185,7 +188,7 @@ def main():
             rec, series = settle(res, length, a.time, width=a.width, fringe=not a.nofringe,
                                  mode="fixedBed" if a.held else "coupled", reuse=a.reuse,
                                  retraction=a.retraction, passes=a.passes,
-                                 release=a.release, extend=a.extend)
+                                 release=a.release, extend=a.extend, dtFactor=a.dtfactor)
             rec["command"] = " ".join(["python3"] + sys.argv)
             rec["date"] = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
             rec["commit"] = benchutil.git_commit()
@@ -205,7 +208,7 @@ def main():
     new = runs
     runs = cc.merged_runs(RESULT, runs, ("D/dx", "box / D", "fringe", "mode",
                                              "retraction [dx]", "nPasses", "start",
-                                             "simulated time [D/u_g]"))
+                                             "simulated time [D/u_g]", "deltaT [D/u_g]"))
     # an extended case replaces its shorter rows
     runs = [r for r in runs if r in new or r["case"] not in [n["case"] for n in new]]
     out = {"name": "settling-sphere",
