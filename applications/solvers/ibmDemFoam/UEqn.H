@@ -2,7 +2,7 @@
 
 if (stage == 0)
 {
-    sectionClock.timeIncrement();   // time outside the stages is not timed
+    #include "timeOutsideStages.H"
 }
 
 const scalar alphak = lowStorageRK3::alpha[stage];

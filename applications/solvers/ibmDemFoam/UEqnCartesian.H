@@ -3,7 +3,7 @@
 
 if (stage == 0)
 {
-    sectionClock.timeIncrement();   // time outside the stages is not timed
+    #include "timeOutsideStages.H"
 }
 
 const scalar dt = runTime.deltaTValue();
@@ -25,7 +25,10 @@ if (forcing)
 #include "forcing.H"
 section(5);
 
-cartesianOps->solveMomentum(U, p, fIbm, nu.value(), stage, dt, crankNicolson);
+cartesianOps->solveMomentum
+(
+    U, p, fIbm, forcing, nu.value(), stage, dt, crankNicolson
+);
 
 driving->correct(U, dtk);
 section(1);

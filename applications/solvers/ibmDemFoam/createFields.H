@@ -90,7 +90,7 @@ const wordList sectionNames
 ({
     "explicit terms", "momentum solve", "flux and divergence",
     "Poisson solve", "corrections", "immersed-boundary forcing",
-    "particle equations", "DEM"
+    "particle equations", "DEM", "time-step control and output"
 });
 scalarList sectionTime(sectionNames.size(), Zero);
 // The parts the mode solves, for the report
@@ -98,6 +98,7 @@ boolList sectionSolved(sectionNames.size(), coupling.fluid());
 sectionSolved[5] = forcing;
 sectionSolved[6] = immersed;
 sectionSolved[7] = coupling.particles();
+sectionSolved[8] = coupling.fluid();
 clockTime sectionClock;
 auto section = [&](const label i)
 {

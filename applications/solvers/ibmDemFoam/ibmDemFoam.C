@@ -138,6 +138,7 @@ int main(int argc, char *argv[])
         runTime.printExecutionTime(Info);
 
         #include "reportProgress.H"
+        section(8);
     }
 
     #include "reportTiming.H"

@@ -1,7 +1,12 @@
 // Time step from the convective CFL number and the viscous stability limit
 {
     const scalar dt = runTime.deltaTValue();
-    const scalar CoPerDt = gMax(cmptMag(U.primitiveField()) & rSpacing);
+    scalar CoPerDt = 0;     // one pass, no temporary fields
+    for (const vector& u : U.primitiveField())
+    {
+        CoPerDt = max(CoPerDt, cmptMag(u) & rSpacing);
+    }
+    reduce(CoPerDt, maxOp<scalar>());
     const scalar DiPerDt = nu.value()*magSqr(rSpacing);
 
     Info<< "Courant number max: " << CoPerDt*dt

@@ -53,7 +53,7 @@ Usage
     cartesianStage ops(mesh);
     ops.explicitTerms(U, phi, gradP, nu, stage, dt, crankNicolson);
     ops.predictor(p, nu, stage, dt, crankNicolson, uTilde);   // forcing
-    ops.solveMomentum(U, p, fIbm, nu, stage, dt, crankNicolson);
+    ops.solveMomentum(U, p, fIbm, forcing, nu, stage, dt, crankNicolson);
     ops.fluxAndDivergence(U, dtk);
     ops.solvePressure(psi, refCell);
     ops.correct(U, p, psi, phi, dtk, stage == lowStorageRK3::nStages - 1);
@@ -177,8 +177,8 @@ class cartesianStage
         //- Face fluxes of U_ (all faces of the box)
         void faceFluxes();
 
-        //- div_ of flux_; returns max |div|
-        scalar divergence();
+        //- max |div| of flux_; with dtk > 0 also div_ = div/dtk
+        scalar divergence(const scalar dtk);
 
         //- Per y-layer diagonal and per-cell boundary source of
         //  -c lap(f) for one component (gradientInternal/BoundaryCoeffs)
@@ -239,13 +239,14 @@ public:
             vectorField& uTilde
         );
 
-        //- u* from the right-hand side and the forcing, minus
-        //  2 alpha dt grad(p)
+        //- u* from the right-hand side and the forcing (when forced),
+        //  minus 2 alpha dt grad(p)
         void solveMomentum
         (
             volVectorField& U,
             const volScalarField& p,
             const volVectorField& fIbm,
+            const bool forced,
             const scalar nu,
             const label stage,
             const scalar dt,

@@ -4,6 +4,7 @@
 
 #include "cartesianStage.H"
 #include "lowStorageRK3.H"
+#include <vector>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
 
@@ -118,24 +119,42 @@ bool Foam::cartesianStage::wallCoeffs
 }
 
 
-Foam::scalar Foam::cartesianStage::divergence()
+Foam::scalar Foam::cartesianStage::divergence(const scalar dtk)
 {
+    // div/dtk into div_ (the Poisson source) or, for the check after a
+    // projection (dtk = 0), into a row buffer; the max over each row in a
+    // second, cached loop (a max reduction does not vectorise)
     const scalar rV = 1/cmptProduct(grid_.spacing());
+    const scalar q = dtk > 0 ? dtk : 1;
     const label sx = stride_[0], sy = stride_[1], sz = stride_[2];
-    const scalarField& fx = flux_[0];
-    const scalarField& fy = flux_[1];
-    const scalarField& fz = flux_[2];
+    const scalar* fx = flux_[0].cdata();
+    const scalar* fy = flux_[1].cdata();
+    const scalar* fz = flux_[2].cdata();
+    std::vector<scalar> row;
     scalar maxDiv = 0;
-    forRuns(runs_, [&](const label celli, const label h)
+    for (const cellRun& r : runs_)
     {
-        div_[celli] =
-            (fx[h + sx] - fx[h] + fy[h + sy] - fy[h] + fz[h + sz] - fz[h])*rV;
-    });
-    for (const scalar d : div_)
-    {
-        maxDiv = max(maxDiv, mag(d));
+        scalar* d = div_.data() + r.cell;
+        if (dtk <= 0)
+        {
+            row.resize(r.size);
+            d = row.data();
+        }
+        const label h0 = r.index;
+        #pragma GCC ivdep
+        for (label i = 0; i < r.size; ++i)
+        {
+            const label h = h0 + i;
+            d[i] =
+                (fx[h + sx] - fx[h] + fy[h + sy] - fy[h] + fz[h + sz] - fz[h])
+               *rV/q;
+        }
+        for (label i = 0; i < r.size; ++i)
+        {
+            maxDiv = max(maxDiv, mag(d[i]));
+        }
     }
-    return returnReduce(maxDiv, maxOp<scalar>());
+    return returnReduce(maxDiv*q, maxOp<scalar>());
 }
 
 
@@ -172,37 +191,43 @@ void Foam::cartesianStage::explicitTerms
     const scalar cL = crankNicolson ? alpha*nu : 0;
     const scalar cE = crankNicolson ? 1 : dt;
     const label sx = stride_[0], sy = stride_[1], sz = stride_[2];
-    const scalarField& fx = flux_[0];
-    const scalarField& fy = flux_[1];
-    const scalarField& fz = flux_[2];
+    const scalar* fx = flux_[0].cdata();
+    const scalar* fy = flux_[1].cdata();
+    const scalar* fz = flux_[2].cdata();
+    const scalar rx2 = rh2_[0], ry2 = rh2_[1], rz2 = rh2_[2];
 
-    for (direction m = 0; m < 3; ++m)
+    // The three components in one pass: the fluxes are read once
+    const vector source(2*alpha*gradP);
+    const scalar* u[3] = {U_[0].cdata(), U_[1].cdata(), U_[2].cdata()};
+    scalar* Rold[3] = {Rold_[0].data(), Rold_[1].data(), Rold_[2].data()};
+    scalar* rhs[3] = {rhs_[0].data(), rhs_[1].data(), rhs_[2].data()};
+    forRuns(runs_, [&](const label celli, const label h)
     {
-        const scalarField& u = U_[m];
-        scalarField& Rold = Rold_[m];
-        scalarField& rhs = rhs_[m];
-        const scalar source = 2*alpha*gradP[m];
-        forRuns(runs_, [&](const label celli, const label h)
+        const scalar fxp = fx[h + sx], fxm = fx[h];
+        const scalar fyp = fy[h + sy], fym = fy[h];
+        const scalar fzp = fz[h + sz], fzm = fz[h];
+        for (direction m = 0; m < 3; ++m)
         {
-            const scalar uc = u[h];
+            const scalar* um = u[m];
+            const scalar uc = um[h];
             const scalar conv =
             (
-                fx[h + sx]*(uc + u[h + sx]) - fx[h]*(u[h - sx] + uc)
-              + fy[h + sy]*(uc + u[h + sy]) - fy[h]*(u[h - sy] + uc)
-              + fz[h + sz]*(uc + u[h + sz]) - fz[h]*(u[h - sz] + uc)
+                fxp*(uc + um[h + sx]) - fxm*(um[h - sx] + uc)
+              + fyp*(uc + um[h + sy]) - fym*(um[h - sy] + uc)
+              + fzp*(uc + um[h + sz]) - fzm*(um[h - sz] + uc)
             )*rV;
             const scalar lap =
-                (u[h + sx] - 2*uc + u[h - sx])*rh2_[0]
-              + (u[h + sy] - 2*uc + u[h - sy])*rh2_[1]
-              + (u[h + sz] - 2*uc + u[h - sz])*rh2_[2];
+                (um[h + sx] - 2*uc + um[h - sx])*rx2
+              + (um[h + sy] - 2*uc + um[h - sy])*ry2
+              + (um[h + sz] - 2*uc + um[h - sz])*rz2;
 
             const scalar R = nuR*lap - conv;
             const scalar explicitPart =
-                gamma*R + zeta*Rold[celli] + source;
-            Rold[celli] = R;
-            rhs[celli] = cU*uc + cL*lap + cE*explicitPart;
-        });
-    }
+                gamma*R + zeta*Rold[m][celli] + source[m];
+            Rold[m][celli] = R;
+            rhs[m][celli] = cU*uc + cL*lap + cE*explicitPart;
+        }
+    });
 }
 
 
@@ -250,6 +275,7 @@ void Foam::cartesianStage::solveMomentum
     volVectorField& U,
     const volScalarField& p,
     const volVectorField& fIbm,
+    const bool forced,
     const scalar nu,
     const label stage,
     const scalar dt,
@@ -262,18 +288,18 @@ void Foam::cartesianStage::solveMomentum
 
     vectorField& Ui = U.primitiveFieldRef();
     const vectorField& fI = fIbm.primitiveField();
-    scalarField x(crankNicolson ? mesh_.nCells() : 0);
-    for (direction m = 0; m < 3; ++m)
+    if (crankNicolson)
     {
-        // -2 alpha dt grad(p), central: Gauss linear on this grid
-        const label s = stride_[m];
-        const scalar g = alpha*dt*rh_[m];
-        scalarField& rhs = rhs_[m];
-        if (crankNicolson)
+        scalarField x(mesh_.nCells());
+        for (direction m = 0; m < 3; ++m)
         {
-            forAll(rhs, celli)
+            scalarField& rhs = rhs_[m];
+            if (forced)
             {
-                rhs[celli] += fI[celli][m];
+                forAll(rhs, celli)
+                {
+                    rhs[celli] += fI[celli][m];
+                }
             }
 
             // (1/dt - c lap) u = rhs, the wall rows from U's patches
@@ -283,18 +309,45 @@ void Foam::cartesianStage::solveMomentum
             );
             wallCoeffs(U, m, c, layerDiag, rhs);
             fft_.solve(-c*rh2_, layerDiag, false, rhs, x);
+
+            // -2 alpha dt grad(p), central: Gauss linear on this grid
+            const label s = stride_[m];
+            const scalar g = alpha*dt*rh_[m];
             forRuns(runs_, [&](const label celli, const label h)
             {
                 Ui[celli][m] = x[celli] - g*(s_[h + s] - s_[h - s]);
             });
         }
-        else
+    }
+    else
+    {
+        // u* = rhs + dt f - 2 alpha dt grad(p), the components in one pass
+        // (without forcing f is not read)
+        const vector g(alpha*dt*rh_);
+        const label sx = stride_[0], sy = stride_[1], sz = stride_[2];
+        const scalar* r0 = rhs_[0].cdata();
+        const scalar* r1 = rhs_[1].cdata();
+        const scalar* r2 = rhs_[2].cdata();
+        const scalar* s = s_.cdata();
+        if (forced)
         {
-            // u* = rhs + dt f in the same pass
             forRuns(runs_, [&](const label celli, const label h)
             {
-                Ui[celli][m] =
-                    (rhs[celli] + dt*fI[celli][m]) - g*(s_[h + s] - s_[h - s]);
+                const vector& f = fI[celli];
+                vector& u = Ui[celli];
+                u.x() = (r0[celli] + dt*f.x()) - g.x()*(s[h + sx] - s[h - sx]);
+                u.y() = (r1[celli] + dt*f.y()) - g.y()*(s[h + sy] - s[h - sy]);
+                u.z() = (r2[celli] + dt*f.z()) - g.z()*(s[h + sz] - s[h - sz]);
+            });
+        }
+        else
+        {
+            forRuns(runs_, [&](const label celli, const label h)
+            {
+                vector& u = Ui[celli];
+                u.x() = r0[celli] - g.x()*(s[h + sx] - s[h - sx]);
+                u.y() = r1[celli] - g.y()*(s[h + sy] - s[h - sy]);
+                u.z() = r2[celli] - g.z()*(s[h + sz] - s[h - sz]);
             });
         }
     }
@@ -310,8 +363,7 @@ void Foam::cartesianStage::fluxAndDivergence
 {
     gather(U);
     faceFluxes();
-    maxDivBefore_ = divergence();
-    div_ /= dtk;
+    maxDivBefore_ = divergence(dtk);
 }
 
 
@@ -410,7 +462,7 @@ void Foam::cartesianStage::correct
 
 Foam::scalar Foam::cartesianStage::maxDivAfter()
 {
-    return divergence();
+    return divergence(0);
 }
 
 

@@ -18,7 +18,17 @@ namespace Foam
 
 Foam::vector Foam::drivingForce::bulkVelocity(const volVectorField& U) const
 {
-    return gSum(mesh_.V()*U.primitiveField())/gSum(mesh_.V());
+    // One pass without temporaries (called at every stage): the sum of
+    // gSum(V*U) in the same order
+    const scalarField& V = mesh_.V();
+    const vectorField& u = U.primitiveField();
+    vector sum(Zero);
+    forAll(u, celli)
+    {
+        sum += V[celli]*u[celli];
+    }
+    reduce(sum, sumOp<vector>());
+    return sum/volume_;
 }
 
 
@@ -27,6 +37,7 @@ Foam::vector Foam::drivingForce::bulkVelocity(const volVectorField& U) const
 Foam::drivingForce::drivingForce(const fvMesh& mesh, const dictionary& dict)
 :
     mesh_(mesh),
+    volume_(gSum(mesh.V())),
     coeffs_(dict.subDict(dict.get<word>("type") + "Coeffs")),
     gradP_(Zero),
     stepImpulse_(Zero),

@@ -60,6 +60,9 @@ protected:
 
         const fvMesh& mesh_;
 
+        //- Volume of the domain (the mesh does not move)
+        const scalar volume_;
+
         //- The <type>Coeffs subdictionary
         const dictionary coeffs_;
 
