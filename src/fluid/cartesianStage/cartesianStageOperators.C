@@ -378,7 +378,7 @@ void Foam::cartesianStage::solvePressure
     // Zero-gradient (or periodic) everywhere: singular, fixed by refCell
     const bool singular = !wallCoeffs(psi, 0, -1, layerDiag, div_);
 
-    scalarField x(mesh_.nCells());
+    scalarField& x = psi.primitiveFieldRef();
     fft_.solve(rh2_, layerDiag, singular, div_, x);
 
     if (singular)
@@ -387,7 +387,6 @@ void Foam::cartesianStage::solvePressure
         reduce(xRef, sumOp<scalar>());
         x -= xRef;
     }
-    psi.primitiveFieldRef() = x;
     psi.correctBoundaryConditions();
 }
 
@@ -404,27 +403,36 @@ void Foam::cartesianStage::correct
 {
     gather(psi);
 
-    // Face fluxes: phi* - dtk |Sf| snGrad(psi)
+    // Face fluxes: phi* - dtk |Sf| snGrad(psi), the three directions in one
+    // pass (an empty direction has a = 0: its flux is left as it is)
+    const label sx = stride_[0], sy = stride_[1], sz = stride_[2];
+    const vector a
+    (
+        dtk*area_[0]*rh_[0], dtk*area_[1]*rh_[1], dtk*area_[2]*rh_[2]
+    );
+    scalar* fx = flux_[0].data();
+    scalar* fy = flux_[1].data();
+    scalar* fz = flux_[2].data();
+    const scalar* s = s_.cdata();
+    forRuns(runs_, [&](const label celli, const label h)
+    {
+        const scalar sc = s[h];
+        fx[h] -= a.x()*(sc - s[h - sx]);
+        fy[h] -= a.y()*(sc - s[h - sy]);
+        fz[h] -= a.z()*(sc - s[h - sz]);
+    });
     for (direction d = 0; d < 3; ++d)
     {
-        if (grid_.empty(d))
-        {
-            continue;
-        }
-        const label s = stride_[d];
-        const scalar a = dtk*area_[d]*rh_[d];
+        // The faces above the box
+        const label st = stride_[d];
         scalarField& f = flux_[d];
-        forRuns(runs_, [&](const label celli, const label h)
-        {
-            f[h] -= a*(s_[h] - s_[h - s]);
-        });
         for (const patchMap& pm : patches_)
         {
             if (pm.dir == d && pm.side == 1)
             {
                 for (const label g : pm.ghost)
                 {
-                    f[g] -= a*(s_[g] - s_[g - s]);
+                    f[g] -= a[d]*(s_[g] - s_[g - st]);
                 }
             }
         }
@@ -437,7 +445,6 @@ void Foam::cartesianStage::correct
     // Cells: - dtk grad(psi), central; the ghosted copy too
     vectorField& Ui = U.primitiveFieldRef();
     const vector g(0.5*dtk*rh_);
-    const label sx = stride_[0], sy = stride_[1], sz = stride_[2];
     forRuns(runs_, [&](const label celli, const label h)
     {
         vector& u = Ui[celli];
