@@ -397,6 +397,62 @@ void Foam::poissonFFT::moveSlabsColumns(const bool toColumns) const
 }
 
 
+void Foam::poissonFFT::setSlabs()
+{
+    const label nProcs = Pstream::nProcs();
+    const label nPlanes = J1_ - J0_;
+    slab_.setSize(nPlanes*Nz_*Nx_);
+    spectrum_.setSize(nPlanes*Nz_*Nxh_);
+    // In serial the spectrum is already in column (j-major) layout
+    columns_.setSize(nProcs > 1 ? (C1_ - C0_)*Ny_ : 0);
+    lambda_.setSize(C1_ - C0_);
+    beta_.setSize(C1_ - C0_);
+    work_.setSize((C1_ - C0_)*Ny_);
+
+    indexBoxesSlabs();
+
+    // Direct: cell (i, j, k) of the box at i + Nx (j - J0 + nPlanes k)
+    const cartesianGrid::box& b = grid_.localBox();
+    direct_ =
+        nPlanes && b.size.x() == Nx_ && b.size.z() == Nz_
+     && b.start.y() == J0_ && b.size.y() == nPlanes;
+    for (label k = 0; direct_ && k < Nz_; ++k)
+    {
+        for (label j = J0_; direct_ && j < J1_; ++j)
+        {
+            for (label i = 0; direct_ && i < Nx_; ++i)
+            {
+                direct_ = grid_.cellLabel(labelVector(i, j, k))
+                    == i + Nx_*(j - J0_ + nPlanes*k);
+            }
+        }
+    }
+    reduce(direct_, andOp<bool>());     // all or none skip the collective moves
+}
+
+
+void Foam::poissonFFT::planSlabs()
+{
+    // Planes of Nz rows of Nx: the rows Nx nPlanes apart in a direct box
+    const label nPlanes = J1_ - J0_;
+    const int n[2] = {int(Nz_), int(Nx_)};
+    const int embed[2] = {int(Nz_), int(direct_ ? Nx_*nPlanes : Nx_)};
+    const int dist = direct_ ? Nx_ : Nz_*Nx_;
+    double* in = slab_.data();
+    fftw_complex* out = reinterpret_cast<fftw_complex*>(spectrum_.data());
+    forward_ = fftw_plan_many_dft_r2c
+    (
+        2, n, nPlanes, in, embed, 1, dist,
+        out, nullptr, 1, Nz_*Nxh_, planning_
+    );
+    backward_ = fftw_plan_many_dft_c2r
+    (
+        2, n, nPlanes, out, nullptr, 1, Nz_*Nxh_,
+        in, embed, 1, dist, planning_
+    );
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::poissonFFT::poissonFFT(const fvMesh& mesh)
@@ -410,7 +466,18 @@ Foam::poissonFFT::poissonFFT(const fvMesh& mesh)
     forward_(nullptr),
     backward_(nullptr),
     planning_(FFTW_ESTIMATE),
-    direct_(false)
+    direct_(false),
+    pencilDir_(-1),
+    Na_(0),
+    Nr_(0),
+    Nrh_(0),
+    R0_(0),
+    R1_(0),
+    sa_(0),
+    sy_(0),
+    sr_(0),
+    lineForward_(nullptr),
+    lineBackward_(nullptr)
 {
     for (const direction d : {vector::X, vector::Z})
     {
@@ -464,49 +531,32 @@ Foam::poissonFFT::poissonFFT(const fvMesh& mesh)
         }
     }
 
-    const label nPlanes = J1_ - J0_;
-    slab_.setSize(nPlanes*Nz_*Nx_);
-    spectrum_.setSize(nPlanes*Nz_*Nxh_);
-    // In serial the spectrum is already in column (j-major) layout
-    columns_.setSize(nProcs > 1 ? (C1_ - C0_)*Ny_ : 0);
-    lambda_.setSize(C1_ - C0_);
-    beta_.setSize(C1_ - C0_);
-    work_.setSize((C1_ - C0_)*Ny_);
-
     using constant::mathematical::twoPi;
     cosX_.setSize(Nxh_);
     forAll(cosX_, m) cosX_[m] = std::cos(twoPi*m/Nx_);
     cosZ_.setSize(Nz_);
     forAll(cosZ_, n) cosZ_[n] = std::cos(twoPi*n/Nz_);
 
-    indexBoxesSlabs();
-
-    // Direct: cell (i, j, k) of the box at i + Nx (j - J0 + nPlanes k)
-    const cartesianGrid::box& b = grid_.localBox();
-    direct_ =
-        nPlanes && b.size.x() == Nx_ && b.size.z() == Nz_
-     && b.start.y() == J0_ && b.size.y() == nPlanes;
-    for (label k = 0; direct_ && k < Nz_; ++k)
+    // Split in x only or z only: the pencil path (poissonFFTPencil.C)
+    pencilDir_ = pencilDirection();
+    if (pencilDir_ >= 0)
     {
-        for (label j = J0_; direct_ && j < J1_; ++j)
-        {
-            for (label i = 0; direct_ && i < Nx_; ++i)
-            {
-                direct_ = grid_.cellLabel(labelVector(i, j, k))
-                    == i + Nx_*(j - J0_ + nPlanes*k);
-            }
-        }
+        J0_ = J1_ = C0_ = C1_ = 0;
+        setPencils();
     }
-    reduce(direct_, andOp<bool>());     // all or none skip the collective moves
-
-    if (nPlanes)
+    else
     {
-        // Planes of Nz rows of Nx: the rows Nx nPlanes apart in a direct box
-        const int n[2] = {int(Nz_), int(Nx_)};
-        const int embed[2] = {int(Nz_), int(direct_ ? Nx_*nPlanes : Nx_)};
-        const int dist = direct_ ? Nx_ : Nz_*Nx_;
-        double* in = slab_.data();
-        fftw_complex* out = reinterpret_cast<fftw_complex*>(spectrum_.data());
+        setSlabs();
+    }
+    if (debug)
+    {
+        Info<< "poissonFFT: " << (pencilDir_ < 0 ? "slab path" : "pencil path")
+            << (pencilDir_ == vector::X ? ", split in x" : "")
+            << (pencilDir_ == vector::Z ? ", split in z" : "") << endl;
+    }
+
+    if (J1_ > J0_ || pencilDir_ >= 0)
+    {
         // FFTW_ESTIMATE: the same plan in every run, so that two runs and a
         // restart agree to the bit.  FFTW_MEASURE times its candidates at
         // start-up and may pick another algorithm each run (round-off
@@ -523,16 +573,14 @@ Foam::poissonFFT::poissonFFT(const fvMesh& mesh)
             }
         }
         planning_ = measure ? FFTW_MEASURE : FFTW_ESTIMATE;
-        forward_ = fftw_plan_many_dft_r2c
-        (
-            2, n, nPlanes, in, embed, 1, dist,
-            out, nullptr, 1, Nz_*Nxh_, planning_
-        );
-        backward_ = fftw_plan_many_dft_c2r
-        (
-            2, n, nPlanes, out, nullptr, 1, Nz_*Nxh_,
-            in, embed, 1, dist, planning_
-        );
+        if (pencilDir_ >= 0)
+        {
+            planPencils();
+        }
+        else
+        {
+            planSlabs();
+        }
         if (measure && !fftw_export_wisdom_to_filename(wisdom.c_str()))
         {
             WarningInFunction
@@ -566,6 +614,8 @@ Foam::poissonFFT::~poissonFFT()
     }
     if (forward_) fftw_destroy_plan(forward_);
     if (backward_) fftw_destroy_plan(backward_);
+    if (lineForward_) fftw_destroy_plan(lineForward_);
+    if (lineBackward_) fftw_destroy_plan(lineBackward_);
 }
 
 
@@ -583,6 +633,28 @@ void Foam::poissonFFT::solve
     partClock clock(debug);
     ++nSolves;
     x.setSize(b.size());
+
+    if (pencilDir_ >= 0)
+    {
+        // One exchange each way, timed as the slab <-> column exchange
+        // (no box <-> slab moves)
+        pencilsForward(b);
+        clock.stop(pFFT);
+        movePencils(true);
+        clock.stop(pSlabCol);
+        transformLines(true);
+        clock.stop(pFFT);
+        solveLines(coeffs, layerDiag, singular);
+        clock.stop(pTridiag);
+        transformLines(false);
+        clock.stop(pFFT);
+        movePencils(false);
+        clock.stop(pSlabCol);
+        pencilsBackward(x);
+        clock.stop(pFFT);
+        return;
+    }
+
     fftw_complex* spec = reinterpret_cast<fftw_complex*>(spectrum_.data());
 
     // Direct: the plans run on b and x when FFTW's alignment of them is that

@@ -12,12 +12,24 @@ Description
     and z, then one tridiagonal solve in y per wavenumber pair (cyclic when
     y is periodic).
 
-    Parallel for every box decomposition the grid layer accepts: the field
-    is moved from the processor boxes to y-slabs (whole x-z planes), planes
-    are transformed, the spectrum is moved to columns (whole y lines of a
-    range of wavenumbers), and back.  Each move is one exchange through
-    MPI_Alltoallv (UPstream::allToAll).  FFTW plans are made once per mesh
-    and reused.
+    Parallel for every box decomposition the grid layer accepts, by one of
+    two paths:
+    - split in x only (simple (n 1 1)) or in z only (simple (1 1 n)), the
+      cells of each box in plain box order (blockMesh): each box holds all
+      of y and all of the other periodic direction r.  The box is
+      transformed real-to-complex in r, one exchange gives each processor
+      all of the split direction for a range of r-wavenumbers (all of y),
+      which it transforms complex-to-complex and solves in y, and one
+      exchange brings the result back (two exchanges per solve;
+      poissonFFTPencil.C);
+    - any other decomposition (y splits, mixed splits such as (2 2 1), a
+      renumbered cell order): the field is moved from the processor boxes
+      to y-slabs (whole x-z planes), planes are transformed, the spectrum
+      is moved to columns (whole y lines of a range of wavenumbers), and
+      back (four exchanges; the box <-> slab moves vanish where the box is
+      its slab).
+    Each exchange is one MPI_Alltoallv (UPstream::allToAll).  FFTW plans
+    are made once per mesh and reused.
 
     Solutions are fixed up to a constant: the caller sets the level.
 
@@ -45,6 +57,7 @@ Usage
 
 SourceFiles
     poissonFFT.C
+    poissonFFTPencil.C
     poissonFFTTridiagonal.C
 
 \*---------------------------------------------------------------------------*/
@@ -87,12 +100,15 @@ private:
         //- This processor's y-slab [J0, J1) and column range [C0, C1)
         label J0_, J1_, C0_, C1_;
 
-        //- Slab data (planes of Nz x Nx reals) and their spectrum
+        //- Slab data (planes of Nz x Nx reals) and their spectrum.  Pencil
+        //  path: a copy of the box (when FFTW's alignment of the fields is
+        //  not slab_'s) and its spectrum, (kr, j, a) with a fastest
         mutable List<double> slab_;
         mutable List<complex> spectrum_;
 
         //- Columns: Ny x nCols complex values, the columns fastest (so
-        //  that the tridiagonal sweeps run over all columns at once)
+        //  that the tridiagonal sweeps run over all columns at once).
+        //  Pencil path: (j, kr, a) with a fastest
         mutable List<complex> columns_;
 
         //- Tridiagonal work: x-z eigenvalue, reciprocal pivot per column,
@@ -132,6 +148,27 @@ private:
         //  of slab_ (no box <-> slab moves)
         bool direct_;
 
+        //- Pencil path (split in x only or z only): the split direction
+        //  a (0 or 2), -1 on the slab path.  The other periodic direction
+        //  r is complete in every box
+        label pencilDir_;
+
+        //- Pencil path: counts of a and r, r-wavenumbers Nr/2 + 1
+        label Na_, Nr_, Nrh_;
+
+        //- Pencil path: this processor's r-wavenumbers [R0, R1)
+        label R0_, R1_;
+
+        //- Pencil path: start and count in a of every processor's box
+        labelList aStart_, aSize_;
+
+        //- Pencil path: strides of a, y and r in the box's cell order
+        label sa_, sy_, sr_;
+
+        //- Pencil path: complex-to-complex transforms in a of columns_
+        fftw_plan lineForward_;
+        fftw_plan lineBackward_;
+
         //- Direction (0, 1, 2) of each internal face and of each patch
         labelList faceDir_;
         List<labelList> facesByDir_;
@@ -145,6 +182,12 @@ private:
 
         //- system/fvSolution FFT { planning }, checked
         static planningType readPlanning(const fvMesh& mesh);
+
+        //- Slab path: buffers, box <-> slab runs, and whether direct_
+        void setSlabs();
+
+        //- Slab path: the FFTW plans of the planes
+        void planSlabs();
 
         //- Build boxRuns_, slabRuns_ and ownRuns_
         void indexBoxesSlabs();
@@ -192,6 +235,40 @@ private:
             const scalarList& layerDiag,
             const bool singular
         ) const;
+
+
+        // Pencil path (poissonFFTPencil.C)
+
+            //- The split direction when the pencil path applies, else -1
+            label pencilDirection() const;
+
+            //- Counts, ranges, strides and buffers of the pencil path
+            void setPencils();
+
+            //- The FFTW plans of the pencil path
+            void planPencils();
+
+            //- Real-to-complex in r of the box b into spectrum_
+            void pencilsForward(const scalarField& b) const;
+
+            //- Complex-to-real in r of spectrum_ into the box x
+            void pencilsBackward(scalarField& x) const;
+
+            //- Boxes' spectrum (spectrum_) <-> columns (columns_, all of a
+            //  for this processor's r-wavenumbers); toColumns false: the
+            //  reverse
+            void movePencils(bool toColumns) const;
+
+            //- Complex-to-complex transforms in a of columns_
+            void transformLines(bool forward) const;
+
+            //- Tridiagonal solve of every local (ka, kr) line
+            void solveLines
+            (
+                const vector& coeffs,
+                const scalarList& layerDiag,
+                const bool singular
+            ) const;
 
 
 public:

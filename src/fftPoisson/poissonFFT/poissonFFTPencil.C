@@ -1,0 +1,362 @@
+/*---------------------------------------------------------------------------*\
+    poissonFFT: the pencil path, for decompositions split in x only or in z
+    only.  Each box holds all of y and all of the other periodic direction r:
+    real-to-complex in r locally, one exchange to all of the split
+    direction a for a range of r-wavenumbers, complex-to-complex in a,
+    tridiagonal in y, and back the same way (two exchanges per solve
+    instead of the slab path's four)
+\*---------------------------------------------------------------------------*/
+
+#include "poissonFFT.H"
+#include "UPstream.H"
+#include <algorithm>
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::label Foam::poissonFFT::pencilDirection() const
+{
+    const label nProcs = Pstream::nProcs();
+    if (nProcs == 1)
+    {
+        return -1;
+    }
+
+    // The boxes are known on every processor: the same answer everywhere
+    const List<cartesianGrid::box>& boxes = grid_.procBoxes();
+    bool xSplit = true, zSplit = true;
+    for (const cartesianGrid::box& b : boxes)
+    {
+        xSplit = xSplit && b.size.x() > 0
+            && b.size.y() == Ny_ && b.size.z() == Nz_;
+        zSplit = zSplit && b.size.z() > 0
+            && b.size.x() == Nx_ && b.size.y() == Ny_;
+    }
+    if (!xSplit && !zSplit)
+    {
+        return -1;
+    }
+
+    // The plans stride through the cell fields: plain box order only (a
+    // renumbered mesh takes the slab path, which copies runs of cells)
+    const cartesianGrid::box& b = grid_.localBox();
+    bool boxOrder = true;
+    for (label k = 0; boxOrder && k < b.size.z(); ++k)
+    {
+        for (label j = 0; boxOrder && j < b.size.y(); ++j)
+        {
+            for (label i = 0; boxOrder && i < b.size.x(); ++i)
+            {
+                boxOrder =
+                    grid_.cellLabel(b.start + labelVector(i, j, k))
+                 == i + b.size.x()*(j + b.size.y()*k);
+            }
+        }
+    }
+    reduce(boxOrder, andOp<bool>());    // all or none take the path
+    if (!boxOrder)
+    {
+        return -1;
+    }
+    return xSplit ? vector::X : vector::Z;
+}
+
+
+void Foam::poissonFFT::setPencils()
+{
+    const label nProcs = Pstream::nProcs(), me = Pstream::myProcNo();
+    const direction a = pencilDir_;
+    const direction r = a == vector::X ? vector::Z : vector::X;
+    const labelVector& n = grid_.nCells();
+    Na_ = n[a];
+    Nr_ = n[r];
+    Nrh_ = Nr_/2 + 1;
+    R0_ = share(Nrh_, nProcs, me);
+    R1_ = share(Nrh_, nProcs, me + 1);
+
+    const List<cartesianGrid::box>& boxes = grid_.procBoxes();
+    aStart_.setSize(nProcs);
+    aSize_.setSize(nProcs);
+    forAll(boxes, p)
+    {
+        aStart_[p] = boxes[p].start[a];
+        aSize_[p] = boxes[p].size[a];
+    }
+
+    // Box order, i fastest, then j, then k
+    const label nx = grid_.localBox().size.x();
+    sy_ = nx;
+    sa_ = a == vector::X ? 1 : nx*Ny_;
+    sr_ = a == vector::X ? nx*Ny_ : 1;
+
+    const label na = aSize_[me], nkr = R1_ - R0_;
+    slab_.setSize(na*Ny_*Nr_);
+    spectrum_.setSize(Nrh_*Ny_*na);
+    columns_.setSize(Ny_*nkr*Na_);
+    lambda_.setSize(nkr*Na_);
+    beta_.setSize(nkr*Na_);
+    work_.setSize(nkr*Na_*Ny_);
+
+    // The other processors' parts, as doubles: received on the way to
+    // the columns, packed on the way back
+    const label nOther = 2*nkr*Ny_*(Na_ - na);
+    sendBuf_.setSize(nOther);
+    recvBuf_.setSize(nOther);
+}
+
+
+void Foam::poissonFFT::planPencils()
+{
+    const label na = aSize_[Pstream::myProcNo()], nkr = R1_ - R0_;
+    double* box = slab_.data();
+    fftw_complex* spec = reinterpret_cast<fftw_complex*>(spectrum_.data());
+
+    // The box's r lines, over all (j, a); spectrum (kr, j, a), a fastest,
+    // so that each processor's r-wavenumbers are one contiguous block
+    const fftw_iodim toSpec[1] = {{int(Nr_), int(sr_), int(Ny_*na)}};
+    const fftw_iodim toSpecMany[2] =
+        {{int(Ny_), int(sy_), int(na)}, {int(na), int(sa_), 1}};
+    forward_ = fftw_plan_guru_dft_r2c
+    (
+        1, toSpec, 2, toSpecMany, box, spec, planning_
+    );
+    const fftw_iodim toBox[1] = {{int(Nr_), int(Ny_*na), int(sr_)}};
+    const fftw_iodim toBoxMany[2] =
+        {{int(Ny_), int(na), int(sy_)}, {int(na), 1, int(sa_)}};
+    backward_ = fftw_plan_guru_dft_c2r
+    (
+        1, toBox, 2, toBoxMany, spec, box, planning_
+    );
+
+    // Columns (j, kr, a): contiguous a lines, in place
+    if (nkr)
+    {
+        const int n[1] = {int(Na_)};
+        fftw_complex* col = reinterpret_cast<fftw_complex*>(columns_.data());
+        lineForward_ = fftw_plan_many_dft
+        (
+            1, n, Ny_*nkr, col, nullptr, 1, Na_, col, nullptr, 1, Na_,
+            FFTW_FORWARD, planning_
+        );
+        lineBackward_ = fftw_plan_many_dft
+        (
+            1, n, Ny_*nkr, col, nullptr, 1, Na_, col, nullptr, 1, Na_,
+            FFTW_BACKWARD, planning_
+        );
+    }
+}
+
+
+void Foam::poissonFFT::pencilsForward(const scalarField& b) const
+{
+    // The plan runs on b when FFTW's alignment of it is that of slab_ it
+    // was planned on, else on a copy in slab_
+    fftw_complex* spec = reinterpret_cast<fftw_complex*>(spectrum_.data());
+    if (fftw_alignment_of(const_cast<double*>(b.cdata())) == fftw_alignment_of(slab_.data()))
+    {
+        fftw_execute_dft_r2c(forward_, const_cast<double*>(b.cdata()), spec);
+    }
+    else
+    {
+        std::copy(b.cbegin(), b.cend(), slab_.begin());
+        fftw_execute(forward_);
+    }
+}
+
+
+void Foam::poissonFFT::pencilsBackward(scalarField& x) const
+{
+    fftw_complex* spec = reinterpret_cast<fftw_complex*>(spectrum_.data());
+    if (fftw_alignment_of(x.data()) == fftw_alignment_of(slab_.data()))
+    {
+        fftw_execute_dft_c2r(backward_, spec, x.data());
+    }
+    else
+    {
+        fftw_execute(backward_);
+        std::copy(slab_.cbegin(), slab_.cend(), x.begin());
+    }
+}
+
+
+void Foam::poissonFFT::movePencils(const bool toColumns) const
+{
+    const label nProcs = Pstream::nProcs(), me = Pstream::myProcNo();
+    const label na = aSize_[me], nkr = R1_ - R0_;
+    const int cb = sizeof(complex);
+
+    // Processor q's r-wavenumbers are one block of the spectrum: sent
+    // (to the columns) or received (back) in place.  The other side holds
+    // them as (j, kr) rows of all of a: runs of each box's a count
+    auto blockOf = [&](label q)
+    {
+        return spectrum_.data() + share(Nrh_, nProcs, q)*Ny_*na;
+    };
+    auto nBlock = [&](label q)
+    {
+        return (share(Nrh_, nProcs, q + 1) - share(Nrh_, nProcs, q))*Ny_*na;
+    };
+
+    // From a block (kr, j, a) of processor p's box into the columns, or
+    // back
+    auto unpack = [&](const complex* from, label p)
+    {
+        const label n = aSize_[p];
+        for (label kr = 0; kr < nkr; ++kr)
+        {
+            for (label j = 0; j < Ny_; ++j, from += n)
+            {
+                std::copy
+                (
+                    from, from + n,
+                    columns_.data() + (j*nkr + kr)*Na_ + aStart_[p]
+                );
+            }
+        }
+    };
+    auto pack = [&](complex* to, label p)
+    {
+        const label n = aSize_[p];
+        for (label kr = 0; kr < nkr; ++kr)
+        {
+            for (label j = 0; j < Ny_; ++j, to += n)
+            {
+                const complex* from =
+                    columns_.cdata() + (j*nkr + kr)*Na_ + aStart_[p];
+                std::copy(from, from + n, to);
+            }
+        }
+    };
+
+    // Byte sizes and offsets; the own part is copied, not sent
+    List<int> sendSize(nProcs, 0), sendOffset(nProcs, 0);
+    List<int> recvSize(nProcs, 0), recvOffset(nProcs, 0);
+    const complex* spec = spectrum_.cdata();
+    int o = 0;
+    for (label q = 0; q < nProcs; ++q)
+    {
+        if (q == me) continue;
+        const int inSpec = int(cb*nBlock(q));
+        const int inBuf = int(cb*nkr*Ny_*aSize_[q]);
+        if (toColumns)
+        {
+            sendSize[q] = inSpec;
+            sendOffset[q] = int(cb*(blockOf(q) - spec));
+            recvSize[q] = inBuf;
+            recvOffset[q] = o;
+        }
+        else
+        {
+            sendSize[q] = inBuf;
+            sendOffset[q] = o;
+            recvSize[q] = inSpec;
+            recvOffset[q] = int(cb*(blockOf(q) - spec));
+        }
+        o += inBuf;
+    }
+
+    if (toColumns)
+    {
+        UPstream::allToAll
+        (
+            reinterpret_cast<const char*>(spec), sendSize, sendOffset,
+            reinterpret_cast<char*>(recvBuf_.data()), recvSize, recvOffset
+        );
+        for (label p = 0; p < nProcs; ++p)
+        {
+            if (p == me)
+            {
+                unpack(blockOf(me), me);
+            }
+            else
+            {
+                unpack
+                (
+                    reinterpret_cast<const complex*>
+                    (
+                        reinterpret_cast<const char*>(recvBuf_.cdata())
+                      + recvOffset[p]
+                    ),
+                    p
+                );
+            }
+        }
+    }
+    else
+    {
+        for (label q = 0; q < nProcs; ++q)
+        {
+            if (q == me)
+            {
+                pack(blockOf(me), me);
+            }
+            else
+            {
+                pack
+                (
+                    reinterpret_cast<complex*>
+                    (
+                        reinterpret_cast<char*>(sendBuf_.data())
+                      + sendOffset[q]
+                    ),
+                    q
+                );
+            }
+        }
+        UPstream::allToAll
+        (
+            reinterpret_cast<const char*>(sendBuf_.cdata()), sendSize, sendOffset,
+            reinterpret_cast<char*>(spectrum_.data()), recvSize, recvOffset
+        );
+    }
+}
+
+
+void Foam::poissonFFT::transformLines(const bool forward) const
+{
+    if (R1_ > R0_)
+    {
+        fftw_execute(forward ? lineForward_ : lineBackward_);
+    }
+}
+
+
+void Foam::poissonFFT::solveLines
+(
+    const vector& coeffs,
+    const scalarList& layerDiag,
+    const bool singular
+) const
+{
+    const label nkr = R1_ - R0_;
+    if (nkr <= 0)
+    {
+        return;
+    }
+
+    // Line (kr, ka) at kr*Na + ka.  As solveColumns: the operator scaled
+    // by Nx Nz, the size of the unnormalised transforms, and the x term
+    // added first, so that the eigenvalues are the slab path's.  The a
+    // transform has all Na wavenumbers: cos(2 pi m/Nx) is cosX_'s
+    // cos(2 pi (Nx - m)/Nx) above Nx/2
+    const scalar N = Nx_*Nz_;
+    auto cx = [&](label m) { return cosX_[min(m, Nx_ - m)]; };
+    for (label kr = 0; kr < nkr; ++kr)
+    {
+        for (label ka = 0; ka < Na_; ++ka)
+        {
+            const label m = pencilDir_ == vector::X ? ka : R0_ + kr;
+            const label n = pencilDir_ == vector::X ? R0_ + kr : ka;
+            lambda_[kr*Na_ + ka] =
+                N*(2*coeffs.x()*cx(m) + 2*coeffs.z()*cosZ_[n]);
+        }
+    }
+    const scalarList diag(N*layerDiag);
+    solveBlock
+    (
+        columns_.data(), nkr*Na_, lambda_.cdata(), N*coeffs.y(), diag,
+        singular && R0_ == 0
+    );
+}
+
+
+// ************************************************************************* //
