@@ -5,9 +5,14 @@ Random right-hand sides (a function of the global cell index only) on
 non-cubic cells: walls in y with odd and even counts, fully periodic 3D, 2D
 with an empty direction.  Checks: the FFT residual is at round-off; the FFT
 solution equals PCG and GAMG converged to 1e-12 (to 1e-8 relative, which
-their own convergence allows); decomposed runs (x, y, z splits and 4 ranks)
-give the serial FFT solution to 1e-10; matrices that are not the uniform
-constant-coefficient operators are refused with a clear message.
+their own convergence allows); decomposed runs give the serial FFT
+solution to 1e-12: splits in x only and in z only (the pencil path, one
+exchange each way), with rank counts that do not divide the wavenumber
+counts, odd and even counts in the transformed directions, periodic y, and
+more ranks than wavenumbers (2D); and splits in y and mixed splits (the
+slab path); each run takes the path its split should; matrices that are
+not the uniform constant-coefficient operators are refused with a clear
+message.
 """
 import os
 import re
@@ -25,7 +30,7 @@ SOLVERS = """solvers
 }
 RK3 { viscousScheme crankNicolson; operators generic; pRefCell 0; pRefValue 0; }
 """
-LIBS = 'libs ("libfftPoisson.so");'
+LIBS = 'libs ("libfftPoisson.so");\nDebugSwitches { poissonFFT 1; }'
 
 
 def make(name, n, L, patches):
@@ -44,7 +49,8 @@ def compare(case, np=1, solvers="(FFT PCG GAMG)"):
            re.finditer(r"solver (\S+) seconds/solve \S+ ns/cell \S+ iterations \S+ finalResidual (\S+)", proc.stdout)}
     diff = {m.group(1): float(m.group(2)) for m in
             re.finditer(r"difference (\S+) FFT (\S+)", proc.stdout)}
-    return res, diff
+    path = re.search(r"poissonFFT: (slab path|pencil path, split in .)", proc.stdout)
+    return res, diff, path.group(1) if path else None
 
 
 def rel(a, b):
@@ -57,25 +63,38 @@ def main():
     geometries = [
         ("channel", (32, 24, 16), (2.0, 1.2, 1.4), fc.channel_patches()),
         ("channelOdd", (15, 13, 6), (1.5, 1.0, 0.7), fc.channel_patches()),
+        ("channelOddZ", (12, 10, 9), (1.2, 1.0, 0.9), fc.channel_patches()),
         ("periodic3D", (16, 12, 10), (1.0, 1.0, 1.0), box),
         ("periodic2D", (24, 20, 1), (1.0, 1.0, 0.1), fc.periodic_box_patches()),
     ]
+    # decomposePar gives box pieces only where the counts divide evenly.
+    # Pencil path (x only, z only): the r2c direction's N/2 + 1 wavenumbers
+    # over the ranks: channel (2 1 1) 9 over 2, (1 1 2) 17 over 2, (4 1 1)
+    # 9 over 4; channelOdd (3 1 1) 4 over 3 with an odd c2c x, (1 1 2) and
+    # (1 1 3) 8 over 2 and 3 (odd r2c x); channelOddZ odd r2c z (5 over 2,
+    # 3, 4) and an odd c2c z (1 1 3); periodic3D periodic y; periodic2D one
+    # wavenumber (z is one cell) over 2, 3, 4 ranks: ranks that own none
+    splits = {
+        "channel": ((2, 1, 1), (1, 2, 1), (1, 1, 2), (2, 2, 1), (4, 1, 1), (2, 1, 2)),
+        "channelOdd": ((3, 1, 1), (1, 1, 2), (1, 1, 3)),
+        "channelOddZ": ((2, 1, 1), (1, 2, 1), (3, 1, 1), (4, 1, 1), (1, 1, 3)),
+        "periodic3D": ((2, 1, 1), (1, 2, 1), (1, 1, 2), (2, 1, 2)),
+        "periodic2D": ((2, 1, 1), (3, 1, 1), (4, 1, 1), (1, 2, 1)),
+    }
     for name, n, L, patches in geometries:
         case = make(name, n, L, patches)
-        res, diff = compare(case)
+        res, diff, path = compare(case)
+        check.that(path == "slab path", "%s: serial takes the slab path" % name)
         print("  %s %s: FFT residual %.1e, |FFT-PCG| %.1e, |FFT-GAMG| %.1e"
               % (name, n, res["FFT"], diff["PCG"], diff["GAMG"]))
         check.that(res["FFT"] < 1e-12, "%s: FFT residual at round-off" % name)
         check.that(diff["PCG"] < 1e-8 and diff["GAMG"] < 1e-8,
                    "%s: FFT equals PCG and GAMG converged to 1e-12" % name)
 
-        if name not in ("channel", "channelOdd"):
-            continue
         serial = fc.read_internal(case, "0", "psi_FFT")
-        # decomposePar gives box pieces only where the counts divide evenly
-        splits = (((2, 1, 1), 2), ((1, 2, 1), 2), ((1, 1, 2), 2), ((2, 2, 1), 4),
-                  ((4, 1, 1), 4))
-        for parts, nproc in [sp for sp in splits if all(c % p == 0 for c, p in zip(n, sp[0]))]:
+        for parts in splits[name]:
+            assert all(c % p == 0 for c, p in zip(n, parts)), (name, parts)
+            nproc = parts[0] * parts[1] * parts[2]
             tag = "%d%d%d" % parts
             pcase = case + "-" + tag
             shutil.rmtree(pcase, ignore_errors=True)
@@ -84,11 +103,14 @@ def main():
                      "numberOfSubdomains %d;\nmethod hierarchical;\ncoeffs { n (%d %d %d); }\n"
                      % ((nproc,) + parts))
             fc.run(pcase, ["decomposePar", "-force"], "decomposePar")
-            res, diff = compare(pcase, np=nproc, solvers="(FFT PCG)")
+            res, diff, path = compare(pcase, np=nproc, solvers="(FFT PCG)")
+            expect = ("pencil path, split in x" if parts[1:] == (1, 1) else
+                      "pencil path, split in z" if parts[:2] == (1, 1) else "slab path")
+            check.that(path == expect, "%s %s: the %s (%s)" % (name, tag, expect, path))
             fc.run(pcase, ["reconstructPar", "-withZero", "-fields", "(psi_FFT)"], "reconstructPar")
             d = rel(serial, fc.read_internal(pcase, "0", "psi_FFT"))
             print("  %s on %d ranks (%s): |parallel-serial| %.1e, |FFT-PCG| %.1e" % (name, nproc, tag, d, diff["PCG"]))
-            check.that(d < 1e-10, "%s %s: parallel FFT equals serial to 1e-10" % (name, tag))
+            check.that(d < 1e-12, "%s %s: parallel FFT equals serial to 1e-12" % (name, tag))
             check.that(diff["PCG"] < 1e-8, "%s %s: parallel FFT equals parallel PCG" % (name, tag))
 
     # Refusals: a spatially varying coefficient, and a mesh with walls in x

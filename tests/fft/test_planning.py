@@ -6,8 +6,9 @@ from a perturbed field, 40 steps with a write at half time:
 - planning measure writes FFTW's wisdom (constant/fftwWisdom, and
   processor<N>/constant/fftwWisdom on 2 ranks); the run resumed from its
   half-time write reads it back and ends with the uninterrupted run's U and
-  p to the bit, serial and on 2 ranks (without the wisdom the restart may
-  time other plans: round-off differences);
+  p to the bit, serial and on 2 ranks split in y (the slab path) and in x
+  (the pencil path) (without the wisdom the restart may time other plans:
+  round-off differences);
 - measure (serial, and on 2 ranks) agrees with the serial estimate run to
   round-off (1e-12 relative): plans differ in the order of their sums only;
 - an unknown value (planning fast) or keyword (plan measure) stops with a
@@ -56,10 +57,11 @@ def main():
     check.that(not os.path.exists(os.path.join(estimate, "constant/fftwWisdom")),
                "estimate: no wisdom written")
 
-    for parts in (None, (1, 2, 1)):
+    for parts in (None, (1, 2, 1), (2, 1, 1)):
         np = 2 if parts else 1
-        tag = "serial" if not parts else "2 ranks"
-        c = case("planning-measure-%d" % np, "planning measure;", parts)
+        tag = "serial" if not parts else "2 ranks (%d %d %d)" % parts
+        c = case("planning-measure-%s" % ("%d%d%d" % parts if parts else "1"),
+                 "planning measure;", parts)
         fc.run(c, ["ibmDemFoam"], "ibmDemFoam", np=np)
         dirs = ["processor%d" % p for p in range(np)] if parts else ["."]
         wisdom = [os.path.join(c, d, "constant/fftwWisdom") for d in dirs]
