@@ -66,20 +66,24 @@ def main():
         ("channelOddZ", (12, 10, 9), (1.2, 1.0, 0.9), fc.channel_patches()),
         ("periodic3D", (16, 12, 10), (1.0, 1.0, 1.0), box),
         ("periodic2D", (24, 20, 1), (1.0, 1.0, 0.1), fc.periodic_box_patches()),
+        ("channel2D", (24, 12, 1), (2.0, 1.0, 0.1), fc.channel_patches(z="empty")),
     ]
     # decomposePar gives box pieces only where the counts divide evenly.
     # Pencil path (x only, z only): the r2c direction's N/2 + 1 wavenumbers
     # over the ranks: channel (2 1 1) 9 over 2, (1 1 2) 17 over 2, (4 1 1)
     # 9 over 4; channelOdd (3 1 1) 4 over 3 with an odd c2c x, (1 1 2) and
     # (1 1 3) 8 over 2 and 3 (odd r2c x); channelOddZ odd r2c z (5 over 2,
-    # 3, 4) and an odd c2c z (1 1 3); periodic3D periodic y; periodic2D one
-    # wavenumber (z is one cell) over 2, 3, 4 ranks: ranks that own none
+    # 3, 4) and an odd c2c z (1 1 3); periodic3D periodic y; periodic2D and
+    # channel2D one wavenumber (z is one cell) over 2, 3, 4 ranks: ranks that
+    # own none, the singular mean mode on the last rank (with walls in y a
+    # mean mode solved as any other breaks the Thomas algorithm)
     splits = {
         "channel": ((2, 1, 1), (1, 2, 1), (1, 1, 2), (2, 2, 1), (4, 1, 1), (2, 1, 2)),
         "channelOdd": ((3, 1, 1), (1, 1, 2), (1, 1, 3)),
         "channelOddZ": ((2, 1, 1), (1, 2, 1), (3, 1, 1), (4, 1, 1), (1, 1, 3)),
         "periodic3D": ((2, 1, 1), (1, 2, 1), (1, 1, 2), (2, 1, 2)),
         "periodic2D": ((2, 1, 1), (3, 1, 1), (4, 1, 1), (1, 2, 1)),
+        "channel2D": ((2, 1, 1), (3, 1, 1)),
     }
     for name, n, L, patches in geometries:
         case = make(name, n, L, patches)
@@ -109,7 +113,8 @@ def main():
             check.that(path == expect, "%s %s: the %s (%s)" % (name, tag, expect, path))
             fc.run(pcase, ["reconstructPar", "-withZero", "-fields", "(psi_FFT)"], "reconstructPar")
             d = rel(serial, fc.read_internal(pcase, "0", "psi_FFT"))
-            print("  %s on %d ranks (%s): |parallel-serial| %.1e, |FFT-PCG| %.1e" % (name, nproc, tag, d, diff["PCG"]))
+            print("  %s on %d ranks (%s): |parallel-serial| %.1e, |FFT-PCG| %.1e, FFT residual %.1e"
+                  % (name, nproc, tag, d, diff["PCG"], res["FFT"]))
             check.that(d < 1e-12, "%s %s: parallel FFT equals serial to 1e-12" % (name, tag))
             check.that(diff["PCG"] < 1e-8, "%s %s: parallel FFT equals parallel PCG" % (name, tag))
 
