@@ -101,8 +101,9 @@ private:
         label J0_, J1_, C0_, C1_;
 
         //- Slab data (planes of Nz x Nx reals) and their spectrum.  Pencil
-        //  path: a copy of the box (when FFTW's alignment of the fields is
-        //  not slab_'s) and its spectrum, (kr, j, a) with a fastest
+        //  path: a tile of one y-layer (split in x) or a copy of the box
+        //  (split in z, when FFTW's alignment of the fields is not
+        //  slab_'s), and the box's spectrum, (kr, j, a) with a fastest
         mutable List<double> slab_;
         mutable List<complex> spectrum_;
 
@@ -164,6 +165,10 @@ private:
 
         //- Pencil path: strides of a, y and r in the box's cell order
         label sa_, sy_, sr_;
+
+        //- Pencil path split in x: the spectrum of a tile (one y-layer of
+        //  the box, r lines contiguous, in slab_)
+        mutable List<complex> tileSpectrum_;
 
         //- Pencil path: complex-to-complex transforms in a of columns_
         fftw_plan lineForward_;

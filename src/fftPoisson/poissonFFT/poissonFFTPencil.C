@@ -89,7 +89,16 @@ void Foam::poissonFFT::setPencils()
     sr_ = a == vector::X ? nx*Ny_ : 1;
 
     const label na = aSize_[me], nkr = R1_ - R0_;
-    slab_.setSize(na*Ny_*Nr_);
+    if (a == vector::X)
+    {
+        // A tile of one y-layer, r lines contiguous, and its spectrum
+        slab_.setSize(na*Nr_);
+        tileSpectrum_.setSize(na*Nrh_);
+    }
+    else
+    {
+        slab_.setSize(na*Ny_*Nr_);
+    }
     spectrum_.setSize(Nrh_*Ny_*na);
     columns_.setSize(Ny_*nkr*Na_);
     lambda_.setSize(nkr*Na_);
@@ -110,22 +119,41 @@ void Foam::poissonFFT::planPencils()
     double* box = slab_.data();
     fftw_complex* spec = reinterpret_cast<fftw_complex*>(spectrum_.data());
 
-    // The box's r lines, over all (j, a); spectrum (kr, j, a), a fastest,
-    // so that each processor's r-wavenumbers are one contiguous block
-    const fftw_iodim toSpec[1] = {{int(Nr_), int(sr_), int(Ny_*na)}};
-    const fftw_iodim toSpecMany[2] =
-        {{int(Ny_), int(sy_), int(na)}, {int(na), int(sa_), 1}};
-    forward_ = fftw_plan_guru_dft_r2c
-    (
-        1, toSpec, 2, toSpecMany, box, spec, planning_
-    );
-    const fftw_iodim toBox[1] = {{int(Nr_), int(Ny_*na), int(sr_)}};
-    const fftw_iodim toBoxMany[2] =
-        {{int(Ny_), int(na), int(sy_)}, {int(na), 1, int(sa_)}};
-    backward_ = fftw_plan_guru_dft_c2r
-    (
-        1, toBox, 2, toBoxMany, spec, box, planning_
-    );
+    if (pencilDir_ == vector::X)
+    {
+        // Split in x: the na r lines of a tile (see pencilsForward)
+        const int n[1] = {int(Nr_)};
+        fftw_complex* tile =
+            reinterpret_cast<fftw_complex*>(tileSpectrum_.data());
+        forward_ = fftw_plan_many_dft_r2c
+        (
+            1, n, na, box, nullptr, 1, Nr_, tile, nullptr, 1, Nrh_, planning_
+        );
+        backward_ = fftw_plan_many_dft_c2r
+        (
+            1, n, na, tile, nullptr, 1, Nrh_, box, nullptr, 1, Nr_, planning_
+        );
+    }
+    else
+    {
+        // Split in z: the box's contiguous r rows, over all (j, a), into
+        // the spectrum (kr, j, a), a fastest, so that each processor's
+        // r-wavenumbers are one contiguous block
+        const fftw_iodim toSpec[1] = {{int(Nr_), int(sr_), int(Ny_*na)}};
+        const fftw_iodim toSpecMany[2] =
+            {{int(Ny_), int(sy_), int(na)}, {int(na), int(sa_), 1}};
+        forward_ = fftw_plan_guru_dft_r2c
+        (
+            1, toSpec, 2, toSpecMany, box, spec, planning_
+        );
+        const fftw_iodim toBox[1] = {{int(Nr_), int(Ny_*na), int(sr_)}};
+        const fftw_iodim toBoxMany[2] =
+            {{int(Ny_), int(na), int(sy_)}, {int(na), 1, int(sa_)}};
+        backward_ = fftw_plan_guru_dft_c2r
+        (
+            1, toBox, 2, toBoxMany, spec, box, planning_
+        );
+    }
 
     // Columns (j, kr, a): contiguous a lines, in place
     if (nkr)
@@ -148,6 +176,33 @@ void Foam::poissonFFT::planPencils()
 
 void Foam::poissonFFT::pencilsForward(const scalarField& b) const
 {
+    if (pencilDir_ == vector::X)
+    {
+        // The r lines (z) are the box's slowest index: one plan striding
+        // across the whole box ran 1.7 times slower than gathering each
+        // y-layer into a tile of contiguous lines (na x Nr, in cache),
+        // transforming it and scattering its spectrum
+        const label na = aSize_[Pstream::myProcNo()], L = na*Ny_;
+        double* tile = slab_.data();
+        const complex* tileSpec = tileSpectrum_.cdata();
+        for (label j = 0; j < Ny_; ++j)
+        {
+            const double* src = b.cdata() + na*j;
+            for (label k = 0; k < Nr_; ++k)
+            {
+                const double* row = src + L*k;
+                for (label i = 0; i < na; ++i) tile[i*Nr_ + k] = row[i];
+            }
+            fftw_execute(forward_);
+            for (label kr = 0; kr < Nrh_; ++kr)
+            {
+                complex* dst = spectrum_.data() + (kr*Ny_ + j)*na;
+                for (label i = 0; i < na; ++i) dst[i] = tileSpec[i*Nrh_ + kr];
+            }
+        }
+        return;
+    }
+
     // The plan runs on b when FFTW's alignment of it is that of slab_ it
     // was planned on, else on a copy in slab_
     fftw_complex* spec = reinterpret_cast<fftw_complex*>(spectrum_.data());
@@ -165,6 +220,30 @@ void Foam::poissonFFT::pencilsForward(const scalarField& b) const
 
 void Foam::poissonFFT::pencilsBackward(scalarField& x) const
 {
+    if (pencilDir_ == vector::X)
+    {
+        // The reverse of pencilsForward's tiles
+        const label na = aSize_[Pstream::myProcNo()], L = na*Ny_;
+        const double* tile = slab_.cdata();
+        complex* tileSpec = tileSpectrum_.data();
+        for (label j = 0; j < Ny_; ++j)
+        {
+            for (label kr = 0; kr < Nrh_; ++kr)
+            {
+                const complex* src = spectrum_.cdata() + (kr*Ny_ + j)*na;
+                for (label i = 0; i < na; ++i) tileSpec[i*Nrh_ + kr] = src[i];
+            }
+            fftw_execute(backward_);
+            double* dst = x.data() + na*j;
+            for (label k = 0; k < Nr_; ++k)
+            {
+                double* row = dst + L*k;
+                for (label i = 0; i < na; ++i) row[i] = tile[i*Nr_ + k];
+            }
+        }
+        return;
+    }
+
     fftw_complex* spec = reinterpret_cast<fftw_complex*>(spectrum_.data());
     if (fftw_alignment_of(x.data()) == fftw_alignment_of(slab_.data()))
     {
