@@ -167,7 +167,7 @@ private:
         label sa_, sy_, sr_;
 
         //- Pencil path split in x: the spectrum of a tile (one y-layer of
-        //  the box, r lines contiguous, in slab_)
+        //  the box, in slab_)
         mutable List<complex> tileSpectrum_;
 
         //- Pencil path: complex-to-complex transforms in a of columns_

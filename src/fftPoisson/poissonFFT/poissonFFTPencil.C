@@ -121,17 +121,18 @@ void Foam::poissonFFT::planPencils()
 
     if (pencilDir_ == vector::X)
     {
-        // Split in x: the na r lines of a tile (see pencilsForward)
+        // Split in x: the na r lines of a tile (see pencilsForward), the
+        // lines na apart, side by side
         const int n[1] = {int(Nr_)};
         fftw_complex* tile =
             reinterpret_cast<fftw_complex*>(tileSpectrum_.data());
         forward_ = fftw_plan_many_dft_r2c
         (
-            1, n, na, box, nullptr, 1, Nr_, tile, nullptr, 1, Nrh_, planning_
+            1, n, na, box, nullptr, na, 1, tile, nullptr, na, 1, planning_
         );
         backward_ = fftw_plan_many_dft_c2r
         (
-            1, n, na, tile, nullptr, 1, Nrh_, box, nullptr, 1, Nr_, planning_
+            1, n, na, tile, nullptr, na, 1, box, nullptr, na, 1, planning_
         );
     }
     else
@@ -178,10 +179,11 @@ void Foam::poissonFFT::pencilsForward(const scalarField& b) const
 {
     if (pencilDir_ == vector::X)
     {
-        // The r lines (z) are the box's slowest index: one plan striding
-        // across the whole box ran 1.7 times slower than gathering each
-        // y-layer into a tile of contiguous lines (na x Nr, in cache),
-        // transforming it and scattering its spectrum
+        // The r lines (z) are the box's slowest index, L apart: one plan
+        // across the whole box ran 3 times slower (128^3 box) than a copy
+        // of each y-layer, row by row, into a tile in cache (na x Nr, the
+        // rows na apart), its transform, and the spectrum's rows copied
+        // back
         const label na = aSize_[Pstream::myProcNo()], L = na*Ny_;
         double* tile = slab_.data();
         const complex* tileSpec = tileSpectrum_.cdata();
@@ -190,14 +192,13 @@ void Foam::poissonFFT::pencilsForward(const scalarField& b) const
             const double* src = b.cdata() + na*j;
             for (label k = 0; k < Nr_; ++k)
             {
-                const double* row = src + L*k;
-                for (label i = 0; i < na; ++i) tile[i*Nr_ + k] = row[i];
+                std::copy(src + L*k, src + L*k + na, tile + na*k);
             }
             fftw_execute(forward_);
+            complex* dst = spectrum_.data() + na*j;
             for (label kr = 0; kr < Nrh_; ++kr)
             {
-                complex* dst = spectrum_.data() + (kr*Ny_ + j)*na;
-                for (label i = 0; i < na; ++i) dst[i] = tileSpec[i*Nrh_ + kr];
+                std::copy(tileSpec + na*kr, tileSpec + na*(kr + 1), dst + L*kr);
             }
         }
         return;
@@ -228,17 +229,16 @@ void Foam::poissonFFT::pencilsBackward(scalarField& x) const
         complex* tileSpec = tileSpectrum_.data();
         for (label j = 0; j < Ny_; ++j)
         {
+            const complex* src = spectrum_.cdata() + na*j;
             for (label kr = 0; kr < Nrh_; ++kr)
             {
-                const complex* src = spectrum_.cdata() + (kr*Ny_ + j)*na;
-                for (label i = 0; i < na; ++i) tileSpec[i*Nrh_ + kr] = src[i];
+                std::copy(src + L*kr, src + L*kr + na, tileSpec + na*kr);
             }
             fftw_execute(backward_);
             double* dst = x.data() + na*j;
             for (label k = 0; k < Nr_; ++k)
             {
-                double* row = dst + L*k;
-                for (label i = 0; i < na; ++i) row[i] = tile[i*Nr_ + k];
+                std::copy(tile + na*k, tile + na*(k + 1), dst + L*k);
             }
         }
         return;
