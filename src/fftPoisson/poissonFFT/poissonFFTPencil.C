@@ -207,9 +207,10 @@ void Foam::poissonFFT::pencilsForward(const scalarField& b) const
     // The plan runs on b when FFTW's alignment of it is that of slab_ it
     // was planned on, else on a copy in slab_
     fftw_complex* spec = reinterpret_cast<fftw_complex*>(spectrum_.data());
-    if (fftw_alignment_of(const_cast<double*>(b.cdata())) == fftw_alignment_of(slab_.data()))
+    double* in = const_cast<double*>(b.cdata());
+    if (fftw_alignment_of(in) == fftw_alignment_of(slab_.data()))
     {
-        fftw_execute_dft_r2c(forward_, const_cast<double*>(b.cdata()), spec);
+        fftw_execute_dft_r2c(forward_, in, spec);
     }
     else
     {
@@ -383,7 +384,8 @@ void Foam::poissonFFT::movePencils(const bool toColumns) const
         }
         UPstream::allToAll
         (
-            reinterpret_cast<const char*>(sendBuf_.cdata()), sendSize, sendOffset,
+            reinterpret_cast<const char*>(sendBuf_.cdata()),
+            sendSize, sendOffset,
             reinterpret_cast<char*>(spectrum_.data()), recvSize, recvOffset
         );
     }
