@@ -163,7 +163,7 @@ private:
         //- Pencil path: start and count in a of every processor's box
         labelList aStart_, aSize_;
 
-        //- Pencil path: strides of a, y and r in the box's cell order
+        //- Pencil path, split in z: strides of a, y and r in the cell order
         label sa_, sy_, sr_;
 
         //- Pencil path split in x: the spectrum of a tile (one y-layer of

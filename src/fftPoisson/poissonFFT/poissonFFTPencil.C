@@ -91,7 +91,7 @@ void Foam::poissonFFT::setPencils()
     const label na = aSize_[me], nkr = R1_ - R0_;
     if (a == vector::X)
     {
-        // A tile of one y-layer, r lines contiguous, and its spectrum
+        // A tile of one y-layer (Nr rows of na) and its spectrum
         slab_.setSize(na*Nr_);
         tileSpectrum_.setSize(na*Nrh_);
     }
