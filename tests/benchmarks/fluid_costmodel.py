@@ -7,12 +7,16 @@ boxes; calibrated and checked against tests/results/fluid-scaling.json
 cells on 576 cores).
 
 Per direct solve (a Poisson solve, or a Helmholtz solve of one velocity
-component) poissonFFT moves the field twice each way:
+component) poissonFFT's slab path (serial, y splits, mixed splits) moves the
+field twice each way:
   boxes -> y-slabs: the part of the rank's box outside its own slab,
       8 bytes per cell, one message per slab owner it overlaps;
   slab spectrum -> columns: (Ny/P) Nz (Nx/2+1) complex values (16 bytes)
       less the rank's own share, one message to every other rank;
 and back.  With P > Ny only Ny ranks own a plane (slabs of one plane).
+Its pencil path (splits in x only or z only) moves the box's spectrum after
+the transform in its complete periodic direction once each way, less the
+rank's own share, one message to every other rank.
 Per stage the halo exchanges are OpenFOAM's processor-patch updates:
 3 of U (3 components) and 1 each of psi and p, 8 bytes per patch face.
 A step is 3 stages; Crank-Nicolson: 4 solves per stage, explicit: 1.
@@ -57,8 +61,20 @@ def solve_traffic(n, P, boxes):
     packing, unpacking), messages."""
     Nx, Ny, Nz = n
     px, py, pz = boxes
-    C = Nz * (Nx // 2 + 1)
     cells = Nx * Ny * Nz / P
+    if P > 1 and py == 1 and (px == 1 or pz == 1):
+        # pencil path: r2c in the box's complete periodic direction r, one
+        # exchange each way of the box's spectrum less the own share; the
+        # received part is copied into the columns, and split in x the
+        # y-layers go through tiles (real in, spectrum out)
+        Nr, Na = (Nz, Nx) if pz == 1 else (Nx, Nz)
+        spec = 16.0 * (Na / P) * Ny * (Nr // 2 + 1)
+        sent = spec * (1 - 1 / P)
+        tiles = 8 * cells + spec if pz == 1 else 0
+        return {"bytes sent": 2 * sent, "bytes copied locally": 2 * (sent + tiles),
+                "messages": 2 * (P - 1), "box <-> slab bytes sent": 0.0,
+                "slab <-> column bytes sent": 2 * sent}
+    C = Nz * (Nx // 2 + 1)
     bx, by, bz = Nx / px, Ny / py, Nz / pz
     planes = -(-Ny // P)                          # ceil: slab of the busiest owner
     slab_owners = min(P, Ny)

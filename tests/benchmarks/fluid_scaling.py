@@ -8,9 +8,16 @@ the same initial field), with the time step scaled with h^2 so that the
 diffusion number nu dt sum(1/h^2) stays 0.31 (explicit viscous terms are
 stable below 0.6); the cost of a step does not depend on dt (direct solves).
 
-Timing: the wall clock of a long run minus that of a short run from the same
-state, divided by the difference of their steps (start-up cancels), median
-over the repetitions; runs interleaved by repetition and configuration.  The
+Timing: the solver's own progress clock (wall time of each interval of
+PROGRESS steps of the time loop), the first interval dropped (warm-up: the
+first touches of the work arrays); per repetition the steps over the wall
+time of the later intervals, median over the repetitions; runs interleaved
+by repetition and configuration (start-up, reading and decomposing the
+mesh, which swamped the long-minus-short runs of earlier versions at
+4.2 M cells, is not counted).  The memory bandwidth of one core and of the
+two cores together (stream triad, tests/benchmarks/fluidStream.c) is
+measured in the same invocation: a step bound by memory bandwidth cannot
+reach a 2-rank efficiency above their ratio over two.  The
 baseline of each 2-rank figure is the 1-rank run of the same grid and scheme
 in the same invocation: speed-up t1/t2 and parallel efficiency t1/(2 t2).
 Recorded as well, from the long runs' logs: ibmDemFoam's own section times
@@ -30,6 +37,7 @@ import re
 import resource
 import shutil
 import statistics
+import subprocess
 import sys
 import time
 
@@ -40,8 +48,9 @@ import foamcase as fc  # noqa: E402
 import fluid_baseline as fb  # noqa: E402
 from benchutil import fig, git_commit, machine, write_json  # noqa: E402
 
-FULL = {"sizes": ((128, 64, 64), (256, 128, 128)), "steps": (20, 12), "short": 2, "reps": 3}
-QUICK = {"sizes": ((32, 16, 16), (64, 32, 32)), "steps": (10, 10), "short": 2, "reps": 2}
+FULL = {"sizes": ((128, 64, 64), (256, 128, 128)), "steps": (30, 20), "reps": 3}
+QUICK = {"sizes": ((32, 16, 16), (64, 32, 32)), "steps": (20, 20), "reps": 2}
+PROGRESS = 5                                     # steps per progress interval
 VARIANTS = ("ibmDemFoam", "ibmDemFoam explicit")
 CONFIGS = ((1, "x"), (2, "x"), (2, "y"))        # (ranks, decomposition)
 DT_128 = 0.01                                    # fluid_baseline's dt at h = 1/32
@@ -85,7 +94,37 @@ def prepare(n, steps):
 
 
 def control(variant, steps):
-    return fb.control_dict(variant, steps) + "DebugSwitches { poissonFFT 1; }\n"
+    return (fb.control_dict(variant, steps).replace(
+        "progressInterval 100000000;", "progressInterval %d;" % PROGRESS)
+        + "DebugSwitches { poissonFFT 1; }\n")
+
+
+PROGRESS_RE = re.compile(r"^Progress: t = \S+\s+(\S+) steps/s", re.M)
+
+
+def steady_time_per_step(log):
+    """Wall seconds per step over the progress intervals after the first."""
+    with open(log) as f:
+        rates = [float(r) for r in PROGRESS_RE.findall(f.read())]
+    if len(rates) < 2:
+        raise RuntimeError("%s: fewer than two progress intervals" % log)
+    later = rates[1:]
+    return sum(PROGRESS / r for r in later) / (len(later) * PROGRESS)
+
+
+def memory_bandwidth():
+    """Stream triad of one core, and of two copies at once (GB/s)."""
+    exe = os.path.join(fb.BENCH_WORK, "fluidStream")
+    os.makedirs(fb.BENCH_WORK, exist_ok=True)
+    subprocess.check_call(["gcc", "-O3", os.path.join(HERE, "fluidStream.c"), "-o", exe])
+    triad = re.compile(r"triad ([0-9.]+) GB/s")
+    one = float(triad.search(subprocess.check_output([exe], text=True)).group(1))
+    procs = [subprocess.Popen([exe], stdout=subprocess.PIPE, text=True) for _ in range(2)]
+    both = [float(triad.search(p.communicate()[0]).group(1)) for p in procs]
+    return {"stream triad, one core": fig(one, "GB/s"),
+            "stream triad, two copies at once (sum)": fig(sum(both), "GB/s"),
+            "two cores / one core": fig(sum(both) / one, "1"),
+            "2-rank efficiency bound of a bandwidth-bound step": fig(sum(both) / one / 2, "1")}
 
 
 def main():
@@ -103,12 +142,14 @@ def main():
                              % ("quick" if args.quick else "custom")))
     t_start = time.monotonic()
     load_before = os.getloadavg()
+    bandwidth = [memory_bandwidth()]
+    print("memory bandwidth: %s" % {k: v["value"] for k, v in bandwidth[0].items()}, flush=True)
     grids = []
     for n, steps in zip(cfg["sizes"], cfg["steps"]):
         cells = n[0] * n[1] * n[2]
         fb.DT = DT_128 * (32.0 / (n[1] / fb.DOMAIN[1])) ** 2
-        print("grid %dx%dx%d (%d cells), dt %g, Di %.3f, %d - %d steps"
-              % (n + (cells, fb.DT, fb.diffusion_number(n), steps, cfg["short"])), flush=True)
+        print("grid %dx%dx%d (%d cells), dt %g, Di %.3f, %d steps"
+              % (n + (cells, fb.DT, fb.diffusion_number(n), steps)), flush=True)
         root, cases = prepare(n, steps)
         est, sections, parts = {}, {}, {}
         for rep in range(1, cfg["reps"] + 1):
@@ -116,11 +157,9 @@ def main():
                 for ranks, dec in CONFIGS:
                     key = (v, ranks, dec)
                     case = cases[key]
-                    w0, _ = fb.timed_run(case, v, ranks, cfg["short"], "short.%d" % rep,
-                                         control(v, cfg["short"]))
-                    w1, log = fb.timed_run(case, v, ranks, steps, "long.%d" % rep,
-                                           control(v, steps))
-                    est.setdefault(key, []).append((w1 - w0) / (steps - cfg["short"]))
+                    _, log = fb.timed_run(case, v, ranks, steps, "run.%d" % rep,
+                                          control(v, steps))
+                    est.setdefault(key, []).append(steady_time_per_step(log))
                     sections.setdefault(key, []).append(fb.section_times(log))
                     parts.setdefault(key, []).append(fft_parts(log))
                     print("  rep %d %-20s %d rank(s) %s: %.4f s/step"
@@ -157,7 +196,8 @@ def main():
             "cells": list(n), "total cells": cells,
             "deltaT": fig(fb.DT, "s"),
             "diffusion number nu dt sum(1/h^2)": fig(fb.diffusion_number(n), "1"),
-            "steps of long / short runs": [steps, cfg["short"]],
+            "steps per run (the first of %d-step progress intervals not timed)" % PROGRESS:
+                steps,
             "largest resident memory of one solver process so far": fig(
                 resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 2 ** 20, "GiB"),
             "results": res,
@@ -176,6 +216,7 @@ def main():
                 "no fields written",
         "timing method": " ".join(__doc__.split("\n\n")[2].split()),
         "baseline": "the 1-rank run of the same grid and scheme (speed-up, efficiency)",
+        "memory bandwidth (start, end of the invocation)": bandwidth + [memory_bandwidth()],
         "grids": grids,
         "benchmark wall time": fig(round(time.monotonic() - t_start, 1), "s"),
     }
