@@ -24,7 +24,7 @@ import benchutil  # noqa: E402
 from ibm import arg, clean  # noqa: E402
 
 n = (64, 174, 64)
-FLUID = ic.STEP_PARTS[:5]
+FLUID = ic.STEP_PARTS[:5] + ic.STEP_PARTS[8:]     # the time-step control counts as fluid
 
 
 def run(case, mode, ranks):

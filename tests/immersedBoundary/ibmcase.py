@@ -262,7 +262,8 @@ def cloud_state(case, time_name):
 
 
 STEP_PARTS = ("explicit terms", "momentum solve", "flux and divergence", "Poisson solve",
-              "corrections", "immersed-boundary forcing", "particle equations", "DEM")
+              "corrections", "immersed-boundary forcing", "particle equations", "DEM",
+              "time-step control and output")
 
 
 def step_parts(case, log="ibmDemFoam"):
