@@ -11,6 +11,32 @@
 #include "UPstream.H"
 #include <algorithm>
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+    // n rows of len values, from rows srcStride apart to rows dstStride
+    // apart (a y-layer into a tile and back)
+    template<class T>
+    inline void copyRows
+    (
+        const T* src,
+        const Foam::label srcStride,
+        T* dst,
+        const Foam::label dstStride,
+        const Foam::label n,
+        const Foam::label len
+    )
+    {
+        for (Foam::label r = 0; r < n; ++r)
+        {
+            const T* row = src + srcStride*r;
+            std::copy(row, row + len, dst + dstStride*r);
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 Foam::label Foam::poissonFFT::pencilDirection() const
@@ -189,17 +215,9 @@ void Foam::poissonFFT::pencilsForward(const scalarField& b) const
         const complex* tileSpec = tileSpectrum_.cdata();
         for (label j = 0; j < Ny_; ++j)
         {
-            const double* src = b.cdata() + na*j;
-            for (label k = 0; k < Nr_; ++k)
-            {
-                std::copy(src + L*k, src + L*k + na, tile + na*k);
-            }
+            copyRows(b.cdata() + na*j, L, tile, na, Nr_, na);
             fftw_execute(forward_);
-            complex* dst = spectrum_.data() + na*j;
-            for (label kr = 0; kr < Nrh_; ++kr)
-            {
-                std::copy(tileSpec + na*kr, tileSpec + na*(kr + 1), dst + L*kr);
-            }
+            copyRows(tileSpec, na, spectrum_.data() + na*j, L, Nrh_, na);
         }
         return;
     }
@@ -230,17 +248,9 @@ void Foam::poissonFFT::pencilsBackward(scalarField& x) const
         complex* tileSpec = tileSpectrum_.data();
         for (label j = 0; j < Ny_; ++j)
         {
-            const complex* src = spectrum_.cdata() + na*j;
-            for (label kr = 0; kr < Nrh_; ++kr)
-            {
-                std::copy(src + L*kr, src + L*kr + na, tileSpec + na*kr);
-            }
+            copyRows(spectrum_.cdata() + na*j, L, tileSpec, na, Nrh_, na);
             fftw_execute(backward_);
-            double* dst = x.data() + na*j;
-            for (label k = 0; k < Nr_; ++k)
-            {
-                std::copy(tile + na*k, tile + na*(k + 1), dst + L*k);
-            }
+            copyRows(tile, na, x.data() + na*j, L, Nr_, na);
         }
         return;
     }
