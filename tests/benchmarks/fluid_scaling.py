@@ -29,6 +29,8 @@ Usage (after '. etc/bashrc', on an otherwise idle machine):
     python3 tests/benchmarks/fluid_scaling.py     # -> tests/results/fluid-scaling.json
     python3 tests/benchmarks/fluid_scaling.py --quick   # 32x16x16 and 64x32x32, to
         # tests/work/benchmarks/fluid-scaling-quick.json
+    python3 tests/benchmarks/fluid_scaling.py --large   # 320x160x160 (8.2 M cells),
+        # explicit, 1 rank and 2 split in x -> tests/results/fluid-scaling-large.json
 """
 import argparse
 import datetime
@@ -50,6 +52,9 @@ from benchutil import fig, git_commit, machine, write_json  # noqa: E402
 
 FULL = {"sizes": ((128, 64, 64), (256, 128, 128)), "steps": (30, 20), "reps": 3}
 QUICK = {"sizes": ((32, 16, 16), (64, 32, 32)), "steps": (20, 20), "reps": 2}
+# --large: one grid of 8.2 M cells (9 GiB in one process, decomposePar about
+# as much), the explicit scheme, 1 rank and 2 split in x
+LARGE = {"sizes": ((320, 160, 160),), "steps": (15,), "reps": 2}
 PROGRESS = 5                                     # steps per progress interval
 VARIANTS = ("ibmDemFoam", "ibmDemFoam explicit")
 CONFIGS = ((1, "x"), (2, "x"), (2, "y"))        # (ranks, decomposition)
@@ -80,6 +85,8 @@ def prepare(n, steps):
     for v in VARIANTS:
         out[(v, 1, "x")] = cases[(v, 1)]
         out[(v, 2, "x")] = cases[(v, 2)]
+        if (2, "y") not in CONFIGS:
+            continue
         ycase = cases[(v, 2)] + "-y"
         shutil.rmtree(ycase, ignore_errors=True)
         os.makedirs(ycase)
@@ -130,14 +137,22 @@ def memory_bandwidth():
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--large", action="store_true",
+                    help="320x160x160, explicit, 1 rank and 2 split in x "
+                         "-> tests/results/fluid-scaling-large.json")
     ap.add_argument("--reps", type=int)
     args = ap.parse_args()
-    cfg = dict(QUICK if args.quick else FULL)
+    global VARIANTS, CONFIGS
+    if args.large:
+        VARIANTS, CONFIGS = ("ibmDemFoam explicit",), ((1, "x"), (2, "x"))
+    cfg = dict(QUICK if args.quick else LARGE if args.large else FULL)
     if args.reps:
         cfg["reps"] = args.reps
     full = cfg == FULL
     fb.IBM_OPERATORS, fb.IBM_P_SOLVER = "cartesian", "FFT"
     out_path = (os.path.join(fb.RESULTS, "fluid-scaling.json") if full else
+                os.path.join(fb.RESULTS, "fluid-scaling-large.json")
+                if args.large and cfg == LARGE else
                 os.path.join(fb.BENCH_WORK, "fluid-scaling-%s.json"
                              % ("quick" if args.quick else "custom")))
     t_start = time.monotonic()
@@ -186,12 +201,12 @@ def main():
             label = "1 rank" if ranks == 1 else "%d ranks, split in %s" % (ranks, dec)
             res.setdefault(v, {})[label] = entry
         for v in VARIANTS:
-            print("  %s: 1 rank %.1f ns/cell-step; 2 ranks x %.1f (eff %.2f), y %.1f (eff %.2f)"
-                  % ((v, res[v]["1 rank"]["time per cell-step"]["value"])
-                     + tuple(x for d in "xy" for x in (
-                         res[v]["2 ranks, split in " + d]["time per cell-step"]["value"],
-                         res[v]["2 ranks, split in " + d]["parallel efficiency"]["value"]))),
-                  flush=True)
+            print("  %s: 1 rank %.1f ns/cell-step;" % (
+                v, res[v]["1 rank"]["time per cell-step"]["value"]) + "".join(
+                " 2 ranks %s %.1f (eff %.2f)" % (
+                    d, res[v]["2 ranks, split in " + d]["time per cell-step"]["value"],
+                    res[v]["2 ranks, split in " + d]["parallel efficiency"]["value"])
+                for r, d in CONFIGS if r == 2), flush=True)
         grids.append({
             "cells": list(n), "total cells": cells,
             "deltaT": fig(fb.DT, "s"),
