@@ -177,7 +177,7 @@ class cartesianStage
         //- Face fluxes of U_ (all faces of the box)
         void faceFluxes();
 
-        //- max |div| of flux_; with dtk > 0 also div_ = div/dtk
+        //- div_ = div(flux_)/dtk (dtk = 0: div itself); returns max |div|
         scalar divergence(const scalar dtk);
 
         //- Per y-layer diagonal and per-cell boundary source of

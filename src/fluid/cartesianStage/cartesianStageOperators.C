@@ -4,7 +4,6 @@
 
 #include "cartesianStage.H"
 #include "lowStorageRK3.H"
-#include <vector>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
 
@@ -121,8 +120,8 @@ bool Foam::cartesianStage::wallCoeffs
 
 Foam::scalar Foam::cartesianStage::divergence(const scalar dtk)
 {
-    // div/dtk into div_ (the Poisson source) or, for the check after a
-    // projection (dtk = 0), into a row buffer; the max over each row in a
+    // div/dtk into div_ (the Poisson source; after a projection, dtk = 0,
+    // div itself: the source is used up); the max over each row in a
     // second, cached loop (a max reduction does not vectorise)
     const scalar rV = 1/cmptProduct(grid_.spacing());
     const scalar q = dtk > 0 ? dtk : 1;
@@ -130,16 +129,10 @@ Foam::scalar Foam::cartesianStage::divergence(const scalar dtk)
     const scalar* fx = flux_[0].cdata();
     const scalar* fy = flux_[1].cdata();
     const scalar* fz = flux_[2].cdata();
-    std::vector<scalar> row;
     scalar maxDiv = 0;
     for (const cellRun& r : runs_)
     {
         scalar* d = div_.data() + r.cell;
-        if (dtk <= 0)
-        {
-            row.resize(r.size);
-            d = row.data();
-        }
         const label h0 = r.index;
         #pragma GCC ivdep
         for (label i = 0; i < r.size; ++i)
