@@ -21,6 +21,7 @@ SPHERE = [(1.0, 1.0, 1.0, 0.5)]
 #        particlesProperties motion, mesh cells, words the error must hold,
 #        optional: {file: text} written into the case, the spheres, the
 #        fluid density (particle density 2))
+RAW = "raw:"     # a file written as it is, without the FoamFile header
 CASES = {
     "kernelName": ({"kernel": "roma4"}, None, None,
                    ["immersedBoundaryProperties", "kernel", "roma4", "roma3", "peskin4"]),
@@ -52,6 +53,9 @@ CASES = {
                          ["couplingProperties", "fixedBed", "immersedBoundaryProperties",
                           "active yes"],
                          {"constant/couplingProperties": "mode fixedBed;\n"}),
+    # a file without the FoamFile header, which OpenFOAM would skip as absent
+    "modeFileHeaderless": ({}, "", None, ["couplingProperties", "FoamFile", "header"],
+                           {"constant/couplingProperties": RAW + "mode fixedBed;\n"}),
     "modeKeywordUnknown": ({}, "", None, ["couplingProperties", "modes"],
                            {"constant/couplingProperties": "mode coupled; modes dem;\n"}),
     "spheresOverlap": ({}, "", None, ["overlap", "force range"],
@@ -81,7 +85,11 @@ def main():
             fc.write(case, "constant/particlesProperties",
                      ic.particles_dict(motion or "", rhoF=rhoF))
         for path, text in files.items():
-            fc.write(case, path, text)
+            if text.startswith(RAW):
+                with open(os.path.join(case, path), "w") as f:
+                    f.write(text[len(RAW):])
+            else:
+                fc.write(case, path, text)
         before = fc.tree(case, skip=("log.ibmDemFoam",))
         proc = fc.run(case, ["ibmDemFoam"], "ibmDemFoam", check=False)
         err = fc.fatal_error(proc.stdout)

@@ -5,8 +5,34 @@
 #include "checkedInput.H"
 #include "FlatOutput.H"
 #include "Switch.H"
+#include "OSspecific.H"
+#include "Time.H"
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+bool Foam::checkedInput::present(IOdictionary& dict)
+{
+    if (dict.headerOk())
+    {
+        return true;
+    }
+    // The processor's own path, and the case's (constant/ of a parallel run)
+    const fileName global
+    (
+        dict.time().globalPath()/dict.instance()/dict.local()/dict.name()
+    );
+    if (isFile(dict.objectPath()) || isFile(global))
+    {
+        FatalErrorInFunction
+            << dict.instance().c_str() << '/' << dict.name().c_str()
+            << " exists but has no FoamFile header, so OpenFOAM does not"
+            << " read it. Start it with FoamFile { version 2.0; format"
+            << " ascii; class dictionary; object " << dict.name() << "; }"
+            << exit(FatalError);
+    }
+    return false;
+}
+
 
 void Foam::checkedInput::checkKeywords
 (

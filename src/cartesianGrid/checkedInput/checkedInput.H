@@ -29,6 +29,7 @@ SourceFiles
 #define checkedInput_H
 
 #include "dictionary.H"
+#include "IOdictionary.H"
 #include "wordList.H"
 #include "Enum.H"
 #include <limits>
@@ -46,6 +47,11 @@ const scalar inf = std::numeric_limits<scalar>::infinity();
 
 //- Stop on any keyword of dict not in allowed
 void checkKeywords(const dictionary& dict, const wordList& allowed);
+
+//- Whether an optional dictionary (read if present) was read; stop if its
+//  file is there but OpenFOAM ignored it (no FoamFile header): a user's
+//  settings would otherwise give way to the defaults unseen
+bool present(IOdictionary& dict);
 
 //- The one keyword of choices present in dict; stop on none or several
 word oneOf(const dictionary& dict, const wordList& choices);

@@ -21,7 +21,7 @@ Foam::fringeRegion::fringeRegion(const fvMesh& mesh)
     active_(false),
     U_(Zero)
 {
-    if (!dict_.headerOk())
+    if (!checkedInput::present(dict_))
     {
         return;
     }

@@ -36,7 +36,7 @@ Foam::couplingMode::couplingMode
             false
         )
     );
-    if (!dict.headerOk())
+    if (!checkedInput::present(dict))
     {
         Info<< "Mode " << name() << " (no constant/couplingProperties:"
             << " immersed boundaries " << (ibm.active() ? "active" : "off")

@@ -193,7 +193,7 @@ Foam::immersedBoundary::immersedBoundary(const fvMesh& mesh)
     waitTime_(0),
     markerPasses_(0)
 {
-    if (!dict_.headerOk())
+    if (!checkedInput::present(dict_))
     {
         return;
     }
