@@ -16,13 +16,17 @@ point, Re_b varies.
 
     python3 tests/validation/laminarBedload/run.py [--theta 0.3,0.45,0.2]
         [--ga 3] [--resolution 8] [--bed 5] [--fluid 7] [--spinup T] [--time T]
+        [--viscous explicit|crankNicolson|auto]
         [--average T0]
         [--reuse] [--extend T] [--until T [--chunk C] [--budget S]]
         [--trial] [--table]
 
 --bed and --fluid set the depth of the settled bed and of the clear fluid
 above it (in D; the box is 8 D x (bed + fluid) x 4 D, 26 spheres per D of
-bed).  Each finished point is merged into tests/results/laminar-bedload.json.
+bed).  --viscous sets the viscous scheme: explicit at diffusion number 0.45
+(the default), crankNicolson at the convective limit (CFL 0.5 on 1.5 u_b) up
+to 4 times that step, or auto: Crank-Nicolson where that gains at least 1.25x.
+Each finished point is merged into tests/results/laminar-bedload.json.
 --reuse only re-analyses the finished cases in tests/work/; --extend T
 continues them to T D/u_g after the release; --until T continues a point
 (after its run or --extend) in chunks of C D/u_g (default 50) up to T, and
@@ -94,7 +98,7 @@ def fix_bottom_layer(case):
     return sum(flags)
 
 
-def set_up(name, theta, Ga, N, bed=BED, fluid=FLUID):
+def set_up(name, theta, Ga, N, bed=BED, fluid=FLUID, viscous="explicit"):
     """The settled bed (about `bed` D deep under `fluid` D of clear fluid),
     with nu and the flow rate for Theta_Pois = theta."""
     box = (BOX[0], bed + fluid, BOX[2])
@@ -110,16 +114,29 @@ def set_up(name, theta, Ga, N, bed=BED, fluid=FLUID):
          for e in ((y - hb) / hf for (_, y, _) in fc.cell_centres(n, L))]
     fc.write_fields(case, fc.channel_patches(), U=fc.vector_list(U))
     h = 1.0 / N
-    dt = min(0.5 * h / (1.5 * u_b), 0.45 * h * h / (3 * nu))
+    dtCFL, dtDiff = 0.5 * h / (1.5 * u_b), 0.45 * h * h / (3 * nu)
+    # auto: Crank-Nicolson where the convective limit allows a step 1.25x the
+    # explicit viscous one or more (the forcing dominates the step, so CN
+    # adds little to it), capped at 4x (held bed: force -1.1% at 4x)
+    if viscous == "auto":
+        viscous = "crankNicolson" if dtCFL >= 1.25 * dtDiff else "explicit"
+    dt = min(dtCFL, dtDiff) if viscous == "explicit" else min(dtCFL, 4 * dtDiff)
+    if viscous != "explicit":
+        path = os.path.join(case, "system", "fvSolution")
+        text, count = re.subn(r"viscousScheme \w+;", "viscousScheme %s;" % viscous, open(path).read())
+        if count != 1:
+            raise RuntimeError("no viscousScheme in %s" % path)
+        fc.write(case, "system/fvSolution", text)
     info.update({"nu": nu, "Ga": Ga, "u_b (target)": u_b, "Re_b (target)": u_b * hf / nu,
                  "Theta_Pois (target)": theta, "deltaT": dt, "grid": list(n),
+                 "viscous scheme": viscous, "deltaT / explicit viscous limit": dt / dtDiff,
                  "box / D": list(L), "diffusion number": 3 * nu * dt / h ** 2,
                  "CFL (1.5 u_b)": 1.5 * u_b * dt / h})
     return case, info
 
 
-def run_point(name, theta, Ga, N, spinup, T, writes, bed=BED, fluid=FLUID):
-    case, info = set_up(name, theta, Ga, N, bed, fluid)
+def run_point(name, theta, Ga, N, spinup, T, writes, bed=BED, fluid=FLUID, viscous="explicit"):
+    case, info = set_up(name, theta, Ga, N, bed, fluid, viscous)
     dt = info["deltaT"]
     info["spin-up end time"] = spinup
     fc.write(case, "constant/couplingProperties", "mode fixedBed;\n")
@@ -263,6 +280,8 @@ def analyse(case, t0_average):
                  "particles held fixed (centres below 1 D)": info["fixed particles"],
                  "steps fixedBed": steps_spin, "steps coupled": steps,
                  "deltaT (D/u_g)": info["deltaT"],
+                 "viscous scheme": info.get("viscous scheme", "explicit"),
+                 "deltaT / explicit viscous limit": info.get("deltaT / explicit viscous limit"),
                  "diffusion number": info["diffusion number"],
                  "CFL (1.5 u_b)": info["CFL (1.5 u_b)"],
                  "settle wall time [s]": info["settle wall time [s]"],
@@ -306,36 +325,51 @@ def flux_depth(case, t0, hb, qv):
             "integral / q_v (= <q_p>/q_v over these samples)": total / qv}
 
 
+def power_law(pts):
+    """a, k of q = a Theta^k, least squares in logs."""
+    x = [math.log(t) for t, _ in pts]
+    y = [math.log(q) for _, q in pts]
+    mx, my = sum(x) / len(x), sum(y) / len(y)
+    k = sum((a - mx) * (b - my) for a, b in zip(x, y)) / sum((a - mx) ** 2 for a in x)
+    return math.exp(my - k * mx), k
+
+
 def table():
-    """The README's table from the JSON, and the power law through each Ga's points."""
-    print("| Ga | Θ_Pois set | Re_b | window (t u_g/D) | Θ bed shear | Θ_Pois measured"
-          " | ⟨q_p⟩/q_v ± s.e. | block means | 1.66 Θ^3.08 (bed shear) | error"
-          " | at Θ_Pois: ref, error | steps | wall time, 1 core |")
-    print("|" + "---|" * 13)
-    byGa = {}
+    """The README's table from the JSON, and the power law through each
+    series' points (a series: one Ga and one box)."""
+    print("| Ga | bed, fluid / D | Θ_Pois set | Re_b | viscous, Δt/Δt_visc | window (t u_g/D)"
+          " | Θ bed shear | Θ_Pois measured | ⟨q_p⟩/q_v ± s.e. | drift | 1.66 Θ^3.08 (bed shear)"
+          " | error | at Θ_Pois: ref, error | share below h_b − 2 D | steps | wall time, 1 core |")
+    print("|" + "---|" * 16)
+    series = {}
     for p in json.load(open(RESULT))["points"].values():
-        q, c = p["q_p / q_v"], p["cost"]
+        q, c, b = p["q_p / q_v"], p["cost"], p["bed"]
         th = p["Theta (bed shear, bedFlowParameters)"]["value"]
-        byGa.setdefault(p["Ga"], []).append((th, q["value"]))
-        print("| %g | %g | %.0f | %.1f–%.1f | %.3f | %.3f | %.4f ± %.4f | %s | %.4f | %+.0f%%"
-              " | %.4f, %+.0f%% | %d + %d | %.0f s |" % (
-                  p["Ga"], p["Theta_Pois target"], p["Re_b"],
-                  p["averaging window (t u_g/D)"][0], p["averaging window (t u_g/D)"][1], th,
-                  p["Theta_Pois = 6 nu u_b/(h_f u_g^2), measured h_f"], q["value"],
-                  q["standard error"], " ".join("%.4f" % b for b in q["block means (4 blocks)"]),
+        thp = p["Theta_Pois = 6 nu u_b/(h_f u_g^2), measured h_f"]
+        box = "%.1f, %.1f" % (b["bed height / D at the start"], b["fluid height h_f / D at the start"])
+        series.setdefault((p["Ga"], box), []).append((th, thp, q["value"]))
+        depth = p.get("flux density <phi_p u_p>_xz(y)")
+        print("| %g | %s | %g | %.0f | %s, %.2f | %.1f–%.1f | %.3f | %.3f | %.4f ± %.4f | %+.0f%%"
+              " | %.4f | %+.0f%% | %.4f, %+.0f%% | %s | %d + %d | %.0f s |" % (
+                  p["Ga"], box, p["Theta_Pois target"], p["Re_b"],
+                  {"crankNicolson": "CN"}.get(c.get("viscous scheme", "explicit"), "explicit"),
+                  c.get("deltaT / explicit viscous limit") or 1.0,
+                  p["averaging window (t u_g/D)"][0], p["averaging window (t u_g/D)"][1], th, thp,
+                  q["value"], q["standard error"], 100 * q["drift: last block / first block - 1"],
                   p["reference 1.66 Theta^3.08 at Theta (bed shear)"],
                   100 * p["error at Theta (bed shear)"], p["reference 1.66 Theta^3.08 at Theta_Pois"],
-                  100 * p["error at Theta_Pois"], c["steps fixedBed"], c["steps coupled"],
+                  100 * p["error at Theta_Pois"],
+                  "%.0f%%" % (100 * depth["share of <q_p> below h_b - 2 D"]) if depth else "–",
+                  c["steps fixedBed"], c["steps coupled"],
                   c["settle wall time [s]"] + c["spin-up wall time [s]"]
                   + c["coupled wall time [s]"]))
-    for Ga, pts in byGa.items():
+    for (Ga, box), pts in series.items():
         if len(pts) > 2:
-            x = [math.log(t) for t, _ in pts]
-            y = [math.log(q) for _, q in pts]
-            mx, my = sum(x) / len(x), sum(y) / len(y)
-            k = sum((a - mx) * (b - my) for a, b in zip(x, y)) / sum((a - mx) ** 2 for a in x)
-            print("\nGa %g: <q_p>/q_v = %.2f Theta^%.2f (least squares over %d points, "
-                  "Theta from the bed shear)" % (Ga, math.exp(my - k * mx), k, len(pts)))
+            a, k = power_law([(t, q) for t, _, q in pts])
+            ap, kp = power_law([(t, q) for _, t, q in pts])
+            print("\nGa %g, bed and fluid %s D: <q_p>/q_v = %.2f Theta^%.2f with Theta from the bed"
+                  " shear, %.2f Theta_Pois^%.2f (least squares over %d points; the reference:"
+                  " 1.66 Theta_Pois^3.08)" % (Ga, box, a, k, ap, kp, len(pts)))
 
 
 def main():
@@ -354,6 +388,9 @@ def main():
     bed, fluid = arg("--bed", BED), arg("--fluid", FLUID)
     if not (2.0 <= bed <= 40.0 and 3.0 <= fluid <= 40.0):
         sys.exit("run.py: --bed must lie in [2, 40] and --fluid in [3, 40] D")
+    viscous = arg("--viscous", "explicit", str)
+    if viscous not in ("explicit", "crankNicolson", "auto"):
+        sys.exit("run.py: --viscous must be explicit, crankNicolson or auto, not %s" % viscous)
     box = "" if (bed, fluid) == (BED, FLUID) else ", bed %g D, fluid %g D" % (bed, fluid)
     for theta in thetas:
         key = "Theta_Pois %g, D/dx %d, Ga %g%s" % (theta, N, Ga, box)
@@ -364,7 +401,7 @@ def main():
         if "--extend" in sys.argv:
             extend(case, arg("--extend", T), writes)
         elif "--reuse" not in sys.argv:
-            case = run_point(name, theta, Ga, N, spinup, T, writes, bed, fluid)
+            case = run_point(name, theta, Ga, N, spinup, T, writes, bed, fluid, viscous)
         if "--until" in sys.argv:
             budget = arg("--budget", None)
             in_chunks(case, arg("--until", T), arg("--chunk", 50.0), writes,
