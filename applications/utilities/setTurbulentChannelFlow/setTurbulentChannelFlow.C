@@ -23,11 +23,16 @@ Description
     the perturbation is divergence-free and vanishes at the walls (and its
     normal component at a slip top); scaled so that its rms is V Ubar.
 
+    Over a sediment bed (-bed h): the bed's top at y = h is the bottom
+    wall of all of the above (eta = (y - h)/(Ly - h)), and U is zero below
+    it; Ubar stays the mean over the whole height; the
+    amplitudes are relative to the bulk velocity above the bed.
+
 Usage
     \verbatim
-    setTurbulentChannelFlow -streaks 0.1 -vortices 0.1 -seed 1
+    setTurbulentChannelFlow -streaks 0.1 -vortices 0.1 -seed 1 [-bed 4.5]
     \endverbatim
-    (these are the defaults).
+    (these are the defaults; no bed).
 
 \*---------------------------------------------------------------------------*/
 
@@ -64,6 +69,7 @@ int main(int argc, char *argv[])
     argList::addOption("streaks", "S", "Streak amplitude / Ubar (0.1)");
     argList::addOption("vortices", "V", "Vortex rms / Ubar (0.1)");
     argList::addOption("seed", "N", "Random seed of the vortices (1)");
+    argList::addOption("bed", "h", "Height of the bed's top: the bottom wall (0)");
     argList::noFunctionObjects();
 
     #include "setRootCase.H"
@@ -97,9 +103,8 @@ int main(int argc, char *argv[])
     const scalar Ub =
         drivingDict.subDict("constantFlowRateCoeffs").get<scalar>("Ubar");
     const scalar nu = dimensionedScalar("nu", dimViscosity, transport).value();
-    const scalar S = args.getOrDefault<scalar>("streaks", 0.1)*Ub;
-    const scalar V = args.getOrDefault<scalar>("vortices", 0.1)*Ub;
     const label seed = args.getOrDefault<label>("seed", 1);
+    const scalar bed = args.getOrDefault<scalar>("bed", 0);
 
     volVectorField U
     (
@@ -129,9 +134,22 @@ int main(int argc, char *argv[])
     const point& o = grid.origin();
     const vector L(cmptMultiply(grid.spacing(), vector(grid.nCells())));
     const label ny = grid.nCells().y();
+    if (bed < 0 || bed > 0.9*L.y())
+    {
+        FatalErrorInFunction
+            << "option -bed " << bed << ": the bed's top must lie in [0, "
+            << 0.9*L.y() << "] (0.9 of the height above the bottom)"
+            << exit(FatalError);
+    }
+    // The flow's bottom wall: the bed's top; Ly its height below the top
+    const scalar y0 = o.y() + bed, Ly = L.y() - bed;
+    // The amplitudes relative to the bulk velocity of the fluid above the bed
+    const scalar S = args.getOrDefault<scalar>("streaks", 0.1)*Ub*L.y()/Ly;
+    const scalar V = args.getOrDefault<scalar>("vortices", 0.1)*Ub*L.y()/Ly;
+    // Negative inside the bed
     auto wallDistance = [&](scalar y)
     {
-        return open ? y - o.y() : min(y - o.y(), o.y() + L.y() - y);
+        return open ? y - y0 : min(y - y0, y0 + Ly - y);
     };
 
     // u_tau of the law of the wall whose bulk is Ub (bisection)
@@ -141,7 +159,8 @@ int main(int argc, char *argv[])
         for (label j = 0; j < ny; ++j)
         {
             const scalar d = (j + 0.5)*grid.spacing().y();
-            sum += uTau*uPlus(wallDistance(o.y() + d)*uTau/nu);
+            const scalar dw = wallDistance(o.y() + d);
+            sum += dw > 0 ? uTau*uPlus(dw*uTau/nu) : 0;
         }
         return sum/ny;
     };
@@ -183,13 +202,17 @@ int main(int argc, char *argv[])
     forAll(du, celli)
     {
         const point& c = mesh.C()[celli];
-        const scalar eta = (c.y() - o.y())/L.y();
+        const scalar eta = (c.y() - y0)/Ly;
+        if (eta <= 0)
+        {
+            continue;
+        }
         const scalar f =
             open ? sqr(eta)*(1 - eta) : sqr(eta*(1 - eta));
         const scalar df =
         (
             open ? eta*(2 - 3*eta) : 2*eta*(1 - eta)*(1 - 2*eta)
-        )/L.y();
+        )/Ly;
         vector u(Zero);
         for (const waveMode& md : modes)
         {
@@ -212,13 +235,25 @@ int main(int argc, char *argv[])
         }
         du[celli] = u;
     }
-    const scalar rms = Foam::sqrt(gSum(magSqr(du))/returnReduce(du.size(), sumOp<label>()));
+    // The rms over the fluid above the bed
+    label nFluid = 0;
+    forAll(du, celli)
+    {
+        nFluid += mesh.C()[celli].y() > y0;
+    }
+    const scalar rms =
+        Foam::sqrt(gSum(magSqr(du))/max(returnReduce(nFluid, sumOp<label>()), 1));
     du *= V/max(rms, VSMALL);
 
     forAll(U, celli)
     {
         const point& c = mesh.C()[celli];
         const scalar dPlus = wallDistance(c.y())*uTau/nu;
+        if (dPlus <= 0)
+        {
+            U[celli] = Zero;
+            continue;
+        }
         const scalar g = dPlus/30*Foam::exp(0.5*(1 - sqr(dPlus/30)));
         U[celli] = du[celli] + vector
         (
@@ -232,10 +267,15 @@ int main(int argc, char *argv[])
 
     Info<< "Setting a turbulent-like " << (open ? "open" : "closed")
         << "-channel field: Ubar " << Ub << ", law-of-the-wall u_tau "
-        << uTau << " (Re_tau " << uTau*(open ? L.y() : 0.5*L.y())/nu
+        << uTau << " (Re_tau " << uTau*(open ? Ly : 0.5*Ly)/nu
         << "), " << nStreaks << " streak pairs of amplitude " << S
         << ", " << modes.size() << " vortical modes of rms " << V
-        << " (seed " << seed << ")" << endl;
+        << " (seed " << seed << ")";
+    if (bed > 0)
+    {
+        Info<< ", over a bed of height " << bed;
+    }
+    Info<< endl;
 
     surfaceScalarField phi
     (
