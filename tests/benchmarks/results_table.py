@@ -251,14 +251,26 @@ def validation_table():
     for name, r in sorted((d or {}).get("points", {}).items()):
         q, c = r["q_p / q_v"], r["cost"]
         print("| laminar bedload (`laminar-bedload.json`), %s | D/dx %d, %d cells, %d spheres | "
-              "<q_p>/q_v = %.3g +- %.2g at Theta %.3f (still rising: %+.0f%% over the window) | "
-              "%.3g (1.66 Theta^3.08) | %+.0f%% | %.0f s, %d |"
+              "<q_p>/q_v = %.3g +- %.2g (drift %+.0f%% over the window) at Theta %.3f (bed shear), "
+              "Theta_Pois %.3f | 1.66 Theta^3.08 = %.3g (bed shear), %.3g (Theta_Pois) | "
+              "%+.0f%%, %+.0f%% | %.0f s, %d |"
               % (name, c["D/dx"], c["cells"], c["particles"], q["value"], q["standard error"],
-                 r["Theta (bed shear, bedFlowParameters)"]["value"],
                  100 * q["drift: last block / first block - 1"],
+                 r["Theta (bed shear, bedFlowParameters)"]["value"],
+                 r["Theta_Pois = 6 nu u_b/(h_f u_g^2), measured h_f"],
                  r["reference 1.66 Theta^3.08 at Theta (bed shear)"],
-                 100 * r["error at Theta (bed shear)"], c["coupled wall time [s]"], c["cores"]))
-
+                 r["reference 1.66 Theta^3.08 at Theta_Pois"],
+                 100 * r["error at Theta (bed shear)"], 100 * r["error at Theta_Pois"],
+                 c["settle wall time [s]"] + c["spin-up wall time [s]"] + c["coupled wall time [s]"],
+                 c["cores"]))
+    d = load("spin-up-trigger")
+    for name, r in sorted((d or {}).get("cases", {}).items()):
+        flag = [v for k, v in r.items() if k.startswith("turbulent")][0]
+        print("| spin-up trigger (`spin-up-trigger.json`): open channel, %s | H/%d, %d cells, "
+              "40 H/u_b | min v_rms over t > 20 H/u_b = %.2f u_tau | 0.2 u_tau (turbulence "
+              "sustained) | %s | %.0f s, 1 |"
+              % (name, r["grid"][1], r["cells"], r["min v_rms / u_tau over t > 20"],
+                 "turbulent" if flag else "decays", r["wall time [s]"]))
 
 if __name__ == "__main__":
     main()

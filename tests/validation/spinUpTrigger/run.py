@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""Does an open channel as small and slow as TO1-reduced's stay turbulent
+from setTurbulentChannelFlow's initial field?  (issue 15: TO1's spin-up)
+
+Open channel of depth H = 1 (no bed), free-slip top, constant flow rate,
+Re = u_b H/nu, box L_x x H x L_z, H/29 cells (half of TO1-reduced's D/dx 5
+for its 11.5 D of fluid), explicit viscous terms at maxCo 0.5, run to
+40 H/u_b.  Per case: v_rms (flowStatistics history: the wall-normal rms
+about the plane means, averaged over the height) at t = 5 ... 40, its
+minimum over t > 20, in u_tau of the initial law of the wall; a case is
+called turbulent when that minimum is above 0.2 u_tau (tests/channel/
+test_turbulence's floor: developed turbulence has about 0.6).
+
+    python3 tests/validation/spinUpTrigger/run.py [NAME ...]
+
+writes tests/results/spin-up-trigger.json.
+"""
+import json
+import os
+import re
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+for d in ("lib", "channel"):
+    sys.path.insert(0, os.path.join(HERE, "..", "..", d))
+import foamcase as fc  # noqa: E402
+import channelcase as cc  # noqa: E402
+import channelstats as cs  # noqa: E402
+import benchutil  # noqa: E402
+
+RESULT = os.path.join(HERE, "..", "..", "results", "spin-up-trigger.json")
+STRONG = (0.3, 0.2)
+CASES = {   # name: Re = u_b H/nu, L_x/H, L_z/H, (streaks, vortices) in u_b
+    "TO1-reduced box, Re 2018, trigger 0.1/0.1": (2018, 2.79, 1.115, (0.1, 0.1)),
+    "twice as wide, Re 2018, trigger 0.1/0.1": (2018, 2.79, 2.23, (0.1, 0.1)),
+    "TO1-reduced box, Re 2800, trigger 0.1/0.1": (2800, 2.79, 1.115, (0.1, 0.1)),
+    "TO1-reduced box, Re 2018, trigger 0.3/0.2": (2018, 2.79, 1.115, STRONG),
+    "TO1-reduced box, Re 2400, trigger 0.3/0.2": (2400, 2.79, 1.115, STRONG),
+}
+CELLS_PER_H, END, FLOOR = 29, 40.0, 0.2
+
+
+def run(name, Re, Lx, Lz, trigger):
+    h = 1.0 / CELLS_PER_H
+    n = (int(round(Lx / h)), CELLS_PER_H, int(round(Lz / h)))
+    control = ("libs (\"libfftPoisson.so\" \"libflowStatistics.so\");\nwriteFormat binary;\n"
+               "adjustTimeStep yes; maxCo 0.5; maxDi 0.5; maxDeltaT 1;\nprogressInterval 1000;\n"
+               + cc.statistics_dict(END / 2))
+    case = fc.channel_case("spinUpTrigger-" + re.sub(r"[^A-Za-z0-9.]+", "-", name), n,
+                           (n[0] * h, 1.0, n[2] * h), top="slip", nu=1.0 / Re, endTime=END,
+                           deltaT=0.01, viscous="explicit", control=control,
+                           writeInterval=END / 2, p_tol=1e-10, p_solver="FFT", u_solver="FFT",
+                           operators="cartesian")
+    out = fc.run(case, ["setTurbulentChannelFlow", "-streaks", "%g" % trigger[0],
+                        "-vortices", "%g" % trigger[1]], "setTurbulentChannelFlow").stdout
+    uTau = float(re.search(r"law-of-the-wall u_tau ([0-9.eE+-]+)", out).group(1))
+    proc = fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
+    hist = cs.read_history(cs.output_times(case, what="history.dat")[0][1])
+    rows = list(zip(hist["time"], hist["vRms"]))
+    at = {T: min(rows, key=lambda r: abs(r[0] - T))[1] / uTau for T in (5, 10, 20, 30, 40)}
+    late = min(v for t, v in rows if t > END / 2) / uTau
+    return {"Re = u_b H/nu": Re, "box / H": [n[0] * h, 1.0, n[2] * h], "grid": list(n),
+            "trigger (streaks, vortices) / u_b": list(trigger),
+            "u_tau of the initial law of the wall / u_b": uTau,
+            "v_rms / u_tau at t u_b/H": {str(k): v for k, v in at.items()},
+            "min v_rms / u_tau over t > 20": late,
+            "turbulent (min over t > 20 above %g u_tau)" % FLOOR: late > FLOOR,
+            "wall time [s]": proc.wall, "cells": n[0] * n[1] * n[2]}
+
+
+def main():
+    load = os.getloadavg()
+    names = sys.argv[1:] or list(CASES)
+    report = json.load(open(RESULT)) if os.path.exists(RESULT) else {"cases": {}}
+    for name in names:
+        report["cases"][name] = run(name, *CASES[name])
+        c = report["cases"][name]
+        print("%s: v_rms/u_tau %s, min over t > 20 %.3f (%.0f s)" % (
+            name, " ".join("%.2f" % v for v in c["v_rms / u_tau at t u_b/H"].values()),
+            c["min v_rms / u_tau over t > 20"], c["wall time [s]"]), flush=True)
+    report.update({
+        "name": "spin-up-trigger",
+        "what": "open channel without a bed, depth H, free-slip top, constant flow rate, "
+                "H/29 cells, explicit, maxCo 0.5, to 40 H/u_b from setTurbulentChannelFlow; "
+                "TO1-reduced's fluid: H = 11.5 D, box 32 x 12.8 D = 2.79 x 1.115 H, Re 2018",
+        "reference": "criterion of tests/channel/test_turbulence: v_rms above 0.2 u_tau "
+                     "(developed channel turbulence about 0.6 u_tau, Moser, Kim & Mansour 1999)",
+        "command": "python3 tests/validation/spinUpTrigger/run.py",
+        "machine": benchutil.machine(load),
+        "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), "cores": 1})
+    benchutil.write_json(RESULT, report)
+
+
+if __name__ == "__main__":
+    main()
