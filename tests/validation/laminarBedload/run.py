@@ -181,7 +181,9 @@ def in_chunks(case, until, chunk, writes, deadline):
     while True:
         info = json.load(open(os.path.join(case, "setup.json")))
         done = float(fc.latest_time(case)) - info["spin-up end time"]
-        if done >= until - 1e-6:
+        # a step that does not divide the write interval ends a run past its
+        # last write: within one interval of the end is done
+        if done >= until - writes - 1e-6:
             return
         target = min(until, done + chunk)
         rate = info["coupled wall time [s]"] / max(done, 1e-9)
