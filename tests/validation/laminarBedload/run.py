@@ -349,8 +349,9 @@ def table():
         th = p["Theta (bed shear, bedFlowParameters)"]["value"]
         thp = p["Theta_Pois = 6 nu u_b/(h_f u_g^2), measured h_f"]
         box = "%.1f, %.1f" % (b["bed height / D at the start"], b["fluid height h_f / D at the start"])
-        series.setdefault((p["Ga"], box), []).append((th, thp, q["value"]))
         depth = p.get("flux density <phi_p u_p>_xz(y)")
+        deep = depth["share of <q_p> below h_b - 2 D"] if depth else None
+        series.setdefault((p["Ga"], box), []).append((th, thp, q["value"], deep))
         print("| %g | %s | %g | %.0f | %s, %.2f | %.1f–%.1f | %.3f | %.3f | %.4f ± %.4f | %+.0f%%"
               " | %.4f | %+.0f%% | %.4f, %+.0f%% | %s | %d + %d | %.0f s |" % (
                   p["Ga"], box, p["Theta_Pois target"], p["Re_b"],
@@ -366,12 +367,19 @@ def table():
                   c["settle wall time [s]"] + c["spin-up wall time [s]"]
                   + c["coupled wall time [s]"]))
     for (Ga, box), pts in series.items():
-        if len(pts) > 2:
-            a, k = power_law([(t, q) for t, _, q in pts])
-            ap, kp = power_law([(t, q) for _, t, q in pts])
-            print("\nGa %g, bed and fluid %s D: <q_p>/q_v = %.2f Theta^%.2f with Theta from the bed"
-                  " shear, %.2f Theta_Pois^%.2f (least squares over %d points; the reference:"
-                  " 1.66 Theta_Pois^3.08)" % (Ga, box, a, k, ap, kp, len(pts)))
+        # all points, and those whose bed holds below its mobile layer (the
+        # fit's regime): less than a quarter of the flux 2 D below h_b
+        held = [p for p in pts if p[3] is not None and p[3] < 0.25]
+        for label, sub in (("all %d points" % len(pts), pts),
+                           ("the %d points with < 25%% of the flux 2 D below h_b" % len(held),
+                            held)):
+            if len(sub) < 2 or (sub is held and len(held) == len(pts)):
+                continue
+            a, k = power_law([(t, q) for t, _, q, _ in sub])
+            ap, kp = power_law([(t, q) for _, t, q, _ in sub])
+            print("\nGa %g, bed and fluid %s D, %s: <q_p>/q_v = %.2f Theta^%.2f with Theta from"
+                  " the bed shear, %.2f Theta_Pois^%.2f (least squares; the reference: 1.66"
+                  " Theta_Pois^3.08)" % (Ga, box, label, a, k, ap, kp))
 
 
 def main():
