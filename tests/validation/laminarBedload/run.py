@@ -438,8 +438,8 @@ def meta(load):
         "what": "featureless bed of mobile spheres (density ratio 2.5) under laminar closed-"
                 "channel flow at constant flow rate, periodic in x and z; bed settled by DEM "
                 "only, its layer on the wall (centres below 1 D) held fixed, flow over the "
-                "fixed bed for 3 D/u_g, then released (mode coupled); units D = u_g = 1; explicit "
-                "viscous terms, roma3, nPasses 2, retraction 0.3, the paper's contact "
+                "fixed bed for 3 D/u_g, then released (mode coupled); units D = u_g = 1; viscous "
+                "scheme per point (cost: viscous scheme, deltaT / explicit viscous limit), roma3, nPasses 2, retraction 0.3, the paper's contact "
                 "parameters (k_n = 17000 submerged weight/D, eps_d 0.3, mu_c 0.4, "
                 "Delta_c = D/10), nSubSteps auto",
         "reference": "Kidanemariam & Uhlmann (2014), Int. J. Multiphase Flow 67, 174-188: "
@@ -450,7 +450,11 @@ def meta(load):
                      "python3 tests/validation/laminarBedload/run.py --theta T --time 50 "
                      "--until 500 --chunk 50 --budget 5400 for T = 0.3, 0.45, 0.6, the three "
                      "side by side on the 2 cores (2026-12-17/18, 23:51-01:17 UTC); the "
-                     "budget ended each at 300 D/u_g; then --reuse for the flux density"],
+                     "budget ended each at 300 D/u_g; then --reuse for the flux density",
+                     "python3 tests/validation/laminarBedload/run.py --theta T --bed 10 --fluid 12 "
+                     "--viscous auto --time 25 --until 300 --chunk 25 --budget 7200 for T = 0.2, "
+                     "0.3, 0.45, 0.6 side by side (2026-12-18 02:21-04:21 UTC), then --reuse "
+                     "--until 300 (0.45, 0.6) on a free core each until 04:33"],
         "averaging": "q_p = <q_p>_x of particleFlux at every write (every 0.5 D/u_g), "
                      "averaged over the window; standard error from 4 block means",
         "machine": benchutil.machine(load),
