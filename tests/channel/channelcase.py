@@ -33,9 +33,11 @@ def statistics_dict(averagingStart, extra=""):
 
 
 def make(name, n, top="wall", endTime=1.0, writeInterval=None, averagingStart=0.0,
-         nu=NU, maxCo=1.0, decomposition=None, functions=None, writeFormat="ascii"):
-    """Mesh a channel, set the initial field; return the case folder."""
-    L = (2 * math.pi, 2.0 if top == "wall" else 1.0, math.pi)
+         nu=NU, maxCo=1.0, decomposition=None, functions=None, writeFormat="ascii", L=None,
+         trigger=()):
+    """Mesh a channel, set the initial field (setTurbulentChannelFlow with
+    the options `trigger`); return the case folder."""
+    L = L or (2 * math.pi, 2.0 if top == "wall" else 1.0, math.pi)
     control = ("libs (\"libfftPoisson.so\" \"libflowStatistics.so\");\n"
                "writeFormat %s;\nadjustTimeStep yes; maxCo %r; maxDi 0.5; maxDeltaT 1;\n"
                "progressInterval 100;\n" % (writeFormat, maxCo)
@@ -44,7 +46,7 @@ def make(name, n, top="wall", endTime=1.0, writeInterval=None, averagingStart=0.
                            viscous="explicit", control=control, writeInterval=writeInterval,
                            p_tol=1e-10, p_solver="FFT", u_solver="FFT", operators="cartesian",
                            decomposition=decomposition)
-    fc.run(case, ["setTurbulentChannelFlow"], "setTurbulentChannelFlow")
+    fc.run(case, ["setTurbulentChannelFlow"] + list(trigger), "setTurbulentChannelFlow")
     return case
 
 

@@ -44,16 +44,11 @@ CELLS_PER_H, END, FLOOR = 29, 40.0, 0.2
 def run(name, Re, Lx, Lz, trigger):
     h = 1.0 / CELLS_PER_H
     n = (int(round(Lx / h)), CELLS_PER_H, int(round(Lz / h)))
-    control = ("libs (\"libfftPoisson.so\" \"libflowStatistics.so\");\nwriteFormat binary;\n"
-               "adjustTimeStep yes; maxCo 0.5; maxDi 0.5; maxDeltaT 1;\nprogressInterval 1000;\n"
-               + cc.statistics_dict(END / 2))
-    case = fc.channel_case("spinUpTrigger-" + re.sub(r"[^A-Za-z0-9.]+", "-", name), n,
-                           (n[0] * h, 1.0, n[2] * h), top="slip", nu=1.0 / Re, endTime=END,
-                           deltaT=0.01, viscous="explicit", control=control,
-                           writeInterval=END / 2, p_tol=1e-10, p_solver="FFT", u_solver="FFT",
-                           operators="cartesian")
-    out = fc.run(case, ["setTurbulentChannelFlow", "-streaks", "%g" % trigger[0],
-                        "-vortices", "%g" % trigger[1]], "setTurbulentChannelFlow").stdout
+    case = cc.make("spinUpTrigger-" + re.sub(r"[^A-Za-z0-9.]+", "-", name), n, top="slip",
+                   endTime=END, writeInterval=END / 2, averagingStart=END / 2, nu=1.0 / Re,
+                   maxCo=0.5, writeFormat="binary", L=(n[0] * h, 1.0, n[2] * h),
+                   trigger=["-streaks", "%g" % trigger[0], "-vortices", "%g" % trigger[1]])
+    out = open(os.path.join(case, "log.setTurbulentChannelFlow")).read()
     uTau = float(re.search(r"law-of-the-wall u_tau ([0-9.eE+-]+)", out).group(1))
     proc = fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
     hist = cs.read_history(cs.output_times(case, what="history.dat")[0][1])
