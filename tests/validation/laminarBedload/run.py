@@ -16,7 +16,7 @@ point, Re_b varies.
 
     python3 tests/validation/laminarBedload/run.py [--theta 0.3,0.45,0.2]
         [--ga 3] [--resolution 8] [--bed 5] [--fluid 7] [--spinup T] [--time T]
-        [--viscous explicit|crankNicolson|auto]
+        [--viscous explicit|crankNicolson|auto] [--virtual-mass C]
         [--average T0]
         [--reuse] [--extend T] [--until T [--chunk C] [--budget S]]
         [--trial] [--table]
@@ -27,6 +27,8 @@ bed).  --viscous sets the viscous scheme: explicit at diffusion number 0.45
 (the default), crankNicolson at the convective limit (CFL 0.5 on 1.5 u_b) up
 to 4 times that step, or auto: Crank-Nicolson where that gains at least 1.25x.
 Each finished point is merged into tests/results/laminar-bedload.json.
+--virtual-mass sets the free spheres' virtualMass (immersedBoundaryProperties;
+the library's default 1; below 8 cells per D a bed needs 2-3).
 --reuse only re-analyses the finished cases in tests/work/; --extend T
 continues them to T D/u_g after the release; --until T continues a point
 (after its run or --extend) in chunks of C D/u_g (default 50) up to T, and
@@ -98,7 +100,7 @@ def fix_bottom_layer(case):
     return sum(flags)
 
 
-def set_up(name, theta, Ga, N, bed=BED, fluid=FLUID, viscous="explicit"):
+def set_up(name, theta, Ga, N, bed=BED, fluid=FLUID, viscous="explicit", virtualMass=None):
     """The settled bed (about `bed` D deep under `fluid` D of clear fluid),
     with nu and the flow rate for Theta_Pois = theta."""
     box = (BOX[0], bed + fluid, BOX[2])
@@ -121,12 +123,20 @@ def set_up(name, theta, Ga, N, bed=BED, fluid=FLUID, viscous="explicit"):
     if viscous == "auto":
         viscous = "crankNicolson" if dtCFL >= 1.25 * dtDiff else "explicit"
     dt = min(dtCFL, dtDiff) if viscous == "explicit" else min(dtCFL, 4 * dtDiff)
+    # down to 4 significant digits: times of 12 digits name the time
+    # directories exactly (a restart at 3.00591526602642 looked for 3.00591526603)
+    unit = 10.0 ** (math.floor(math.log10(dt)) - 3)
+    dt = math.floor(dt / unit) * unit
     if viscous != "explicit":
         path = os.path.join(case, "system", "fvSolution")
         text, count = re.subn(r"viscousScheme \w+;", "viscousScheme %s;" % viscous, open(path).read())
         if count != 1:
             raise RuntimeError("no viscousScheme in %s" % path)
         fc.write(case, "system/fvSolution", text)
+    if virtualMass is not None:
+        fc.write(case, "constant/immersedBoundaryProperties",
+                 ic.ibm_dict(retraction=0.3) + "virtualMass %g;\n" % virtualMass)
+        info["virtual mass"] = virtualMass
     info.update({"nu": nu, "Ga": Ga, "u_b (target)": u_b, "Re_b (target)": u_b * hf / nu,
                  "Theta_Pois (target)": theta, "deltaT": dt, "grid": list(n),
                  "viscous scheme": viscous, "deltaT / explicit viscous limit": dt / dtDiff,
@@ -135,8 +145,9 @@ def set_up(name, theta, Ga, N, bed=BED, fluid=FLUID, viscous="explicit"):
     return case, info
 
 
-def run_point(name, theta, Ga, N, spinup, T, writes, bed=BED, fluid=FLUID, viscous="explicit"):
-    case, info = set_up(name, theta, Ga, N, bed, fluid, viscous)
+def run_point(name, theta, Ga, N, spinup, T, writes, bed=BED, fluid=FLUID, viscous="explicit",
+              virtualMass=None):
+    case, info = set_up(name, theta, Ga, N, bed, fluid, viscous, virtualMass)
     dt = info["deltaT"]
     info["spin-up end time"] = spinup
     fc.write(case, "constant/couplingProperties", "mode fixedBed;\n")
@@ -402,16 +413,21 @@ def main():
     if viscous not in ("explicit", "crankNicolson", "auto"):
         sys.exit("run.py: --viscous must be explicit, crankNicolson or auto, not %s" % viscous)
     box = "" if (bed, fluid) == (BED, FLUID) else ", bed %g D, fluid %g D" % (bed, fluid)
+    vm = arg("--virtual-mass", None)
+    if vm is not None and not 0 <= vm <= 4:
+        sys.exit("run.py: --virtual-mass must lie in [0, 4] (immersedBoundaryProperties virtualMass)")
     for theta in thetas:
-        key = "Theta_Pois %g, D/dx %d, Ga %g%s" % (theta, N, Ga, box)
+        key = "Theta_Pois %g, D/dx %d, Ga %g%s%s" % (
+            theta, N, Ga, box, "" if vm is None else ", virtual mass %g" % vm)
         name = "laminarBedload-trial" if "--trial" in sys.argv else (
-            "laminarBedload-%g-r%d-Ga%g%s" % (theta, N, Ga, "" if not box else
-                                             "-bed%g-fluid%g" % (bed, fluid)))
+            "laminarBedload-%g-r%d-Ga%g%s%s" % (theta, N, Ga, "" if not box else
+                                               "-bed%g-fluid%g" % (bed, fluid),
+                                               "" if vm is None else "-vm%g" % vm))
         case = os.path.join(fc.WORK, name)
         if "--extend" in sys.argv:
             extend(case, arg("--extend", T), writes)
         elif "--reuse" not in sys.argv:
-            case = run_point(name, theta, Ga, N, spinup, T, writes, bed, fluid, viscous)
+            case = run_point(name, theta, Ga, N, spinup, T, writes, bed, fluid, viscous, vm)
         if "--until" in sys.argv:
             budget = arg("--budget", None)
             in_chunks(case, arg("--until", T), arg("--chunk", 50.0), writes,

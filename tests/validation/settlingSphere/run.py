@@ -12,6 +12,12 @@ invocations; README.md lists the commands).
 
     python3 tests/validation/settlingSphere/run.py [--resolution 8,12] [--length 16]
         [--time 30] [--retraction 0.5] [--passes 2] [--release 8] [--extend] [--held]
+        [--ga 28.37 --ratio 2.5] [--virtual-mass 3]
+
+--ga and --ratio other than the reference's (with --nofringe: the inflow is
+the reference's settling speed) give a resolution study without a published
+reference (TO1's Ga 28.37 and density ratio 2.5 at D/dx 5, 8, 10); their
+rows carry no error.
 """
 import argparse
 import json
@@ -36,7 +42,8 @@ RESULT = os.path.join(HERE, "..", "..", "results", "settling-sphere.json")
 
 def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
            name="settlingSphere", writes=40, mode="coupled", reuse=False,
-           retraction=0.3, passes=2, release=None, extend=False, dtFactor=1.0):
+           retraction=0.3, passes=2, release=None, extend=False, dtFactor=1.0,
+           virtualMass=None):
     """Units D = 1, u_g = 1, rho_f = 1.  With the fringe: the fluid flows up
     at U_IN, driven back to that uniform stream in the last quarter of the
     box (src/fluid/fringeRegion; Uhlmann & Dusek's inflow at the estimated
@@ -60,6 +67,8 @@ def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
     forcing += "-released%g" % release if release else ""
     forcing += "" if width == 5.34 else "-w%g" % width
     forcing += "" if dtFactor == 1.0 else "-dt%g" % dtFactor
+    forcing += "" if Ga == GA else "-Ga%g" % Ga
+    forcing += "" if virtualMass is None else "-vm%g" % virtualMass
     case_name = "%s-%d-%g-%g%s-%s%s" % (name, resolution, length, ratio,
                                         "-fringe" if fringe else "", mode, forcing)
     case = os.path.join(fc.WORK, case_name)
@@ -79,7 +88,8 @@ def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
                       mode="fixedBed" if release else mode,
                       U0="uniform (0 %r 0)" % Uin)
         fc.write(case, "constant/immersedBoundaryProperties",
-                 ic.ibm_dict(nPasses=passes, retraction=retraction))
+                 ic.ibm_dict(nPasses=passes, retraction=retraction)
+                 + ("" if virtualMass is None else "virtualMass %g;\n" % virtualMass))
         if fringe:
             start = 0.75 * L[1] if Uin > 0 else 0.0
             fc.write(case, "constant/fringeProperties",
@@ -113,6 +123,7 @@ def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
               "start": start_label(mode, release), "inflow [u_g]": Uin, "cells": cc.cells(n),
               "steps": steps, "deltaT [D/u_g]": dt, "simulated time [D/u_g]": steps * dt,
               "wall time [s]": wall, "cores": 1, "density ratio": ratio, "Ga": Ga, "mode": mode,
+              "virtual mass": 1 if virtualMass is None else virtualMass,
               "terminal Re (mean of the last quarter)": Re,
               "spread of Re over the last quarter": spread,
               "settling velocity [u_g]": Re * nu,
@@ -178,9 +189,20 @@ def main():
                     help="time step as a multiple of 0.35 dx/u_g")
     ap.add_argument("--release", type=float, default=None,
                     help="hold the sphere in the inflow until then [D/u_g], then release it")
+    ap.add_argument("--ga", type=float, default=GA, help="Galileo number (the reference's 144)")
+    ap.add_argument("--ratio", type=float, default=RATIO,
+                    help="density ratio (the reference's 1.5)")
+    ap.add_argument("--virtual-mass", type=float, default=None,
+                    help="immersedBoundaryProperties virtualMass (the library's default 1)")
     ap.add_argument("--held", action="store_true",
                     help="mode fixedBed: the sphere held in the inflow at the reference velocity")
     a = ap.parse_args()
+    reference = (a.ga, a.ratio) == (GA, RATIO)
+    if not reference and not a.nofringe:
+        sys.exit("run.py: --ga and --ratio other than 144 and 1.5 need --nofringe "
+                 "(the fringe's inflow is the reference's settling speed)")
+    if a.virtual_mass is not None and not 0 <= a.virtual_mass <= 4:
+        sys.exit("run.py: --virtual-mass must lie in [0, 4] (immersedBoundaryProperties virtualMass)")
     load = os.getloadavg()
     runs = []
     for length in [float(x) for x in a.length.split(",")]:
@@ -188,7 +210,8 @@ def main():
             rec, series = settle(res, length, a.time, width=a.width, fringe=not a.nofringe,
                                  mode="fixedBed" if a.held else "coupled", reuse=a.reuse,
                                  retraction=a.retraction, passes=a.passes,
-                                 release=a.release, extend=a.extend, dtFactor=a.dtfactor)
+                                 release=a.release, extend=a.extend, dtFactor=a.dtfactor,
+                                 ratio=a.ratio, Ga=a.ga, virtualMass=a.virtual_mass)
             rec["command"] = " ".join(["python3"] + sys.argv)
             rec["date"] = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
             rec["commit"] = benchutil.git_commit()
@@ -200,7 +223,8 @@ def main():
                 rec["relative error of the drag at the reference velocity"] = \
                     rec["hydrodynamic force against the net weight at the end"] - 1
             else:
-                rec["relative error"] = rec["terminal Re (mean of the last quarter)"] / RE_REF - 1
+                if reference:
+                    rec["relative error"] = rec["terminal Re (mean of the last quarter)"] / RE_REF - 1
                 rec["Re against time"] = series
             runs.append(rec)
             print(res, length, {k: v for k, v in rec.items() if k != "Re against time"},
@@ -208,7 +232,8 @@ def main():
     new = runs
     runs = cc.merged_runs(RESULT, runs, ("D/dx", "box / D", "fringe", "mode",
                                              "retraction [dx]", "nPasses", "start",
-                                             "simulated time [D/u_g]", "deltaT [D/u_g]"))
+                                             "simulated time [D/u_g]", "deltaT [D/u_g]", "Ga",
+                                             "density ratio", "virtual mass"))
     # an extended case replaces its shorter rows
     runs = [r for r in runs if r in new or r["case"] not in [n["case"] for n in new]]
     out = {"name": "settling-sphere",
@@ -227,7 +252,9 @@ def main():
                        "operators, FFT solves, dt = 0.35 dx/u_g",
            "machine": benchutil.machine(load),
            "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
-           "runs": sorted(runs, key=lambda r: (r["mode"], not r["fringe"], r["box / D"][1],
+           "runs": sorted(runs, key=lambda r: (r.get("Ga", GA) != GA, r.get("Ga", GA),
+                                               r.get("virtual mass", 1), r["mode"],
+                                               not r["fringe"], r["box / D"][1],
                                                       r["retraction [dx]"], r["nPasses"],
                                                       r["D/dx"], r["simulated time [D/u_g]"]))}
     benchutil.write_json(RESULT, out)
