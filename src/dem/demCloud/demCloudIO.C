@@ -78,6 +78,19 @@ bool Foam::demCloud::readState()
         Uold_ = U_;
         omegaOld_ = omega_;
     }
+    // The force the coupling held over the last stage (its virtual mass
+    // relaxes towards the fluid's): read so that a restart continues it
+    if
+    (
+        !readField(cloud, "externalForce", fExt_, n, false)
+     || !readField(cloud, "externalTorque", tExt_, n, false)
+    )
+    {
+        fExt_.setSize(n);
+        tExt_.setSize(n);
+        fExt_ = Zero;
+        tExt_ = Zero;
+    }
     labelList fixed;
     readField(cloud, "fixed", fixed, n, true);
     fixed_.setSize(n);
@@ -219,6 +232,8 @@ void Foam::demCloud::writeState()
     IOField<label>(io("id"), id_).write();
     IOField<vector>(io("Uold"), Uold_).write();
     IOField<vector>(io("omegaOld"), omegaOld_).write();
+    IOField<vector>(io("externalForce"), fExt_).write();
+    IOField<vector>(io("externalTorque"), tExt_).write();
     IOField<vector>(io("contactForce"), fc_).write();
     IOField<vector>(io("contactTorque"), tc_).write();
     scalarField dampN(size()), dampT(size());

@@ -425,9 +425,19 @@ void Foam::immersedBoundary::endStage
         sumShared(P, L);
     }
     // The stage's impulse J = rhoF (-dt sum F dV + d(int u)) with the
-    // virtual mass C, as the force held over the stage's dt_k
+    // virtual mass C: (M) Du = J + C Du_old + (W + contacts) with
+    // M = m_p + C (- m_f with the rigid inner fluid).  The DEM applies W and
+    // the contacts to m_p itself, so the cloud gets the impulse
+    // I = (m_p J + m_f m_p Du_old + (C - m_f) I_old)/M, with the last
+    // stage's W + contacts = m_p Du_old - I_old: a bed at rest then carries
+    // its whole weight on its contacts (with W alone in the balance the
+    // fluid held C/M of it: 55% at C_v 3, rhoP/rhoF 2.5)
     const scalar rhoF = cloud.rhoF();
     const scalar dtk = 2*lowStorageRK3::alpha[stage]*dt;
+    const scalar dtkOld =
+        stage > 0
+      ? 2*lowStorageRK3::alpha[stage - 1]*dt
+      : 2*lowStorageRK3::alpha[2]*mesh_.time().deltaT0Value();
     const scalar massRatio = virtualMass_*rhoF/cloud.rhoP();
     vectorField& fExt = cloud.externalForce();
     vectorField& tExt = cloud.externalTorque();
@@ -439,21 +449,24 @@ void Foam::immersedBoundary::endStage
         {
             continue;
         }
-        // (M) Du* = J + C Du_old + W dt_k with M = m_p + C (- m_f with
-        // the rigid inner fluid), and the force that gives Du* on m_p
         const vector J(rhoF*(dt*force_[i] + P[bi]));
         const vector H(rhoF*(dt*torque_[i] + L[bi]));
         const scalar m = cloud.mass(i), I = cloud.inertia(i);
         const scalar C = massRatio*m, Cr = massRatio*I;
         const scalar mf = rigidInner_ ? rhoF/cloud.rhoP()*m : 0;
         const scalar If = rigidInner_ ? rhoF/cloud.rhoP()*I : 0;
-        const vector W(dtk*cloud.weight(i));
         const vector dU(cloud.U()[i] - cloud.Uold()[i]);
         const vector dOmega(cloud.omega()[i] - cloud.omegaOld()[i]);
-        const vector dUs((J + C*dU + W)/(m + C - mf));
-        const vector dOmegas((H + Cr*dOmega)/(I + Cr - If));
-        fExt[i] = (m*dUs - W)/dtk;
-        tExt[i] = I*dOmegas/dtk;
+        const vector impulse
+        (
+            (m*J + mf*m*dU + (C - mf)*dtkOld*fExt[i])/(m + C - mf)
+        );
+        const vector angularImpulse
+        (
+            (I*H + If*I*dOmega + (Cr - If)*dtkOld*tExt[i])/(I + Cr - If)
+        );
+        fExt[i] = impulse/dtk;
+        tExt[i] = angularImpulse/dtk;
     }
     wallTime_[3] += clock.elapsedTime();
 }

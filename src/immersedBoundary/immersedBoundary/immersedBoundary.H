@@ -48,11 +48,17 @@ Description
     equation, the right side with the velocity change of the last stage
     (Du_old): (m_p + C) Du = J + C Du_old + W dt_k, so that the factor
     becomes (C - m_a)/(m_p + C), stable for C > (m_a - m_p)/2; over a step
-    of constant acceleration the lagged term cancels.  The cloud holds the
-    force (J + C (Du_old - Du*))/dt_k, with Du* the change without contacts,
-    while its DEM substeps the stage's dt_k = 2 alpha_k dt with gravity,
-    buoyancy and the contacts (Kidanemariam & Uhlmann 2014): the contacts
-    act on the particle's own mass.  The same holds for the spin.
+    of constant acceleration the lagged term cancels.  The weight and the
+    contacts belong in that balance too, but the DEM applies them to m_p
+    itself while it substeps the stage's dt_k = 2 alpha_k dt (Kidanemariam
+    & Uhlmann 2014).  So the cloud holds the impulse I = (m_p J + C I_old)/
+    (m_p + C) over dt_k, I_old the last stage's (the last stage's weight and
+    contacts, m_p Du_old - I_old, standing in for this stage's): the same
+    factor (C - m_a)/(m_p + C), and a sphere at rest on its contacts feels
+    no force from a fluid at rest (with the weight alone in the balance the
+    fluid held C/(m_p + C) of it).  The same holds for the spin.  The
+    cloud writes the force it holds (externalForce, externalTorque) so that
+    a restart continues it.
 
     innerFluid rigid takes Uhlmann's (2005) approximation instead: the fluid
     inside moves with the sphere, int_V u = V u_c, which turns the mass on
