@@ -247,6 +247,39 @@ def validation_table():
                      d["bed rms amplitude [D]"]["start"], d["bed rms amplitude [D]"]["end"],
                      d["reference value"], 100 * (d["ratio to the reference"] - 1),
                      c["wall time [s]"]))
+    d = load("TO1-reduced")
+    if d:
+        c = d["coupled stage"]
+        print("| TO1 reduced (`TO1-reduced.json`), %d spheres free, %.0f D/u_g after a fixed-bed "
+              "spin-up | D/dx 5, %s | <q_p>/q_i = %.3f at Theta %.3f (after the bed's rise); %d "
+              "of %d kept, h_b %.1f -> %.1f D | 4.93 (Theta - 0.047)^1.6 = %.3g (Wong & Parker) | "
+              "%+.0f%% (spheres held up by the fluid: `galilean-settling.json`) | %.0f s, 1 |"
+              % (d["particles"]["at the start"], d["simulated time [D/u_g]"],
+                 d["what"].split("D/dx 5, ")[1].split(",")[0],
+                 d["particle flux over q_i = u_g D"], d["Shields number Theta (bedFlowParameters)"],
+                 d["particles"]["at the end"], d["particles"]["at the start"],
+                 d["bed height h_b [D]"]["start"], d["bed height h_b [D]"]["end"],
+                 d["reference value"], 100 * (d["ratio to the reference"] - 1), c["wall time [s]"]))
+    d = load("galilean-settling")
+    for r in (d or {}).get("runs", []):
+        if "error" not in r:
+            continue
+        if r.get("given motion"):
+            print("| sphere of given motion moving with a stream at U_x %g u_g across the grid "
+                  "(`galilean-settling.json`), Ga 28.37 | D/dx %d, %d cells | drag %.4f | %.4f "
+                  "(held in the stream: Galilean invariance) | %+.1f%% | %.0f s, 1 |"
+                  % (r["U_x [u_g]"], r["D/dx"], r["cells"],
+                     r["drag, moving with the stream [rho u_g^2 D^2]"],
+                     r["drag, held [rho u_g^2 D^2]"], 100 * r["error"], r["wall time [s]"]))
+            continue
+        print("| free sphere settling in a uniform stream (`galilean-settling.json`), Ga 28.37, "
+              "density ratio 2.5, U_x %g u_g, virtual mass %g, dt x %g | D/dx %d, %d cells | "
+              "settling %.3f u_g | %.3f u_g (the same at U_x = 0: Galilean invariance) | "
+              "%+.1f%% | %.0f s, 1 |"
+              % (r["U_x [u_g]"], r["virtual mass"], r["time-step factor"], r["D/dx"], r["cells"],
+                 r["settling velocity [u_g] (mean of the last quarter)"],
+                 r["reference (U_x = 0, same D/dx and virtual mass) [u_g]"],
+                 100 * r["error"], r["wall time [s]"]))
     d = load("laminar-bedload")
     for name, r in sorted((d or {}).get("points", {}).items()):
         q, c = r["q_p / q_v"], r["cost"]

@@ -442,6 +442,7 @@ def main():
             continue
         # read just before the merge: points run side by side write the same file
         report = json.load(open(RESULT)) if os.path.exists(RESULT) else {"points": {}}
+        point["commit"] = benchutil.git_commit()
         report["points"][key] = point
         report.pop("command", None)   # the key of an earlier version
         report.update(meta(load))

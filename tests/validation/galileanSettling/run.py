@@ -1,0 +1,156 @@
+#!/usr/bin/env python3
+"""A free sphere settling in a uniform stream: Galilean invariance.
+
+A sphere of TO1's Ga 28.37 and density ratio 2.5 settles from rest in a
+triply periodic box of 5.4 x 16 x 5.4 D (zero net flux along gravity, -y)
+whose fluid moves along x at U_x; the sphere takes up the stream's speed.
+Its settling velocity relative to the fluid must not depend on U_x: the
+reference is the same run at U_x = 0 (exact, whatever the box).  In TO1 the
+particles cross the grid at about 1 u_b = 4.1 u_g.  Writes
+tests/results/galilean-settling.json (rows merged by U_x, D/dx, virtual
+mass, time step).
+
+    python3 tests/validation/galileanSettling/run.py [--ux 0,1,4] [--resolution 5]
+        [--virtual-mass 3] [--dtfactor 1] [--time 30] [--given]
+
+The time step is 0.35 dx / (U_x + 0.7 u_g) times --dtfactor.  --given
+separates the forcing and the fluid from the free sphere's equations: a
+sphere of given motion in a cube of 5.4 D, held in a stream of 0.64 u_g
+along x (its settling speed), against the same sphere moving at U_x along z
+with the fluid (the stream (0.64, 0, U_x)): the drags (driving gradient
+times volume, last quarter of 30 D/u_g) must agree.
+"""
+import argparse
+import math
+import os
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "coupled"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "lib"))
+import coupledcase as cc  # noqa: E402
+import foamcase as fc  # noqa: E402
+import ibmcase as ic  # noqa: E402
+import benchutil  # noqa: E402
+
+GA, RATIO = 28.37, 2.5
+RESULT = os.path.join(HERE, "..", "..", "results", "galilean-settling.json")
+
+
+def settle(Ux, res, vm, dtFactor, T):
+    nu, g = 1.0 / GA, 1.0 / (RATIO - 1)
+    n, L = cc.grid((5.4, 16.0, 5.4), res)
+    h = L[0] / n[0]
+    dt = 0.35 * h / max(1.0, abs(Ux) + 0.7) * dtFactor
+    steps = 60 * int(math.ceil(T / dt / 60))
+    case = cc.sphere_box("galileanSettling-%g-%d-vm%g-dt%g" % (Ux, res, vm, dtFactor), n, L,
+                         [(L[0] / 2, 0.75 * L[1], L[2] / 2, 1.0)], nu, RATIO, 1.0, (0, -g, 0),
+                         steps, dt, steps // 60, driving=("flowRate", ((0, 1, 0), 0.0)),
+                         U0="uniform (%r 0 0)" % Ux)
+    fc.write(case, "constant/immersedBoundaryProperties",
+             ic.ibm_dict(retraction=0.3) + "virtualMass %g;\n" % vm)
+    wall = cc.run(case)
+    V, Vp = L[0] * L[1] * L[2], cc.sphere_volume(1.0)
+    rows = [(t, U[0], o[0]) for t, x, U, o in cc.history(case) if t > 0]
+    last = [r for r in rows if r[0] > 0.75 * rows[-1][0]]
+    mean = lambda k, c: sum(r[k][c] for r in last) / len(last)  # noqa: E731
+    # relative to the fluid outside the sphere (zero net flux along y)
+    vs = -mean(1, 1) * (1 + Vp / (V - Vp))
+    return {"U_x [u_g]": Ux, "D/dx": res, "virtual mass": vm, "deltaT [D/u_g]": dt,
+            "time-step factor": dtFactor, "cells": cc.cells(n), "steps": steps,
+            "simulated time [D/u_g]": steps * dt, "wall time [s]": wall, "cores": 1,
+            "settling velocity [u_g] (mean of the last quarter)": vs,
+            "sphere's u_x [u_g]": mean(1, 0), "sphere's spin omega_z [u_g/D]": mean(2, 2),
+            "case": case}
+
+
+def given(W, res, T):
+    """The drag of a sphere of given motion at rest in the stream (0.64 0 0)
+    and moving at (0 0 W) in the stream (0.64 0 W)."""
+    Ub, nu, L = 0.64, 1.0 / GA, 5.4
+    N = int(round(L * res))
+    dt = 0.35 * (L / N) / (W + Ub + 0.1)
+    steps = int(T / dt)
+    drag, wall = {}, 0.0
+    for name, motion, w in (("fixed", "holdAll yes;", 0.0),
+                            ("moving", "prescribedMotion { U (0 0 %r); omega (0 0 0); }" % W, W)):
+        case = ic.sphere_case("galileanGiven-%g-%d-%s" % (W, res, name), (N, N, N), (L, L, L),
+                              [(L / 2, L / 2, L / 2, 1.0)], nu, Ub, steps * dt, dt,
+                              ibm=ic.ibm_dict(retraction=0.3), motion=motion,
+                              writeInterval=steps * dt, U0="uniform (%r 0 %r)" % (Ub, w))
+        start = time.time()
+        fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
+        wall += time.time() - start
+        g = [float(l.split()[1]) for l in open(os.path.join(
+            case, "postProcessing", "drivingForce", "0", "drivingForce.dat")) if l[0] != "#"]
+        tail = g[-len(g) // 4:]
+        drag[name] = sum(tail) / len(tail) * L ** 3
+    return {"given motion": True, "U_x [u_g]": W, "D/dx": res, "virtual mass": None,
+            "time-step factor": 1.0, "deltaT [D/u_g]": dt, "cells": N ** 3, "steps": 2 * steps,
+            "wall time [s]": wall, "cores": 1, "drag, held [rho u_g^2 D^2]": drag["fixed"],
+            "drag, moving with the stream [rho u_g^2 D^2]": drag["moving"],
+            "error": drag["moving"] / drag["fixed"] - 1, "case": case}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--ux", default="0,1,4")
+    ap.add_argument("--resolution", type=int, default=5)
+    ap.add_argument("--virtual-mass", type=float, default=3.0)
+    ap.add_argument("--dtfactor", type=float, default=1.0)
+    ap.add_argument("--time", type=float, default=30.0)
+    ap.add_argument("--given", action="store_true", help="a sphere of given motion (above)")
+    a = ap.parse_args()
+    load = os.getloadavg()
+    if a.given:
+        runs = [given(float(u), a.resolution, a.time) for u in a.ux.split(",") if float(u) != 0]
+    else:
+        runs = [settle(float(u), a.resolution, a.virtual_mass, a.dtfactor, a.time)
+                for u in a.ux.split(",")]
+    for r in runs:
+        r.setdefault("given motion", False)
+    runs = cc.merged_runs(RESULT, runs, ("given motion", "U_x [u_g]", "D/dx", "virtual mass",
+                                         "time-step factor"))
+    for r in runs:
+        r.setdefault("given motion", False)
+    for r in runs:
+        if r["given motion"]:
+            print("given motion, U_x %g, D/dx %d: drag held %.4f, moving %.4f, error %+.1f%%"
+                  % (r["U_x [u_g]"], r["D/dx"], r["drag, held [rho u_g^2 D^2]"],
+                     r["drag, moving with the stream [rho u_g^2 D^2]"], 100 * r["error"]))
+            continue
+        ref = [q for q in runs if q["U_x [u_g]"] == 0 and q["D/dx"] == r["D/dx"]
+               and not q["given motion"]
+               and q["virtual mass"] == r["virtual mass"]]
+        if ref:
+            r["reference (U_x = 0, same D/dx and virtual mass) [u_g]"] = \
+                ref[0]["settling velocity [u_g] (mean of the last quarter)"]
+            r["error"] = (r["settling velocity [u_g] (mean of the last quarter)"]
+                          / r["reference (U_x = 0, same D/dx and virtual mass) [u_g]"] - 1)
+        print("U_x %g, D/dx %d, virtual mass %g, dt x %g: settling %.4f u_g, error %s, "
+              "u_x %.4f, omega_z %+.3f" % (
+                  r["U_x [u_g]"], r["D/dx"], r["virtual mass"], r["time-step factor"],
+                  r["settling velocity [u_g] (mean of the last quarter)"],
+                  "%+.1f%%" % (100 * r["error"]) if "error" in r else "-",
+                  r["sphere's u_x [u_g]"], r["sphere's spin omega_z [u_g/D]"]), flush=True)
+    benchutil.write_json(RESULT, {
+        "name": "galilean-settling",
+        "what": "free sphere (Ga 28.37, density ratio 2.5: TO1's) settling from rest in a "
+                "triply periodic 5.4 x 16 x 5.4 D box, zero net flux along gravity, the fluid "
+                "moving along x at U_x; mode coupled, roma3, nPasses 2, retraction 0.3; rows "
+                "with 'given motion': a sphere of given motion in a 5.4 D cube, held in a "
+                "stream of 0.64 u_g along x, against moving at U_x along z with the fluid",
+        "reference": "Galilean invariance: the settling velocity at U_x = 0 (same D/dx, "
+                     "virtual mass), or the held sphere's drag (given motion), exact",
+        "command (last invocation)": " ".join(["python3"] + sys.argv),
+        "machine": benchutil.machine(load),
+        "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+        "runs": sorted(runs, key=lambda r: (r["given motion"], r["D/dx"],
+                                            r["virtual mass"] or 0, r["time-step factor"],
+                                            r["U_x [u_g]"]))})
+    print("wrote", os.path.normpath(RESULT))
+
+
+if __name__ == "__main__":
+    main()
