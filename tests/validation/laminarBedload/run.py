@@ -349,23 +349,27 @@ def power_law(pts):
 
 def table():
     """The README's table from the JSON, and the power law through each
-    series' points (a series: one Ga and one box)."""
-    print("| Ga | bed, fluid / D | Θ_Pois set | Re_b | viscous, Δt/Δt_visc | window (t u_g/D)"
+    series' points (a series: one Ga, box, D/dx, virtual mass and coupling
+    code: before or after the virtual-mass fix of commit baec9b6)."""
+    print("| Ga | bed, fluid / D | D/Δx, virtual mass, code | Θ_Pois set | Re_b | viscous, Δt/Δt_visc | window (t u_g/D)"
           " | Θ bed shear | Θ_Pois measured | ⟨q_p⟩/q_v ± s.e. | drift | 1.66 Θ^3.08 (bed shear)"
           " | error | at Θ_Pois: ref, error | share below h_b − 2 D | steps | wall time, 1 core |")
-    print("|" + "---|" * 16)
+    print("|" + "---|" * 17)
     series = {}
-    for p in json.load(open(RESULT))["points"].values():
+    for key, p in json.load(open(RESULT))["points"].items():
         q, c, b = p["q_p / q_v"], p["cost"], p["bed"]
         th = p["Theta (bed shear, bedFlowParameters)"]["value"]
         thp = p["Theta_Pois = 6 nu u_b/(h_f u_g^2), measured h_f"]
         box = "%.1f, %.1f" % (b["bed height / D at the start"], b["fluid height h_f / D at the start"])
         depth = p.get("flux density <phi_p u_p>_xz(y)")
         deep = depth["share of <q_p> below h_b - 2 D"] if depth else None
-        series.setdefault((p["Ga"], box), []).append((th, thp, q["value"], deep))
-        print("| %g | %s | %g | %.0f | %s, %.2f | %.1f–%.1f | %.3f | %.3f | %.4f ± %.4f | %+.0f%%"
+        vm = float(key.split("virtual mass ")[1].split(",")[0]) if "virtual mass " in key else 1
+        code = "%d, %g, %s" % (c["D/dx"], vm, "before the fix" if "virtual-mass weight balance"
+                               in p else "fixed")
+        series.setdefault((p["Ga"], box, code), []).append((th, thp, q["value"], deep))
+        print("| %g | %s | %s | %g | %.0f | %s, %.2f | %.1f–%.1f | %.3f | %.3f | %.4f ± %.4f | %+.0f%%"
               " | %.4f | %+.0f%% | %.4f, %+.0f%% | %s | %d + %d | %.0f s |" % (
-                  p["Ga"], box, p["Theta_Pois target"], p["Re_b"],
+                  p["Ga"], box, code, p["Theta_Pois target"], p["Re_b"],
                   {"crankNicolson": "CN"}.get(c.get("viscous scheme", "explicit"), "explicit"),
                   c.get("deltaT / explicit viscous limit") or 1.0,
                   p["averaging window (t u_g/D)"][0], p["averaging window (t u_g/D)"][1], th, thp,
@@ -377,7 +381,7 @@ def table():
                   c["steps fixedBed"], c["steps coupled"],
                   c["settle wall time [s]"] + c["spin-up wall time [s]"]
                   + c["coupled wall time [s]"]))
-    for (Ga, box), pts in series.items():
+    for (Ga, box, code), pts in series.items():
         # all points, and those whose bed holds below its mobile layer (the
         # fit's regime): less than a quarter of the flux 2 D below h_b
         held = [p for p in pts if p[3] is not None and p[3] < 0.25]
@@ -388,9 +392,10 @@ def table():
                 continue
             a, k = power_law([(t, q) for t, _, q, _ in sub])
             ap, kp = power_law([(t, q) for _, t, q, _ in sub])
-            print("\nGa %g, bed and fluid %s D, %s: <q_p>/q_v = %.2f Theta^%.2f with Theta from"
-                  " the bed shear, %.2f Theta_Pois^%.2f (least squares; the reference: 1.66"
-                  " Theta_Pois^3.08)" % (Ga, box, label, a, k, ap, kp))
+            print("\nGa %g, bed and fluid %s D, D/dx, virtual mass, code %s, %s: <q_p>/q_v = "
+                  "%.2f Theta^%.2f with Theta from the bed shear, %.2f Theta_Pois^%.2f (least "
+                  "squares; the reference: 1.66 Theta_Pois^3.08)" % (Ga, box, code, label, a, k,
+                                                                     ap, kp))
 
 
 def main():
