@@ -11,7 +11,7 @@ tests/results/galilean-settling.json (rows merged by U_x, D/dx, virtual
 mass, time step).
 
     python3 tests/validation/galileanSettling/run.py [--ux 0,1,4] [--resolution 5]
-        [--virtual-mass 3] [--dtfactor 1] [--time 30] [--given]
+        [--virtual-mass 3] [--dtfactor 1] [--time 30] [--given] [--inner-fluid rigid]
 
 The time step is 0.35 dx / (U_x + 0.7 u_g) times --dtfactor.  --given
 separates the forcing and the fluid from the free sphere's equations: a
@@ -38,18 +38,19 @@ GA, RATIO = 28.37, 2.5
 RESULT = os.path.join(HERE, "..", "..", "results", "galilean-settling.json")
 
 
-def settle(Ux, res, vm, dtFactor, T):
+def settle(Ux, res, vm, dtFactor, T, inner="integral"):
     nu, g = 1.0 / GA, 1.0 / (RATIO - 1)
     n, L = cc.grid((5.4, 16.0, 5.4), res)
     h = L[0] / n[0]
     dt = 0.35 * h / max(1.0, abs(Ux) + 0.7) * dtFactor
     steps = 60 * int(math.ceil(T / dt / 60))
-    case = cc.sphere_box("galileanSettling-%g-%d-vm%g-dt%g" % (Ux, res, vm, dtFactor), n, L,
+    case = cc.sphere_box("galileanSettling-%g-%d-vm%g-dt%g-%s" % (Ux, res, vm, dtFactor, inner),
+                         n, L,
                          [(L[0] / 2, 0.75 * L[1], L[2] / 2, 1.0)], nu, RATIO, 1.0, (0, -g, 0),
                          steps, dt, steps // 60, driving=("flowRate", ((0, 1, 0), 0.0)),
                          U0="uniform (%r 0 0)" % Ux)
     fc.write(case, "constant/immersedBoundaryProperties",
-             ic.ibm_dict(retraction=0.3) + "virtualMass %g;\n" % vm)
+             ic.ibm_dict(retraction=0.3) + "virtualMass %g; innerFluid %s;\n" % (vm, inner))
     wall = cc.run(case)
     V, Vp = L[0] * L[1] * L[2], cc.sphere_volume(1.0)
     rows = [(t, U[0], o[0]) for t, x, U, o in cc.history(case) if t > 0]
@@ -57,7 +58,8 @@ def settle(Ux, res, vm, dtFactor, T):
     mean = lambda k, c: sum(r[k][c] for r in last) / len(last)  # noqa: E731
     # relative to the fluid outside the sphere (zero net flux along y)
     vs = -mean(1, 1) * (1 + Vp / (V - Vp))
-    return {"U_x [u_g]": Ux, "D/dx": res, "virtual mass": vm, "deltaT [D/u_g]": dt,
+    return {"U_x [u_g]": Ux, "D/dx": res, "virtual mass": vm, "inner fluid": inner,
+            "deltaT [D/u_g]": dt,
             "time-step factor": dtFactor, "cells": cc.cells(n), "steps": steps,
             "simulated time [D/u_g]": steps * dt, "wall time [s]": wall, "cores": 1,
             "settling velocity [u_g] (mean of the last quarter)": vs,
@@ -101,19 +103,23 @@ def main():
     ap.add_argument("--dtfactor", type=float, default=1.0)
     ap.add_argument("--time", type=float, default=30.0)
     ap.add_argument("--given", action="store_true", help="a sphere of given motion (above)")
+    ap.add_argument("--inner-fluid", default="integral", choices=("integral", "rigid"),
+                    help="immersedBoundaryProperties innerFluid of the free sphere")
     a = ap.parse_args()
     load = os.getloadavg()
     if a.given:
         runs = [given(float(u), a.resolution, a.time) for u in a.ux.split(",") if float(u) != 0]
     else:
-        runs = [settle(float(u), a.resolution, a.virtual_mass, a.dtfactor, a.time)
+        runs = [settle(float(u), a.resolution, a.virtual_mass, a.dtfactor, a.time, a.inner_fluid)
                 for u in a.ux.split(",")]
     for r in runs:
         r.setdefault("given motion", False)
+        r.setdefault("inner fluid", "integral")
     runs = cc.merged_runs(RESULT, runs, ("given motion", "U_x [u_g]", "D/dx", "virtual mass",
-                                         "time-step factor"))
+                                         "time-step factor", "inner fluid"))
     for r in runs:
         r.setdefault("given motion", False)
+        r.setdefault("inner fluid", "integral")
     for r in runs:
         if r["given motion"]:
             print("given motion, U_x %g, D/dx %d: drag held %.4f, moving %.4f, error %+.1f%%"
@@ -121,16 +127,17 @@ def main():
                      r["drag, moving with the stream [rho u_g^2 D^2]"], 100 * r["error"]))
             continue
         ref = [q for q in runs if q["U_x [u_g]"] == 0 and q["D/dx"] == r["D/dx"]
-               and not q["given motion"]
+               and not q["given motion"] and q["inner fluid"] == r["inner fluid"]
                and q["virtual mass"] == r["virtual mass"]]
         if ref:
             r["reference (U_x = 0, same D/dx and virtual mass) [u_g]"] = \
                 ref[0]["settling velocity [u_g] (mean of the last quarter)"]
             r["error"] = (r["settling velocity [u_g] (mean of the last quarter)"]
                           / r["reference (U_x = 0, same D/dx and virtual mass) [u_g]"] - 1)
-        print("U_x %g, D/dx %d, virtual mass %g, dt x %g: settling %.4f u_g, error %s, "
+        print("U_x %g, D/dx %d, virtual mass %g, inner fluid %s, dt x %g: settling %.4f u_g, error %s, "
               "u_x %.4f, omega_z %+.3f" % (
-                  r["U_x [u_g]"], r["D/dx"], r["virtual mass"], r["time-step factor"],
+                  r["U_x [u_g]"], r["D/dx"], r["virtual mass"], r["inner fluid"],
+                  r["time-step factor"],
                   r["settling velocity [u_g] (mean of the last quarter)"],
                   "%+.1f%%" % (100 * r["error"]) if "error" in r else "-",
                   r["sphere's u_x [u_g]"], r["sphere's spin omega_z [u_g/D]"]), flush=True)
