@@ -58,7 +58,8 @@ def settle(Ux, res, vm, dtFactor, T, inner="integral"):
     mean = lambda k, c: sum(r[k][c] for r in last) / len(last)  # noqa: E731
     # relative to the fluid outside the sphere (zero net flux along y)
     vs = -mean(1, 1) * (1 + Vp / (V - Vp))
-    return {"U_x [u_g]": Ux, "D/dx": res, "virtual mass": vm, "inner fluid": inner,
+    return {"given motion": False, "U_x [u_g]": Ux, "D/dx": res, "virtual mass": vm,
+            "inner fluid": inner,
             "deltaT [D/u_g]": dt,
             "time-step factor": dtFactor, "cells": cc.cells(n), "steps": steps,
             "simulated time [D/u_g]": steps * dt, "wall time [s]": wall, "cores": 1,
@@ -89,6 +90,7 @@ def given(W, res, T):
         tail = g[-len(g) // 4:]
         drag[name] = sum(tail) / len(tail) * L ** 3
     return {"given motion": True, "U_x [u_g]": W, "D/dx": res, "virtual mass": None,
+            "inner fluid": "integral",
             "time-step factor": 1.0, "deltaT [D/u_g]": dt, "cells": N ** 3, "steps": 2 * steps,
             "wall time [s]": wall, "cores": 1, "drag, held [rho u_g^2 D^2]": drag["fixed"],
             "drag, moving with the stream [rho u_g^2 D^2]": drag["moving"],
@@ -112,9 +114,6 @@ def main():
     else:
         runs = [settle(float(u), a.resolution, a.virtual_mass, a.dtfactor, a.time, a.inner_fluid)
                 for u in a.ux.split(",")]
-    for r in runs:
-        r.setdefault("given motion", False)
-        r.setdefault("inner fluid", "integral")
     runs = cc.merged_runs(RESULT, runs, ("given motion", "U_x [u_g]", "D/dx", "virtual mass",
                                          "time-step factor", "inner fluid"))
     for r in runs:
