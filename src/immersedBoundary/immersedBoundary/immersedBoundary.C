@@ -397,7 +397,7 @@ void Foam::immersedBoundary::beginStage
     wallTime_[0] += clock.timeIncrement();
     if (!rigidInner_)
     {
-        findInnerCells();
+        findInnerCells(0);
         innerMoments(u, innerP0_, innerL0_);
     }
     wallTime_[3] += clock.timeIncrement();
@@ -414,8 +414,14 @@ void Foam::immersedBoundary::endStage
 {
     clockTime clock;
     List<vector> P(bodies_.size(), Zero), L(bodies_.size(), Zero);
+    const scalar dtk = 2*lowStorageRK3::alpha[stage]*dt;
     if (!rigidInner_)
     {
+        // d/dt of the integral over the moving volume: at the stage's end
+        // over the body advanced by U dt_k.  Over the cells of its start
+        // (a fixed volume) the surface's flux u (U.n) is lost: a sphere
+        // carried at 4 u_g by a stream then settled 50% too slowly
+        findInnerCells(dtk);
         innerMoments(u, P, L);
         forAll(P, bi)
         {
@@ -433,7 +439,6 @@ void Foam::immersedBoundary::endStage
     // its whole weight on its contacts (with W alone in the balance the
     // fluid held C/M of it: 55% at C_v 3, rhoP/rhoF 2.5)
     const scalar rhoF = cloud.rhoF();
-    const scalar dtk = 2*lowStorageRK3::alpha[stage]*dt;
     const scalar dtkOld =
         stage > 0
       ? 2*lowStorageRK3::alpha[stage - 1]*dt

@@ -386,8 +386,9 @@ private:
         //  send), their markers' layout and the exchange
         void takeBodies(demCloud& cloud);
 
-        //- The cells each body covers here, with solid volumes
-        void findInnerCells();
+        //- The cells each body covers here, with solid volumes, the
+        //  bodies advanced by their velocity over the time 'advance'
+        void findInnerCells(const scalar advance);
 
         //- Each body's partial integrals of u and (x - x_c) x u here
         void innerMoments

@@ -2,7 +2,7 @@
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::immersedBoundary::findInnerCells()
+void Foam::immersedBoundary::findInnerCells(const scalar advance)
 {
     const cartesianGrid::box& bx = grid_.localBox();
     const label stride[3] = {1, bx.size.x(), bx.size.x()*bx.size.y()};
@@ -33,12 +33,13 @@ void Foam::immersedBoundary::findInnerCells()
         {
             continue;
         }
+        const point xb(b.x + advance*b.U);
         const scalar R = 0.5*b.d, R2 = R*R;
         labelVector lo, hi;
         for (direction d = 0; d < 3; ++d)
         {
-            lo[d] = label(std::floor((b.x[d] - R - o[d])*rh));
-            hi[d] = label(std::floor((b.x[d] + R - o[d])*rh));
+            lo[d] = label(std::floor((xb[d] - R - o[d])*rh));
+            hi[d] = label(std::floor((xb[d] + R - o[d])*rh));
         }
         const label nx = hi.x() - lo.x() + 1;
         length.setSize(nx);
@@ -46,7 +47,7 @@ void Foam::immersedBoundary::findInnerCells()
         fullRows.setSize(nx + 1);
         fullYZ.setSize(nx + 1);
         // The centre in units of h from the origin
-        const scalar sx = (b.x.x() - o.x())*rh;
+        const scalar sx = (xb.x() - o.x())*rh;
 
         // Rows along x, n x n per cell in y and z: the chord of each is
         // exact, shared out to the line's cells (the cells it covers whole
@@ -75,10 +76,10 @@ void Foam::immersedBoundary::findInnerCells()
                 };
                 for (label c = 0; c < n; ++c)
                 {
-                    const scalar rz = o.z() + (k*n + c + 0.5)*hs - b.x.z();
+                    const scalar rz = o.z() + (k*n + c + 0.5)*hs - xb.z();
                     for (label a = 0; a < n; ++a)
                     {
-                        const scalar ry = o.y() + (j*n + a + 0.5)*hs - b.x.y();
+                        const scalar ry = o.y() + (j*n + a + 0.5)*hs - xb.y();
                         const scalar w2 = R2 - ry*ry - rz*rz;
                         if (w2 <= 0)
                         {
