@@ -273,11 +273,12 @@ def validation_table():
                      r["drag, held [rho u_g^2 D^2]"], 100 * r["error"], r["wall time [s]"]))
             continue
         print("| free sphere settling in a uniform stream (`galilean-settling.json`), Ga 28.37, "
-              "density ratio 2.5, U_x %g u_g, virtual mass %g, inner fluid %s, dt x %g | D/dx %d, "
-              "%d cells | "
+              "density ratio 2.5, U_x %g u_g, virtual mass %g, inner fluid %s%s, dt x %g | "
+              "D/dx %d, %d cells | "
               "settling %.3f u_g | %.3f u_g (the same at U_x = 0: Galilean invariance) | "
               "%+.1f%% | %.0f s, 1 |"
-              % (r["U_x [u_g]"], r["virtual mass"], r.get("inner fluid", "integral"),
+              % (r["U_x [u_g]"], r["virtual mass"], r["inner fluid"],
+                 "" if r["inner-fluid volume"] == "-" else " (volume %s)" % r["inner-fluid volume"],
                  r["time-step factor"], r["D/dx"], r["cells"],
                  r["settling velocity [u_g] (mean of the last quarter)"],
                  r["reference (U_x = 0, same D/dx and virtual mass) [u_g]"],

@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """A heavy sphere settling at Ga = 144, rho_p/rho_f = 1.5 (Uhlmann & Dusek
-2014: Re = 185.08), coarse: D/dx 6 in the 5.34 x 16 x 5.34 D periodic box with
-the inflow and fringe of tests/validation/settlingSphere, 20 D/u_g.  The
+2014: Re = 185.08), D/dx 8 in the 5.34 x 16 x 5.34 D periodic box with the
+inflow and fringe of tests/validation/settlingSphere, 20 D/u_g.  The
 terminal Re within TOL of 185.08 (TOL from the full runs,
 tests/results/settling-sphere.json), steady, the sphere kept.  The path is
-not quite straight: a slow spiral grows from the start (0.13 D of lateral
-drift here, 0.05 D at D/dx 8 over 31.5 D/u_g; README); the check only
-catches a run-away (0.25 D)."""
+not quite straight: a slow spiral grows from the start (0.05 D of lateral
+drift here; README); the check catches a run-away (0.25 D).  At D/dx 6 the
+spiral reaches 0.27 D in 20 D/u_g, with the inner-fluid integral over the
+moving volume as with the rigid inner fluid: the sphere there is as big as
+one of Ga 155, the path's first bifurcation, with the forcing's width."""
 import os
 import sys
 
@@ -17,14 +19,14 @@ import run as settling  # noqa: E402
 import coupledcase as cc  # noqa: E402
 import foamcase as fc  # noqa: E402
 
-# The full run of this case (D/dx 6, 20 D/u_g) gives -7.4%, D/dx 8 -4.5%
-# (tests/results/settling-sphere.json): the error of the grid, within TOL
-TOL = 0.09
+# The full runs give -7.4% at D/dx 6, -4.5% at D/dx 8 (31.5 D/u_g;
+# tests/results/settling-sphere.json): the error of the grid, within TOL
+TOL = 0.06
 
 
 def main():
     chk = fc.Check("settling sphere")
-    rec, series = settling.settle(6, 16, 20.0, name="test-settlingSphere")
+    rec, series = settling.settle(8, 16, 20.0, name="test-settlingSphere")
     drift = cc.quarter_drift([r[1] for r in series])
     Re = rec["terminal Re (mean of the last quarter)"]
     err = Re / settling.RE_REF - 1

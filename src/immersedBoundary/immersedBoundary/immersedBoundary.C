@@ -395,12 +395,37 @@ void Foam::immersedBoundary::beginStage
     dt_ = dt;
     takeBodies(cloud);
     wallTime_[0] += clock.timeIncrement();
-    if (!rigidInner_)
+    if (!rigidInner_ && !innerFromLastStage(stage))
     {
         findInnerCells(0);
         innerMoments(u, innerP0_, innerL0_);
     }
+    innerEnd_.clear();
     wallTime_[3] += clock.timeIncrement();
+}
+
+
+bool Foam::immersedBoundary::innerFromLastStage(const label stage)
+{
+    // Within a step the last stage's end, over the volume the sphere was
+    // predicted to take, is this stage's start: the stages' integrals then
+    // add up to the step's.  A body new here had none of that volume in
+    // this processor's cells (it lies within the kernels' reach of the
+    // last stage): zero, as the sum over the processors needs.  Each step
+    // starts afresh, as a restart does
+    if (stage == 0)
+    {
+        return false;
+    }
+    innerP0_.setSize(bodies_.size());
+    innerL0_.setSize(bodies_.size());
+    forAll(bodies_, bi)
+    {
+        const auto iter = innerEnd_.cfind(bodies_[bi].id);
+        innerP0_[bi] = iter.found() ? iter().first() : Zero;
+        innerL0_[bi] = iter.found() ? iter().second() : Zero;
+    }
+    return true;
 }
 
 
@@ -425,6 +450,7 @@ void Foam::immersedBoundary::endStage
         innerMoments(u, P, L);
         forAll(P, bi)
         {
+            innerEnd_.set(bodies_[bi].id, Pair<vector>(P[bi], L[bi]));
             P[bi] -= innerP0_[bi];
             L[bi] -= innerL0_[bi];
         }

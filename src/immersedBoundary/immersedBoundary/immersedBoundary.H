@@ -140,6 +140,8 @@ SourceFiles
 #include "demCloud.H"
 #include "PtrList.H"
 #include "DynamicField.H"
+#include "Map.H"
+#include "Pair.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -283,6 +285,10 @@ private:
             //  its cells here at the stage's start
             List<vector> innerP0_;
             List<vector> innerL0_;
+            //- By body id: those integrals at the last stage's end (over
+            //  the volume advanced by U dt_k), the next stage's start
+            //  within a step
+            Map<Pair<vector>> innerEnd_;
 
         // Diagnostics
 
@@ -389,6 +395,10 @@ private:
         //- The cells each body covers here, with solid volumes, the
         //  bodies advanced by their velocity over the time 'advance'
         void findInnerCells(const scalar advance);
+
+        //- Take the stage's start integrals from the last stage's end
+        //  (within a step); false at a step's start: compute them
+        bool innerFromLastStage(const label stage);
 
         //- Each body's partial integrals of u and (x - x_c) x u here
         void innerMoments

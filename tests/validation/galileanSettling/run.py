@@ -36,6 +36,9 @@ import benchutil  # noqa: E402
 
 GA, RATIO = 28.37, 2.5
 RESULT = os.path.join(HERE, "..", "..", "results", "galilean-settling.json")
+# the inner-fluid integral's volume at a stage's end: moving with the sphere
+# (since commit 79c61f6; the earlier rows: "fixed", the start's cells)
+VOLUME = "moving"
 
 
 def settle(Ux, res, vm, dtFactor, T, inner="integral"):
@@ -59,7 +62,7 @@ def settle(Ux, res, vm, dtFactor, T, inner="integral"):
     # relative to the fluid outside the sphere (zero net flux along y)
     vs = -mean(1, 1) * (1 + Vp / (V - Vp))
     return {"given motion": False, "U_x [u_g]": Ux, "D/dx": res, "virtual mass": vm,
-            "inner fluid": inner,
+            "inner fluid": inner, "inner-fluid volume": VOLUME if inner == "integral" else "-",
             "deltaT [D/u_g]": dt,
             "time-step factor": dtFactor, "cells": cc.cells(n), "steps": steps,
             "simulated time [D/u_g]": steps * dt, "wall time [s]": wall, "cores": 1,
@@ -90,7 +93,7 @@ def given(W, res, T):
         tail = g[-len(g) // 4:]
         drag[name] = sum(tail) / len(tail) * L ** 3
     return {"given motion": True, "U_x [u_g]": W, "D/dx": res, "virtual mass": None,
-            "inner fluid": "integral",
+            "inner fluid": "integral", "inner-fluid volume": "-",
             "time-step factor": 1.0, "deltaT [D/u_g]": dt, "cells": N ** 3, "steps": 2 * steps,
             "wall time [s]": wall, "cores": 1, "drag, held [rho u_g^2 D^2]": drag["fixed"],
             "drag, moving with the stream [rho u_g^2 D^2]": drag["moving"],
@@ -115,10 +118,8 @@ def main():
         runs = [settle(float(u), a.resolution, a.virtual_mass, a.dtfactor, a.time, a.inner_fluid)
                 for u in a.ux.split(",")]
     runs = cc.merged_runs(RESULT, runs, ("given motion", "U_x [u_g]", "D/dx", "virtual mass",
-                                         "time-step factor", "inner fluid"))
-    for r in runs:
-        r.setdefault("given motion", False)
-        r.setdefault("inner fluid", "integral")
+                                         "time-step factor", "inner fluid",
+                                         "inner-fluid volume"))
     for r in runs:
         if r["given motion"]:
             print("given motion, U_x %g, D/dx %d: drag held %.4f, moving %.4f, error %+.1f%%"
@@ -127,15 +128,17 @@ def main():
             continue
         ref = [q for q in runs if q["U_x [u_g]"] == 0 and q["D/dx"] == r["D/dx"]
                and not q["given motion"] and q["inner fluid"] == r["inner fluid"]
+               and q["inner-fluid volume"] == r["inner-fluid volume"]
                and q["virtual mass"] == r["virtual mass"]]
         if ref:
             r["reference (U_x = 0, same D/dx and virtual mass) [u_g]"] = \
                 ref[0]["settling velocity [u_g] (mean of the last quarter)"]
             r["error"] = (r["settling velocity [u_g] (mean of the last quarter)"]
                           / r["reference (U_x = 0, same D/dx and virtual mass) [u_g]"] - 1)
-        print("U_x %g, D/dx %d, virtual mass %g, inner fluid %s, dt x %g: settling %.4f u_g, error %s, "
-              "u_x %.4f, omega_z %+.3f" % (
+        print("U_x %g, D/dx %d, virtual mass %g, inner fluid %s (volume %s), dt x %g: settling "
+              "%.4f u_g, error %s, u_x %.4f, omega_z %+.3f" % (
                   r["U_x [u_g]"], r["D/dx"], r["virtual mass"], r["inner fluid"],
+                  r["inner-fluid volume"],
                   r["time-step factor"],
                   r["settling velocity [u_g] (mean of the last quarter)"],
                   "%+.1f%%" % (100 * r["error"]) if "error" in r else "-",

@@ -51,6 +51,9 @@ import foamcase as fc  # noqa: E402
 import benchutil  # noqa: E402
 
 RESULT = os.path.join(HERE, "..", "..", "results", "laminar-bedload.json")
+# The coupling's fixes that change the flux, in each point ("coupling code"):
+# earlier points say which fix they ran before (their keys too)
+CODE = "current: the inner-fluid integral over the moving volume (commit 79c61f6)"
 BOX = (8.0, 12.0, 4.0)      # L_x, L_y, L_z in D: a bed of 5 D, 7 D of clear fluid
 PARTICLES = 130             # a settled bed of about 5 D
 BED, FLUID = 5.0, 7.0       # the defaults of --bed and --fluid (D)
@@ -350,7 +353,8 @@ def power_law(pts):
 def table():
     """The README's table from the JSON, and the power law through each
     series' points (a series: one Ga, box, D/dx, virtual mass and coupling
-    code: before or after the virtual-mass fix of commit baec9b6)."""
+    code: before the virtual-mass fix of commit baec9b6, before the moving
+    inner-fluid volume of 79c61f6, or current)."""
     print("| Ga | bed, fluid / D | D/Δx, virtual mass, code | Θ_Pois set | Re_b | viscous, Δt/Δt_visc | window (t u_g/D)"
           " | Θ bed shear | Θ_Pois measured | ⟨q_p⟩/q_v ± s.e. | drift | 1.66 Θ^3.08 (bed shear)"
           " | error | at Θ_Pois: ref, error | share below h_b − 2 D | steps | wall time, 1 core |")
@@ -364,8 +368,7 @@ def table():
         depth = p.get("flux density <phi_p u_p>_xz(y)")
         deep = depth["share of <q_p> below h_b - 2 D"] if depth else None
         vm = float(key.split("virtual mass ")[1].split(",")[0]) if "virtual mass " in key else 1
-        code = "%d, %g, %s" % (c["D/dx"], vm, "before the fix" if "virtual-mass weight balance"
-                               in p else "fixed")
+        code = "%d, %g, %s" % (c["D/dx"], vm, p["coupling code"].split(":")[0])
         series.setdefault((p["Ga"], box, code), []).append((th, thp, q["value"], deep))
         print("| %g | %s | %s | %g | %.0f | %s, %.2f | %.1f–%.1f | %.3f | %.3f | %.4f ± %.4f | %+.0f%%"
               " | %.4f | %+.0f%% | %.4f, %+.0f%% | %s | %d + %d | %.0f s |" % (
@@ -430,6 +433,7 @@ def main():
                                                "" if vm is None else "-vm%g" % vm))
         case = os.path.join(fc.WORK, name)
         if "--extend" in sys.argv:
+            continued = float(fc.latest_time(case))
             extend(case, arg("--extend", T), writes)
         elif "--reuse" not in sys.argv:
             case = run_point(name, theta, Ga, N, spinup, T, writes, bed, fluid, viscous, vm)
@@ -448,6 +452,10 @@ def main():
         # read just before the merge: points run side by side write the same file
         report = json.load(open(RESULT)) if os.path.exists(RESULT) else {"points": {}}
         point["commit"] = benchutil.git_commit()
+        point["coupling code"] = CODE
+        if "--extend" in sys.argv:
+            point["continued"] = ("from its state at t = %g u_g/D, by this commit (the earlier "
+                                  "time run by the code of then)" % continued)
         report["points"][key] = point
         report.pop("command", None)   # the key of an earlier version
         report.update(meta(load))
