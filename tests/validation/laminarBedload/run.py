@@ -53,7 +53,7 @@ import benchutil  # noqa: E402
 RESULT = os.path.join(HERE, "..", "..", "results", "laminar-bedload.json")
 # The coupling's fixes that change the flux, in each point ("coupling code"):
 # earlier points say which fix they ran before (their keys too)
-CODE = "current: the inner-fluid integral over the moving volume (commit 79c61f6)"
+CODE = "current: the inner-fluid integral over the moving volume (commits 79c61f6, 445b3cd)"
 BOX = (8.0, 12.0, 4.0)      # L_x, L_y, L_z in D: a bed of 5 D, 7 D of clear fluid
 PARTICLES = 130             # a settled bed of about 5 D
 BED, FLUID = 5.0, 7.0       # the defaults of --bed and --fluid (D)
