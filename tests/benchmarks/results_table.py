@@ -251,9 +251,10 @@ def validation_table():
     if d:
         c = d["coupled stage"]
         print("| TO1 reduced (`TO1-reduced.json`), %d spheres free, %.0f D/u_g after a fixed-bed "
-              "spin-up | D/dx 5, %s | <q_p>/q_i = %.3f at Theta %.3f (after the bed's rise); %d "
-              "of %d kept, h_b %.1f -> %.1f D | 4.93 (Theta - 0.047)^1.6 = %.3g (Wong & Parker) | "
-              "%+.0f%% (spheres held up by the fluid: `galilean-settling.json`) | %.0f s, 1 |"
+              "spin-up | D/dx 5, %s | <q_p>/q_i = %.3f at Theta %.3f (the coupled run's second half); "
+              "%d of %d kept, h_b %.1f -> %.1f D | 4.93 (Theta - 0.047)^1.6 = %.3g (Wong & Parker) | "
+              "%+.0f%% (20 H/u_b of onset in a minimal box, against Theta after the bed's "
+              "dilation: `tutorials/ibmDemFoam/TO1/README.md`) | %.0f s, 1 |"
               % (d["particles"]["at the start"], d["simulated time [D/u_g]"],
                  d["what"].split("D/dx 5, ")[1].split(",")[0],
                  d["particle flux over q_i = u_g D"], d["Shields number Theta (bedFlowParameters)"],

@@ -33,9 +33,14 @@ Description
     them, correct() forces the fluid towards their velocity, and after the
     stage's projection endStage() adds to the marker force the rate of
     change of the fluid momentum inside each sphere,
-        J = rhoF [-dt sum_l F_l dV_l + (int_V u^k - int_V u^(k-1)) dV]
+        J = rhoF [-dt sum_l F_l dV_l + (int_V(k) u^k - int_V(k-1) u^(k-1)) dV]
     (and the same for the angular momentum about the centre), with the
-    integrals over the cells the sphere covers, each weighted by its solid
+    integrals over the moving volume: V(k) is the sphere advanced by
+    u_c dt_k (over the start's cells at both ends the flux of the diffuse
+    surface's fluid through the moving volume was lost: a sphere carried
+    at 4 u_g across a grid of D/dx 5 settled 50% slower); within a step a
+    stage starts from the last one's end.  Each covers the cells of the
+    sphere there, each weighted by its solid
     volume fraction (the sphere's exact chords along x through volumeSamples^2
     rows per cell in y and z; at the default 4 the fractions of a sphere of
     D = 8 h sum to its volume within 0.2%, at 8 within 0.02%).
