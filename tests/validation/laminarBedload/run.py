@@ -17,6 +17,7 @@ point, Re_b varies.
     python3 tests/validation/laminarBedload/run.py [--theta 0.3,0.45,0.2]
         [--ga 3] [--resolution 8] [--bed 5] [--fluid 7] [--spinup T] [--time T]
         [--viscous explicit|crankNicolson|auto] [--virtual-mass C]
+        [--dt-scale F] [--substeps N] [--inner-fluid integral|rigid] [--span L]
         [--average T0]
         [--reuse] [--extend T] [--until T [--chunk C] [--budget S]]
         [--trial] [--table]
@@ -29,6 +30,11 @@ to 4 times that step, or auto: Crank-Nicolson where that gains at least 1.25x.
 Each finished point is merged into tests/results/laminar-bedload.json.
 --virtual-mass sets the free spheres' virtualMass (immersedBoundaryProperties;
 the library's default 1; below 8 cells per D a bed needs 2-3).
+The factors of the error budget: --dt-scale F multiplies the fluid time
+step (0.5: half the step); --substeps N sets the DEM substeps per contact
+duration (particlesProperties substepsPerContact, default 10);
+--inner-fluid sets immersedBoundaryProperties innerFluid; --span L sets
+the box's spanwise width L_z in D (default 4; the bed keeps its depth).
 --reuse only re-analyses the finished cases in tests/work/; --extend T
 continues them to T D/u_g after the release; --until T continues a point
 (after its run or --extend) in chunks of C D/u_g (default 50) up to T, and
@@ -103,12 +109,29 @@ def fix_bottom_layer(case):
     return sum(flags)
 
 
-def set_up(name, theta, Ga, N, bed=BED, fluid=FLUID, viscous="explicit", virtualMass=None):
+def set_entry(case, rel, keyword, value):
+    """Set 'keyword value;' in a dictionary file: replace the entry, or
+    append it when the file has none."""
+    path = os.path.join(case, rel)
+    text, count = re.subn(r"\b%s\s+[^;]*;" % keyword, "%s %s;" % (keyword, value),
+                          open(path).read())
+    if count > 1:
+        raise RuntimeError("%d entries %s in %s" % (count, keyword, path))
+    with open(path, "w") as f:
+        f.write(text if count else text + "%s %s;\n" % (keyword, value))
+
+
+def set_up(name, theta, Ga, N, bed=BED, fluid=FLUID, viscous="explicit", virtualMass=None,
+           factors=None):
     """The settled bed (about `bed` D deep under `fluid` D of clear fluid),
-    with nu and the flow rate for Theta_Pois = theta."""
-    box = (BOX[0], bed + fluid, BOX[2])
+    with nu and the flow rate for Theta_Pois = theta.  factors: the
+    error-budget options (dt-scale, substeps, inner-fluid, span)."""
+    factors = factors or {}
+    span = factors.get("span", BOX[2])
+    box = (BOX[0], bed + fluid, span)
     n = tuple(int(round(x * N)) for x in box)
-    case, info, L = ic.fixed_bed_case(name, n, 1.0, int(round(PARTICLES * bed / BED)),
+    case, info, L = ic.fixed_bed_case(name, n, 1.0,
+                                      int(round(PARTICLES * bed / BED * span / BOX[2])),
                                       resolution=N)
     hb, hf = info["bed height / D"], info["fluid height 2H / D"]
     info["fixed particles"] = fix_bottom_layer(case)
@@ -126,6 +149,7 @@ def set_up(name, theta, Ga, N, bed=BED, fluid=FLUID, viscous="explicit", virtual
     if viscous == "auto":
         viscous = "crankNicolson" if dtCFL >= 1.25 * dtDiff else "explicit"
     dt = min(dtCFL, dtDiff) if viscous == "explicit" else min(dtCFL, 4 * dtDiff)
+    dt *= factors.get("dt-scale", 1.0)
     # down to 4 significant digits: times of 12 digits name the time
     # directories exactly (a restart at 3.00591526602642 looked for 3.00591526603)
     unit = 10.0 ** (math.floor(math.log10(dt)) - 3)
@@ -140,6 +164,12 @@ def set_up(name, theta, Ga, N, bed=BED, fluid=FLUID, viscous="explicit", virtual
         fc.write(case, "constant/immersedBoundaryProperties",
                  ic.ibm_dict(retraction=0.3) + "virtualMass %g;\n" % virtualMass)
         info["virtual mass"] = virtualMass
+    if "substeps" in factors:
+        set_entry(case, "constant/particlesProperties", "substepsPerContact", factors["substeps"])
+    if "inner-fluid" in factors:
+        set_entry(case, "constant/immersedBoundaryProperties", "innerFluid",
+                  factors["inner-fluid"])
+    info["factors"] = factors
     info.update({"nu": nu, "Ga": Ga, "u_b (target)": u_b, "Re_b (target)": u_b * hf / nu,
                  "Theta_Pois (target)": theta, "deltaT": dt, "grid": list(n),
                  "viscous scheme": viscous, "deltaT / explicit viscous limit": dt / dtDiff,
@@ -149,8 +179,8 @@ def set_up(name, theta, Ga, N, bed=BED, fluid=FLUID, viscous="explicit", virtual
 
 
 def run_point(name, theta, Ga, N, spinup, T, writes, bed=BED, fluid=FLUID, viscous="explicit",
-              virtualMass=None):
-    case, info = set_up(name, theta, Ga, N, bed, fluid, viscous, virtualMass)
+              virtualMass=None, factors=None):
+    case, info = set_up(name, theta, Ga, N, bed, fluid, viscous, virtualMass, factors)
     dt = info["deltaT"]
     info["spin-up end time"] = spinup
     fc.write(case, "constant/couplingProperties", "mode fixedBed;\n")
@@ -314,6 +344,8 @@ def analyse(case, t0_average):
     depth = flux_depth(case, t0_average, hb, qv)
     if depth:
         point["flux density <phi_p u_p>_xz(y)"] = depth
+    if info.get("factors"):
+        point["factors"] = info["factors"]
     if "stopped" in info:
         point["stopped"] = info["stopped"]
     return point
@@ -424,19 +456,39 @@ def main():
     vm = arg("--virtual-mass", None)
     if vm is not None and not 0 <= vm <= 4:
         sys.exit("run.py: --virtual-mass must lie in [0, 4] (immersedBoundaryProperties virtualMass)")
+    factors = {}
+    if "--dt-scale" in sys.argv:
+        factors["dt-scale"] = arg("--dt-scale", 1.0)
+        if not 0.1 <= factors["dt-scale"] <= 1.0:
+            sys.exit("run.py: --dt-scale must lie in [0.1, 1]")
+    if "--substeps" in sys.argv:
+        factors["substeps"] = arg("--substeps", 10, int)
+        if not 1 <= factors["substeps"] <= 1000:
+            sys.exit("run.py: --substeps must lie in [1, 1000] (substepsPerContact)")
+    if "--inner-fluid" in sys.argv:
+        factors["inner-fluid"] = arg("--inner-fluid", "integral", str)
+        if factors["inner-fluid"] not in ("integral", "rigid"):
+            sys.exit("run.py: --inner-fluid must be integral or rigid")
+    if "--span" in sys.argv:
+        factors["span"] = arg("--span", BOX[2])
+        if not 2.0 <= factors["span"] <= 40.0:
+            sys.exit("run.py: --span must lie in [2, 40] D")
+    tag = "".join(", %s %s" % (k, v) for k, v in sorted(factors.items()))
+    ftag = "".join("-%s%s" % (k, v) for k, v in sorted(factors.items()))
     for theta in thetas:
-        key = "Theta_Pois %g, D/dx %d, Ga %g%s%s" % (
-            theta, N, Ga, box, "" if vm is None else ", virtual mass %g" % vm)
+        key = "Theta_Pois %g, D/dx %d, Ga %g%s%s%s" % (
+            theta, N, Ga, box, "" if vm is None else ", virtual mass %g" % vm, tag)
         name = "laminarBedload-trial" if "--trial" in sys.argv else (
-            "laminarBedload-%g-r%d-Ga%g%s%s" % (theta, N, Ga, "" if not box else
-                                               "-bed%g-fluid%g" % (bed, fluid),
-                                               "" if vm is None else "-vm%g" % vm))
+            "laminarBedload-%g-r%d-Ga%g%s%s%s" % (theta, N, Ga, "" if not box else
+                                                 "-bed%g-fluid%g" % (bed, fluid),
+                                                 "" if vm is None else "-vm%g" % vm, ftag))
         case = os.path.join(fc.WORK, name)
         if "--extend" in sys.argv:
             continued = float(fc.latest_time(case))
             extend(case, arg("--extend", T), writes)
         elif "--reuse" not in sys.argv:
-            case = run_point(name, theta, Ga, N, spinup, T, writes, bed, fluid, viscous, vm)
+            case = run_point(name, theta, Ga, N, spinup, T, writes, bed, fluid, viscous, vm,
+                             factors)
         if "--until" in sys.argv:
             budget = arg("--budget", None)
             in_chunks(case, arg("--until", T), arg("--chunk", 50.0), writes,
