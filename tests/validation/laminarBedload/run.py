@@ -18,6 +18,7 @@ point, Re_b varies.
         [--ga 3] [--resolution 8] [--bed 5] [--fluid 7] [--spinup T] [--time T]
         [--viscous explicit|crankNicolson|auto] [--virtual-mass C]
         [--dt-scale F] [--substeps N] [--inner-fluid integral|rigid] [--span L]
+        [--passes N] [--retraction R]
         [--average T0]
         [--reuse] [--extend T] [--until T [--chunk C] [--budget S]]
         [--trial] [--table]
@@ -33,8 +34,12 @@ the library's default 1; below 8 cells per D a bed needs 2-3).
 The factors of the error budget: --dt-scale F multiplies the fluid time
 step (0.5: half the step); --substeps N sets the DEM substeps per contact
 duration (particlesProperties substepsPerContact, default 10);
---inner-fluid sets immersedBoundaryProperties innerFluid; --span L sets
+--inner-fluid, --passes and --retraction set immersedBoundaryProperties
+innerFluid, nPasses and retraction; --span L sets
 the box's spanwise width L_z in D (default 4; the bed keeps its depth).
+--states DIR gives saved particle states (DIR/<time>/centre, d) for the
+interface from the plane average of a case run without particleFlux's
+solidFraction.dat.
 --reuse only re-analyses the finished cases in tests/work/; --extend T
 continues them to T D/u_g after the release; --until T continues a point
 (after its run or --extend) in chunks of C D/u_g (default 50) up to T, and
@@ -46,6 +51,7 @@ import json
 import math
 import os
 import re
+import struct
 import sys
 import time
 
@@ -166,6 +172,9 @@ def set_up(name, theta, Ga, N, bed=BED, fluid=FLUID, viscous="explicit", virtual
         info["virtual mass"] = virtualMass
     if "substeps" in factors:
         set_entry(case, "constant/particlesProperties", "substepsPerContact", factors["substeps"])
+    for key, word in (("passes", "nPasses"), ("retraction", "retraction")):
+        if key in factors:
+            set_entry(case, "constant/immersedBoundaryProperties", word, factors[key])
     if "inner-fluid" in factors:
         set_entry(case, "constant/immersedBoundaryProperties", "innerFluid",
                   factors["inner-fluid"])
@@ -281,7 +290,7 @@ def history(rows, t0, width, scale):
             for k, v in sorted(bins.items())]
 
 
-def analyse(case, t0_average):
+def analyse(case, t0_average, states=None):
     info = json.load(open(os.path.join(case, "setup.json")))
     spinup = info["spin-up end time"]
     flux = [r for r in series(case, "flux", "flux.dat") if r[0] >= t0_average]
@@ -344,11 +353,107 @@ def analyse(case, t0_average):
     depth = flux_depth(case, t0_average, hb, qv)
     if depth:
         point["flux density <phi_p u_p>_xz(y)"] = depth
+    plane = interface_factor(case, t0_average, qv, q, states)
+    if plane:
+        point["interface from the x-z plane average of phi_p"] = plane
     if info.get("factors"):
         point["factors"] = info["factors"]
     if "stopped" in info:
         point["stopped"] = info["stopped"]
     return point
+
+
+THRESHOLDS = (0.05, 0.1, 0.2)
+
+
+def plane_fraction_rows(case, states=None):
+    """[(time, <phi_p>_xz(y) per layer)]: particleFlux's solidFraction.dat,
+    or, for a case run without it, computed from particle states saved in
+    the folder states/<time>/{centre,d} (exact sphere-layer volumes)."""
+    root = os.path.join(case, "postProcessing", "flux")
+    if any(os.path.exists(os.path.join(root, d, "solidFraction.dat")) for d in os.listdir(root)):
+        return [(r[0], r[1:]) for r in series(case, "flux", "solidFraction.dat")]
+    if not states:
+        return None
+    info = json.load(open(os.path.join(case, "setup.json")))
+    (Lx, Ly, Lz), ny = info["box / D"], info["grid"][1]
+    rows = []
+    for t in sorted(os.listdir(states), key=float):
+        x = read_state_field(os.path.join(states, t, "centre"), 3)
+        d = read_state_field(os.path.join(states, t, "d"), 1)
+        rows.append((float(t), layer_fractions(x, d, Ly, ny, Lx, Lz)))
+    return rows
+
+
+def read_state_field(path, width):
+    """A lagrangian field written binary or ascii: a list of floats
+    (width 1) or of tuples."""
+    raw = open(path, "rb").read()
+    head_end = raw.index(b"}", raw.index(b"FoamFile")) + 1
+    body = raw[head_end:]
+    m = re.search(rb"\n\s*(\d+)\s*([({])", body)
+    n = int(m.group(1))
+    if m.group(2) == b"{":
+        v = [float(x) for x in re.findall(rb"[-+0-9.eE]+", body[m.end():body.index(b"}", m.end())])]
+        return [tuple(v) if width > 1 else v[0]] * n
+    if b"binary" in raw[:head_end]:
+        vals = struct.unpack("<%dd" % (n * width), body[m.end():m.end() + 8 * n * width])
+    else:
+        vals = [float(x) for x in re.findall(rb"[-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?",
+                                             body[m.end():])][:n * width]
+    return [tuple(vals[i * width:(i + 1) * width]) for i in range(n)] if width > 1 else list(vals)
+
+
+def layer_fractions(x, d, Ly, ny, Lx, Lz):
+    """<phi_p>_xz in each of ny layers of [0, Ly]: the spheres' exact volumes."""
+    h = Ly / ny
+    below = lambda s, r: math.pi * (r * r * (max(-r, min(r, s)) + r)
+                                    - (max(-r, min(r, s)) ** 3 + r ** 3) / 3)
+    phi = [0.0] * ny
+    for c, dd in zip(x, d):
+        r = dd / 2
+        for j in range(max(0, int((c[1] - r) // h)), min(ny - 1, int((c[1] + r) // h)) + 1):
+            phi[j] += below((j + 1) * h - c[1], r) - below(j * h - c[1], r)
+    return [p / (Lx * Lz * h) for p in phi]
+
+
+def crossing(phi, h, threshold):
+    """The height where phi falls below threshold, searched from the top."""
+    for j in range(len(phi) - 1, 0, -1):
+        if phi[j - 1] >= threshold > phi[j]:
+            return (j - 0.5) * h + (phi[j - 1] - threshold) / (phi[j - 1] - phi[j]) * h
+    return None
+
+
+def interface_factor(case, t0, qv, q, states=None):
+    """The analysis factor: h_b and h_f from the x-z plane average of
+    phi_p at each threshold, Theta_Pois = 6 nu u_b/(h_f u_g^2) with the flow
+    rate of bedFlowParameters (u_b h_f), and <q_p>/q_v's error against
+    the reference there."""
+    rows = plane_fraction_rows(case, states)
+    if not rows:
+        return None
+    info = json.load(open(os.path.join(case, "setup.json")))
+    Ly, ny, nu = info["box / D"][1], info["grid"][1], info["nu"]
+    flow = {round(r[0], 6): r for r in series(case, "flow", "flowParameters.dat")}
+    out = {}
+    for thr in THRESHOLDS:
+        hb, thp = [], []
+        for t, phi in rows:
+            f = flow.get(round(t, 6))
+            y = crossing(phi, Ly / ny, thr)
+            if t < t0 or f is None or y is None:
+                continue
+            hf = Ly - y
+            hb.append(y)
+            thp.append(6 * nu * f[3] * f[2] / hf / hf)
+        if len(thp) < 8:
+            return None
+        m = sum(thp) / len(thp)
+        out["threshold %g" % thr] = {
+            "samples": len(thp), "h_b / D": sum(hb) / len(hb), "Theta_Pois": m,
+            "reference 1.66 Theta_Pois^3.08": fit(m), "error": q / qv / fit(m) - 1}
+    return out
 
 
 def flux_depth(case, t0, hb, qv):
@@ -469,6 +574,15 @@ def main():
         factors["inner-fluid"] = arg("--inner-fluid", "integral", str)
         if factors["inner-fluid"] not in ("integral", "rigid"):
             sys.exit("run.py: --inner-fluid must be integral or rigid")
+    if "--passes" in sys.argv:
+        factors["passes"] = arg("--passes", 2, int)
+        if not 1 <= factors["passes"] <= 20:
+            sys.exit("run.py: --passes must lie in [1, 20] (immersedBoundaryProperties nPasses)")
+    if "--retraction" in sys.argv:
+        factors["retraction"] = arg("--retraction", 0.3)
+        if not 0 <= factors["retraction"] <= 0.5:
+            sys.exit("run.py: --retraction must lie in [0, 0.5] (immersedBoundaryProperties"
+                     " retraction)")
     if "--span" in sys.argv:
         factors["span"] = arg("--span", BOX[2])
         if not 2.0 <= factors["span"] <= 40.0:
@@ -497,7 +611,7 @@ def main():
         t_end = float(fc.latest_time(case))
         t0 = arg("--average", None)
         t0 = t0 if t0 is not None else info["spin-up end time"] + (t_end - info["spin-up end time"]) / 3
-        point = analyse(case, t0)
+        point = analyse(case, t0, arg("--states", None, str))
         print(json.dumps(point, indent=1), flush=True)
         if "--trial" in sys.argv:
             continue
