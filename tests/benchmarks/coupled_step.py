@@ -12,15 +12,12 @@ baseline in the same invocation.  Writes tests/results/coupled-step.json.
 """
 import os
 import statistics
-import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "immersedBoundary"))
-sys.path.insert(0, os.path.join(HERE, "..", "lib"))
-import ibmcase as ic  # noqa: E402
-import foamcase as fc  # noqa: E402
-import benchutil  # noqa: E402
+from testlib import ibmcase as ic  # noqa: E402
+from testlib import foamcase as fc  # noqa: E402
+from testlib import benchutil  # noqa: E402
 from ibm import arg, clean  # noqa: E402
 
 n = (64, 174, 64)

@@ -47,10 +47,8 @@ import subprocess
 import sys
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "lib"))
-import foamcase as fc  # noqa: E402
-from benchutil import fig, git_commit, machine, write_json  # noqa: E402
+from testlib import foamcase as fc  # noqa: E402
+from testlib.benchutil import fig, git_commit, machine, write_json  # noqa: E402
 
 BENCH_WORK = os.path.join(fc.WORK, "benchmarks")
 RESULTS = os.path.join(fc.PROJECT, "tests", "results")

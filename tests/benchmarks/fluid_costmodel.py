@@ -41,11 +41,8 @@ import argparse
 import datetime
 import json
 import os
-import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "lib"))
-from benchutil import PROJECT, fig, git_commit, write_json  # noqa: E402
+from testlib.benchutil import PROJECT, fig, git_commit, write_json  # noqa: E402
 
 RESULTS = os.path.join(PROJECT, "tests", "results")
 SOLVES_PER_STEP = {"ibmDemFoam": 12, "ibmDemFoam explicit": 3}

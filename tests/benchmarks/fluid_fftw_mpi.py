@@ -24,8 +24,7 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "lib"))
-from benchutil import PROJECT, fig, git_commit, machine, write_json  # noqa: E402
+from testlib.benchutil import PROJECT, fig, git_commit, machine, write_json  # noqa: E402
 
 GRIDS = ((128, 64, 64), (256, 128, 128))
 LINE = re.compile(r"method (\w+) median (\S+) best (\S+) s")

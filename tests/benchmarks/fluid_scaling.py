@@ -44,15 +44,12 @@ import resource
 import shutil
 import statistics
 import subprocess
-import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "lib"))
-sys.path.insert(0, HERE)
-import foamcase as fc  # noqa: E402
+from testlib import foamcase as fc  # noqa: E402
 import fluid_baseline as fb  # noqa: E402
-from benchutil import fig, git_commit, machine, write_json  # noqa: E402
+from testlib.benchutil import fig, git_commit, machine, write_json  # noqa: E402
 
 FULL = {"sizes": ((128, 64, 64), (256, 128, 128)), "steps": (30, 20), "reps": 3}
 QUICK = {"sizes": ((32, 16, 16), (64, 32, 32)), "steps": (20, 20), "reps": 2}

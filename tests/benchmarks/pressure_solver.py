@@ -21,12 +21,9 @@ import re
 import shutil
 import statistics
 import subprocess
-import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "lib"))
-import foamcase as fc  # noqa: E402
-from benchutil import fig, git_commit, machine, write_json  # noqa: E402
+from testlib import foamcase as fc  # noqa: E402
+from testlib.benchutil import fig, git_commit, machine, write_json  # noqa: E402
 
 TOL = 1e-6
 ENTRIES = {

@@ -6,14 +6,9 @@ H = 5 D, Re_p = 0.025: it turns at G/2 (Stokes, validation-data.md) within
 -0.16% at D/dx 8 and -0.15% at 12, tests/results/couette-sphere.json) and
 stays on the centreline (symmetry): drift and speed below 1e-3 D and
 1e-3 G D (the full runs: 4e-6 D, 7e-5 G D)."""
-import os
-import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..",
-                                "validation", "couetteSphere"))
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import run as couette  # noqa: E402
-import foamcase as fc  # noqa: E402
+from validation.couetteSphere import run as couette  # noqa: E402
+from testlib import foamcase as fc  # noqa: E402
 
 
 def main():

@@ -9,13 +9,9 @@ integral taken over the cells of the stage's start (a fixed volume, not the
 moving one) the sphere settled 31% slower than with the rigid inner fluid
 here (50% slower than at rest in the fluid at virtual mass 3)."""
 import os
-import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "validation", "galileanSettling"))
-sys.path.insert(0, os.path.join(HERE, "..", "lib"))
-import foamcase as fc  # noqa: E402
-import run as galilean  # noqa: E402
+from testlib import foamcase as fc  # noqa: E402
+from validation.galileanSettling import run as galilean  # noqa: E402
 
 UX, RES, VM, T = 4.0, 5, 1.0, 20.0
 TOL = 0.05          # the fixed volume was off by 31%

@@ -7,15 +7,9 @@ inflow and fringe of tests/validation/settlingSphere, 20 D/u_g):
   density ratio;
 - a neutrally buoyant sphere at rest near the bottom wall under gravity
   stays at rest (exact: speed, spin and displacement below 1e-10)."""
-import os
-import sys
-
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "validation", "settlingSphere"))
-sys.path.insert(0, HERE)
-import run as settling  # noqa: E402  (settlingSphere/run.py)
-import coupledcase as cc  # noqa: E402
-import foamcase as fc  # noqa: E402
+from validation.settlingSphere import run as settling
+from testlib import coupledcase as cc
+from testlib import foamcase as fc
 
 # Full runs at D/dx 8 (tests/results/coupled-hard-cases.json): the light
 # spheres' Re is the heavy one's to -0.06% (0.5) and -0.07% (0.3); this
@@ -25,11 +19,7 @@ RATIO_LIGHT = 0.5
 
 
 def rest_case():
-    import importlib.util
-    spec = importlib.util.spec_from_file_location(
-        "hardCases", os.path.join(HERE, "..", "validation", "hardCases", "run.py"))
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    from validation.hardCases import run as mod
     return mod.at_rest(6, 200, name="test-hardCases-atRest")
 
 

@@ -9,13 +9,10 @@ lighter.)  Also for three spheres stacked in a column, the middle one
 carrying the top one: contacts between spheres, not only with the wall."""
 import math
 import os
-import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import coupledcase as cc  # noqa: E402
-import foamcase as fc  # noqa: E402
-import ibmcase as ic  # noqa: E402
+from testlib import coupledcase as cc  # noqa: E402
+from testlib import foamcase as fc  # noqa: E402
+from testlib import ibmcase as ic  # noqa: E402
 
 RATIO, GA, RES = 2.5, 10.0, 8
 TOL = 0.01          # of W; the old balance was off by 0.29 W and 0.55 W

@@ -10,14 +10,10 @@ spiral reaches 0.27 D in 20 D/u_g, with the inner-fluid integral over the
 moving volume as with the rigid inner fluid: the sphere there is as big as
 one of Ga 155, the path's first bifurcation, with the forcing's width."""
 import os
-import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "validation", "settlingSphere"))
-sys.path.insert(0, HERE)
-import run as settling  # noqa: E402
-import coupledcase as cc  # noqa: E402
-import foamcase as fc  # noqa: E402
+from validation.settlingSphere import run as settling  # noqa: E402
+from testlib import coupledcase as cc  # noqa: E402
+from testlib import foamcase as fc  # noqa: E402
 
 # The full runs give -7.4% at D/dx 6, -4.5% at D/dx 8 (31.5 D/u_g;
 # tests/results/settling-sphere.json): the error of the grid, within TOL

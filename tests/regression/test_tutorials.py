@@ -14,9 +14,8 @@ import os
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import tutorials as tu  # noqa: E402
-import foamcase as fc  # noqa: E402
+from testlib import foamcase as fc  # noqa: E402
 
 
 def main():

@@ -13,11 +13,9 @@ import os
 import re
 import shutil
 import subprocess
-import sys
 import time
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-import foamcase as fc  # noqa: E402
+from testlib import foamcase as fc  # noqa: E402
 
 TUTORIALS = os.path.join(fc.PROJECT, "tutorials")
 WORK = os.path.join(fc.WORK, "regression")

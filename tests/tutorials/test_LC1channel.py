@@ -6,10 +6,8 @@ the plane-averaged profile and the driving gradient against laminar
 Poiseuille flow (the bounds live in the tutorial's validate)."""
 import os
 import subprocess
-import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
-import foamcase as fc
+from testlib import foamcase as fc
 
 SOURCE = os.path.join(fc.PROJECT, "tutorials", "ibmDemFoam", "LC1channel")
 

@@ -12,15 +12,12 @@ tests/results/couette-sphere.json (merging runs of earlier invocations).
 import argparse
 import math
 import os
-import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "coupled"))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "lib"))
-import coupledcase as cc  # noqa: E402
-import foamcase as fc  # noqa: E402
-import benchutil  # noqa: E402
+from testlib import coupledcase as cc  # noqa: E402
+from testlib import foamcase as fc  # noqa: E402
+from testlib import benchutil  # noqa: E402
 
 G, NU = 0.1, 1.0
 RESULT = os.path.join(HERE, "..", "..", "results", "couette-sphere.json")

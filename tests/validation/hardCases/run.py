@@ -18,17 +18,13 @@ import json
 import math
 import re
 import os
-import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "settlingSphere"))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "coupled"))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "lib"))
-import run as settling  # noqa: E402
-import coupledcase as cc  # noqa: E402
-import foamcase as fc  # noqa: E402
-import benchutil  # noqa: E402
+from validation.settlingSphere import run as settling  # noqa: E402
+from testlib import coupledcase as cc  # noqa: E402
+from testlib import foamcase as fc  # noqa: E402
+from testlib import benchutil  # noqa: E402
 
 RESULT = os.path.join(HERE, "..", "..", "results", "coupled-hard-cases.json")
 

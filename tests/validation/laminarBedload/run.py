@@ -50,11 +50,9 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "immersedBoundary"))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "lib"))
-import ibmcase as ic  # noqa: E402
-import foamcase as fc  # noqa: E402
-import benchutil  # noqa: E402
+from testlib import ibmcase as ic  # noqa: E402
+from testlib import foamcase as fc  # noqa: E402
+from testlib import benchutil  # noqa: E402
 
 RESULT = os.path.join(HERE, "..", "..", "results", "laminar-bedload.json")
 # The coupling's fixes that change the flux, in each point ("coupling code"):

@@ -28,12 +28,10 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "coupled"))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "lib"))
-import coupledcase as cc  # noqa: E402
-import foamcase as fc  # noqa: E402
-import ibmcase as ic  # noqa: E402
-import benchutil  # noqa: E402
+from testlib import coupledcase as cc  # noqa: E402
+from testlib import foamcase as fc  # noqa: E402
+from testlib import ibmcase as ic  # noqa: E402
+from testlib import benchutil  # noqa: E402
 
 GA, RATIO, RE_REF = 144.0, 1.5, 185.08
 U_IN = 1.285                             # their settling velocity [u_g], large box

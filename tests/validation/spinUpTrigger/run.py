@@ -22,12 +22,10 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-for d in ("lib", "channel"):
-    sys.path.insert(0, os.path.join(HERE, "..", "..", d))
-import foamcase as fc  # noqa: E402
-import channelcase as cc  # noqa: E402
-import channelstats as cs  # noqa: E402
-import benchutil  # noqa: E402
+from testlib import foamcase as fc  # noqa: E402
+from testlib import channelcase as cc  # noqa: E402
+from ibmDem import channelstats as cs  # noqa: E402
+from testlib import benchutil  # noqa: E402
 
 RESULT = os.path.join(HERE, "..", "..", "results", "spin-up-trigger.json")
 STRONG = (0.3, 0.2)

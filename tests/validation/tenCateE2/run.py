@@ -14,15 +14,12 @@ invocations).
 import argparse
 import math
 import os
-import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "coupled"))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "lib"))
-import coupledcase as cc  # noqa: E402
-import foamcase as fc  # noqa: E402
-import benchutil  # noqa: E402
+from testlib import coupledcase as cc  # noqa: E402
+from testlib import foamcase as fc  # noqa: E402
+from testlib import benchutil  # noqa: E402
 
 D, RHO_P, RHO_F, MU = 0.015, 1120.0, 965.0, 0.212
 U_INF, UMAX_RATIO, RE_REF = 0.060, 0.953, 4.1

@@ -1,0 +1,86 @@
+"""Bad DEM input stops demFoam with a FatalError that names the keyword (or
+file line) and the allowed range, and nothing already written is lost:
+the state at the start time is untouched and no time is written.  The
+words are searched in the FatalError's own text (fc.fatal_error), and the
+cases are numbered so that their path holds none of them; every file of the
+case is compared before and after the run."""
+import re
+
+from testlib import demcase as dc  # noqa: E402
+fc = dc.fc
+
+CONTACT = "forceRange 0.1; kn 1e4; epsD 0.3; muC 0.4;"
+RANDOM = ("initialParticles { type random; randomCoeffs { nParticles 20;"
+          " diameters (1.0); seed 1; } }")
+FILE = 'initialParticles { type file; fileCoeffs { file "constant/particles.dat"; } }'
+GOOD_FILE = "1 1 1 1\n3 1 1 1\n"
+
+CASES = [
+    # name, properties (contact, initial, extra), file, words in the message
+    ("epsD", ("forceRange 0.1; kn 1e4; epsD 1.5; muC 0.4;", "", ""), None,
+     ["epsD", "allowed range is (0, 1]"]),
+    ("epsD0", ("forceRange 0.1; kn 1e4; epsD 0; muC 0.4;", "", ""), None,
+     ["epsD", "(0, 1]"]),
+    ("muC", ("forceRange 0.1; kn 1e4; epsD 0.3; muC -0.1;", "", ""), None,
+     ["muC", "allowed range is [0, inf)"]),
+    ("missingMuC", ("forceRange 0.1; kn 1e4; epsD 0.3;", "", ""), None,
+     ["'muC' is missing", "[0, inf)"]),
+    ("misspelled", ("forceRange 0.1; kn 1e4; epsd 0.3; muC 0.4;", "", ""), None,
+     ["Unknown keyword 'epsd'", "epsD"]),
+    ("bothKn", ("forceRange 0.1; kn 1e4; knByWeight 17000; epsD 0.3; muC 0.4;", "", ""),
+     None, ["exactly one of", "kn", "knByWeight"]),
+    ("forceRange", ("forceRange -1; kn 1e4; epsD 0.3; muC 0.4;", "", ""), None,
+     ["forceRange", "(0, inf)"]),
+    ("nSubSteps", (CONTACT, "", ""), None, ["nSubSteps", "auto or an integer in [1, inf)"]),
+    ("buoyancy", (CONTACT, "", ""), None, ["buoyancy", "yes or no"]),
+    ("contactModel", (CONTACT, "", "contactModel hertz;"), None,
+     ["hertz", "linearSpringDashpot"]),
+    ("vectorise", (CONTACT, "", "vectorise sse;"), None,
+     ["vectorise", "yes", "no", "avx2", "avx512"]),
+    ("diameters", (CONTACT, RANDOM.replace("(1.0)", "(-1)"), ""), None,
+     ["diameters", "(0, inf)"]),
+    ("fileDiameter", (CONTACT, FILE, ""), "1 1 1 1\n3 1 1 0\n",
+     ["line 2", "diameter 0", "(0, inf)"]),
+    ("outside", (CONTACT, FILE, ""), "1 1 1 1\n3 1 9 1\n", ["outside the domain"]),
+    ("overlap", (CONTACT, FILE, ""), "1 1 1 1\n1.85 1 1 1\n",
+     ["overlap by", "more than the force range 0.1"]),
+    ("wallOverlap", (CONTACT, FILE, ""), "1 0.35 1 1\n", ["overlaps a wall"]),
+    ("fileLine", (CONTACT, FILE, ""), "1 1 1 1\n3 1 x 1\n", ["line 2", "x y z d [fixed]"]),
+]
+
+
+def main():
+    check = fc.Check("badInput")
+    for index, (name, (contact, initial, extra), text, words) in enumerate(CASES):
+        props = dc.properties(contact, initial, extra=extra)
+        if name == "nSubSteps":
+            props = props.replace("nSubSteps auto;", "nSubSteps 0;")
+        if name == "buoyancy":
+            props = props.replace("buoyancy no;", "buoyancy maybe;")
+        if name == "contactModel":
+            props = props.replace("contactModel linearSpringDashpot;", "")
+        files = {"constant/particles.dat": text} if text else None
+        # Numbered, so that the case path (banner, the error's 'file:' line)
+        # holds none of the words
+        c = dc.case("badInput-%02d" % index, (4, 4, 4), (4.0, 4.0, 4.0), props, 0.01, 0.01,
+                    extra_files=files)
+        assert not [w for w in words if w in c], (c, words)
+        if not initial:
+            dc.write_state(c, [dict(x=(1, 1, 1), d=1.0), dict(x=(3, 1, 1), d=1.0)])
+        before = fc.tree(c)
+        proc = fc.run(c, ["demFoam"], "demFoam", check=False)
+        fatal = fc.fatal_error(proc.stdout)
+        missing = [w for w in words if w not in fatal]
+        check.that(proc.returncode != 0 and fatal and not missing,
+                   "%s: FatalError naming %s%s" % (name, words,
+                                                   " (missing %s)" % missing if missing else ""))
+        after = fc.tree(c, skip=("log.demFoam",))
+        changed = sorted(set(before) ^ set(after)
+                         | {f for f in before if f in after and before[f] != after[f]})
+        check.that(not changed, "%s: nothing written or removed%s"
+                   % (name, " (changed: %s)" % changed if changed else ""))
+    check.done()
+
+
+if __name__ == "__main__":
+    main()
