@@ -15,7 +15,7 @@ step) to a run: the report gives the steps per write for which that is 5%,
 and the share at the tutorial's write interval.  Writes
 tests/results/bed-analysis-cost.json.
 
-    python3 tests/bedAnalysis/bench_cost.py
+    python3 tests/benchmarks/bed_analysis_cost.py
 """
 import os
 import re

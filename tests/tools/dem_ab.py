@@ -7,7 +7,7 @@ interleaved, pinned to core 0 (1 rank) or under mpirun (2 ranks), and the minimu
 repetitions of each part of the `DEM timing` report is printed, in ns per particle-substep:
 on a shared machine the minimum is the steadiest figure of a code's own cost.
 
-    python3 tests/benchmarks/dem_ab.py --case tests/work/benchmarks/dem-vs-liggghts-10000/demFoam-np1 \\
+    python3 tests/tools/dem_ab.py --case tests/work/benchmarks/dem-vs-liggghts-10000/demFoam-np1 \\
         --reps 5 old=/tmp/ab/old new=/tmp/ab/new
 """
 import argparse

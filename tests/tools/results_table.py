@@ -134,7 +134,7 @@ def main():
                  f["added at the tutorial's write interval (50 steps), " + key]["value"],
                  f["steps per write for 5%, " + key]["value"], d["date"][:10]))
 
-    print("\nMachine: %d cores. Regenerate with `python3 tests/benchmarks/results_table.py`."
+    print("\nMachine: %d cores. Regenerate with `python3 tests/tools/results_table.py`."
           % os.cpu_count())
     validation_table()
 

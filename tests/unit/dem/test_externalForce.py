@@ -1,7 +1,7 @@
 """The external force and torque (the hydrodynamic coupling's path), held
 constant over the substeps of each step.
 
-A test driver (tests/dem/demExternalForceTest, built here with wmake) sets
+A test driver (tests/unit/dem/demExternalForceTest, built here with wmake) sets
 through demCloud::externalForce() and externalTorque() the force (k + 1) F
 and the torque (k + 1) T on the particle of id k before every step.
 

@@ -6,7 +6,7 @@ Poiseuille): u(y) = 3 Ub/(2 H^2) y (2H - y), driving gradient 3 nu Ub/H^2.
 Checks: L2 error below 0.5% at 16 cells across H, observed order 1.8-2.2 over
 8/16/32 cells, the driving gradient within 0.5% at 16 cells, and the L2
 error with explicit viscous terms (closed channel, 16 cells).  Serial runs
-only: tests/solver/test_parallel.py covers decomposed runs.
+only: tests/solvers/ibmDemFoam/test_parallel.py covers decomposed runs.
 """
 import os
 

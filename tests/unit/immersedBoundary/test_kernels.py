@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The delta kernels and the interpolation/spreading pair against exact values
-(tests/immersedBoundary/ibmKernelTest prints them):
+(tests/unit/immersedBoundary/ibmKernelTest prints them):
 
 - each kernel's discrete moments over 1000 positions: sum phi = 1, sum r phi = 0,
   sum phi^2 = 1/2 (roma3) and 3/8 (peskin4), peskin4's even and odd sums 1/2,

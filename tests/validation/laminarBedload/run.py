@@ -4,7 +4,7 @@ sheared by laminar closed-channel flow, the mean particle flow rate against
 the fit of Kidanemariam & Uhlmann (2014, IJMF): <q_p>/q_v = 1.66 Theta^3.08,
 q_v = Ga^2 nu.
 
-Per point: the bed settled by DEM only (tests/immersedBoundary/ibmcase.py
+Per point: the bed settled by DEM only (tests/testlib/ibmcase.py
 fixed_bed_case), its layer on the wall held fixed, the laminar profile over
 the bed held fixed (mode fixedBed) for --spinup, then released (mode
 coupled) for --time; the bed analysis function objects record q_p and the

@@ -8,8 +8,8 @@ for its 11.5 D of fluid), explicit viscous terms at maxCo 0.5, run to
 40 H/u_b.  Per case: v_rms (flowStatistics history: the wall-normal rms
 about the plane means, averaged over the height) at t = 5 ... 40, its
 minimum over t > 20, in u_tau of the initial law of the wall; a case is
-called turbulent when that minimum is above 0.2 u_tau (tests/channel/
-test_turbulence's floor: developed turbulence has about 0.6).
+called turbulent when that minimum is above 0.2 u_tau (tests/unit/
+flowStatistics/test_turbulence's floor: developed turbulence has about 0.6).
 
     python3 tests/validation/spinUpTrigger/run.py [NAME ...]
 
@@ -77,7 +77,7 @@ def main():
         "what": "open channel without a bed, depth H, free-slip top, constant flow rate, "
                 "H/29 cells, explicit, maxCo 0.5, to 40 H/u_b from setTurbulentChannelFlow; "
                 "TO1-reduced's fluid: H = 11.5 D, box 32 x 12.8 D = 2.79 x 1.115 H, Re 2018",
-        "reference": "criterion of tests/channel/test_turbulence: v_rms above 0.2 u_tau "
+        "reference": "criterion of tests/unit/flowStatistics/test_turbulence: v_rms above 0.2 u_tau "
                      "(developed channel turbulence about 0.6 u_tau, Moser, Kim & Mansour 1999)",
         "command": "python3 tests/validation/spinUpTrigger/run.py",
         "machine": benchutil.machine(load),

@@ -4,7 +4,7 @@ Application
 
 Description
     Test driver of the external force and torque of demCloud, the path the
-    hydrodynamic coupling will use (tests/dem/test_externalForce.py builds
+    hydrodynamic coupling will use (tests/unit/dem/test_externalForce.py builds
     and runs it).  Before every step it sets, through
     demCloud::externalForce() and externalTorque(), the force (k + 1) F and
     the torque (k + 1) T on the particle of id k (so that a value reaching

@@ -3,7 +3,7 @@ Application
     ibmKernelTest
 
 Description
-    Test of the immersed-boundary kernels (tests/immersedBoundary): prints
+    Test of the immersed-boundary kernels (tests/unit/immersedBoundary): prints
     the discrete moments of each delta kernel over many positions, and on
     the case's spheres (constant/particlesProperties,
     constant/immersedBoundaryProperties) the adjointness of interpolation
