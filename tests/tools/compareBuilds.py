@@ -128,7 +128,9 @@ def compare(a, b):
 
 
 def main():
-    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    valued = {"--cases", "--work", "--base-work"}
+    args = [a for i, a in enumerate(sys.argv[1:], 1)
+            if not a.startswith("--") and sys.argv[i - 1] not in valued]
     if len(args) != 2:
         sys.exit(__doc__)
     base, new = (os.path.abspath(p) for p in args)
