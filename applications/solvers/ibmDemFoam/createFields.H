@@ -73,7 +73,7 @@ volVectorField Rold
 
 // Before the driving force, which starts its output file: bad input here
 // stops the run with nothing written
-#include "createImmersedBoundary.H"
+#include "createCoupling.H"
 
 autoPtr<drivingForce> driving(drivingForce::New(mesh));
 
@@ -84,28 +84,3 @@ volVectorField fIbm
     mesh,
     dimensionedVector(dimAcceleration, Zero)
 );
-
-// Wall-clock time of the parts of a step, reported at the end
-const wordList sectionNames
-({
-    "explicit terms", "momentum solve", "flux and divergence",
-    "Poisson solve", "corrections", "immersed-boundary forcing",
-    "particle equations", "DEM", "time-step control and output"
-});
-scalarList sectionTime(sectionNames.size(), Zero);
-// The parts the mode solves, for the report
-boolList sectionSolved(sectionNames.size(), coupling.fluid());
-sectionSolved[5] = forcing;
-sectionSolved[6] = immersed;
-sectionSolved[7] = coupling.particles();
-sectionSolved[8] = coupling.fluid();
-clockTime sectionClock;
-auto section = [&](const label i)
-{
-    sectionTime[i] += sectionClock.timeIncrement();
-};
-
-// Wall-clock bookkeeping of the progress line
-clockTime progressClock;
-scalar progressSimTime = runTime.value();
-label progressStep = 0;

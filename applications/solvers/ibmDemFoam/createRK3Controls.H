@@ -34,9 +34,24 @@ const bool cartesianOperators =
  == stageOperatorsType::cartesian;
 
 autoPtr<cartesianStage> cartesianOps;
+// The explicit terms of a stage with the generic operators (cartesianStage
+// holds its own)
+autoPtr<volVectorField> explicitTermsPtr;
 if (cartesianOperators)
 {
     cartesianOps.reset(new cartesianStage(mesh));
+}
+else
+{
+    explicitTermsPtr.reset
+    (
+        new volVectorField
+        (
+            IOobject("explicitTerms", runTime.timeName(), mesh),
+            mesh,
+            dimensionedVector(dimAcceleration, Zero)
+        )
+    );
 }
 
 const cartesianGrid& grid = cartesianGrid::New(mesh);

@@ -11,19 +11,22 @@ Description
     by the fvSolution 'p' solver).  Periodic in x and z, walls or free slip
     in y, driven by a drivingForce (constant flow rate or pressure gradient).
 
-    The stage operations are OpenFOAM's generic fvm/fvc operators
-    (UEqn.H, pEqn.H), or, with 'operators cartesian', the same equations on
-    the grid's (i,j,k) structure with direct FFT Helmholtz and Poisson
-    solves (UEqnCartesian.H, pEqnCartesian.H; src/fluid/cartesianStage):
-    the same results to round-off, several times faster.
-
-    Immersed-boundary forcing enters each stage between the explicit
-    predictor and the momentum step (forcing.H).  Free spheres move at
-    every stage after its projection (moveStageParticles.H: the particle
-    equations with the fluid inside them, the DEM substeps of the stage);
-    spheres with given motion once per step (moveParticles.H).
-    constant/couplingProperties chooses what is solved: fluid, dem,
-    fixedBed or coupled (couplingMode.H).
+    Each stage reads, in the stage loop of main, top to bottom:
+      - explicitTerms.H:  the explicit terms of u^(k-1);
+      - forcing.H:        the explicit predictor u~, the immersed-boundary
+                          and fringe forcing;
+      - momentum.H:       the momentum step;
+      - projection.H:     the pressure projection;
+      - stageParticles.H: free spheres, their particle equation and the
+                          DEM substeps of the stage (particleCoupling).
+    Spheres with given motion move once per step (stepParticles.H).  Each
+    stage part runs OpenFOAM's generic fvm/fvc operators, or, with
+    'operators cartesian', the same equations on the grid's (i,j,k)
+    structure with direct FFT Helmholtz and Poisson solves
+    (src/fluid/cartesianStage): the same results to round-off, several
+    times faster.  constant/couplingProperties chooses what is solved:
+    fluid, dem, fixedBed or coupled (couplingMode.H).  The log ends with
+    the wall time of each part of a step.
 
 Usage
     \verbatim
@@ -72,8 +75,10 @@ Usage
 #include "cartesianStage.H"
 #include "checkedInput.H"
 #include "clockTime.H"
+#include "partTimers.H"
 #include "platformTuning.H"
 #include "immersedBoundary.H"
+#include "particleCoupling.H"
 #include "couplingMode.H"
 #include "fringeRegion.H"
 
@@ -98,6 +103,7 @@ int main(int argc, char *argv[])
     #include "createMesh.H"
     #include "createRK3Controls.H"
     #include "createFields.H"
+    #include "createTimers.H"
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -110,46 +116,23 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
+        #include "timeOutsideStages.H"
+
         for (label stage = 0; stage < nFluidStages; ++stage)
         {
-            if (cartesianOperators)
-            {
-                #include "UEqnCartesian.H"
-                #include "pEqnCartesian.H"
-            }
-            else
-            {
-                #include "UEqn.H"
-                #include "pEqn.H"
-            }
-            #include "moveStageParticles.H"
+            #include "explicitTerms.H"
+            #include "forcing.H"
+            #include "momentum.H"
+            #include "projection.H"
+            #include "stageParticles.H"
         }
 
-        #include "moveParticles.H"
-
-        if (coupling.fluid())
-        {
-            driving->write(U);
-        }
-
-        runTime.write();
-        #include "writeParticles.H"
-
-        runTime.printExecutionTime(Info);
-
+        #include "stepParticles.H"
+        #include "write.H"
         #include "reportProgress.H"
-        section(8);
     }
 
     #include "reportTiming.H"
-    if (immersed)
-    {
-        ibm.writeTiming(Info);
-    }
-    if (particles.valid())
-    {
-        particles->writeTiming(Info);
-    }
 
     Info<< "End\n" << endl;
 

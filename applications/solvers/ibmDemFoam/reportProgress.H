@@ -20,3 +20,6 @@ if
 
     progressSimTime = runTime.value();
 }
+
+// The step's output and this line end the step
+timers.stop(stepControlAndOutputTime);

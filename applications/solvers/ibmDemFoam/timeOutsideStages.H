@@ -1,12 +1,13 @@
-// Time from the end of the last step to the first stage of this one (time
-// step control): counted with the time after the stages (output, writes),
-// so that the sections add up to the time loop; the first step starts the
-// clock (start-up is not a step)
-if (progressStep == 0)
+// Time from the end of the last step to the start of this one's stages
+// (time step control): counted with the time after the stages (output,
+// writes), so that the parts add up to the time loop; the first step starts
+// the clock (start-up is not a step), and mode dem, without fluid stages,
+// counts it with none
+if (progressStep == 0 || !coupling.fluid())
 {
-    sectionClock.timeIncrement();
+    timers.skip();
 }
 else
 {
-    section(8);
+    timers.stop(stepControlAndOutputTime);
 }

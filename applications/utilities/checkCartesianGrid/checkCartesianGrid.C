@@ -17,6 +17,7 @@ Usage
 
 #include "fvCFD.H"
 #include "cartesianGrid.H"
+#include "processorBoxes.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -28,15 +29,17 @@ int main(int argc, char *argv[])
     #include "createMesh.H"
 
     const cartesianGrid& grid = cartesianGrid::New(mesh);
+    const processorBoxes& boxes = processorBoxes::New(mesh);
 
     grid.writeInfo(Info);
+    boxes.writeInfo(Info);
 
     const cartesianGrid::box& b = grid.localBox();
     Pout<< "box start " << b.start << " size " << b.size
         << " neighbours";
     for (direction d = 0; d < 3; ++d)
     {
-        Pout<< ' ' << grid.neighbour(d, 0) << ' ' << grid.neighbour(d, 1);
+        Pout<< ' ' << boxes.neighbour(d, 0) << ' ' << boxes.neighbour(d, 1);
     }
     Pout<< endl;
 

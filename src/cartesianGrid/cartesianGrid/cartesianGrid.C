@@ -232,65 +232,7 @@ void Foam::cartesianGrid::indexCells(const fvMesh& mesh)
         cellAt_[n] = celli;
     }
 
-    List<labelVector> starts(Pstream::nProcs()), sizes(Pstream::nProcs());
-    starts[Pstream::myProcNo()] = local.start;
-    sizes[Pstream::myProcNo()] = local.size;
-    Pstream::gatherList(starts);
-    Pstream::scatterList(starts);
-    Pstream::gatherList(sizes);
-    Pstream::scatterList(sizes);
-
-    procBoxes_.setSize(Pstream::nProcs());
-    forAll(procBoxes_, proci)
-    {
-        procBoxes_[proci].start = starts[proci];
-        procBoxes_[proci].size = sizes[proci];
-    }
-}
-
-
-void Foam::cartesianGrid::findNeighbours()
-{
-    const box& me = localBox();
-
-    for (direction d = 0; d < 3; ++d)
-    {
-        for (label side = 0; side < 2; ++side)
-        {
-            label layer = side ? me.start[d] + me.size[d] : me.start[d] - 1;
-            label& nbr = neighbours_[d][side];
-            nbr = noNeighbour;
-
-            if (empty_[d] || ((layer < 0 || layer >= nCells_[d]) && !periodic_[d]))
-            {
-                continue;
-            }
-            layer = (layer + nCells_[d]) % nCells_[d];
-
-            // Boxes that touch this face of my box
-            forAll(procBoxes_, proci)
-            {
-                const box& b = procBoxes_[proci];
-                bool touches =
-                    b.start[d] <= layer && layer < b.start[d] + b.size[d];
-                bool aligned = true;
-                for (direction e = 0; e < 3; ++e)
-                {
-                    if (e == d) continue;
-                    touches = touches
-                     && b.start[e] < me.start[e] + me.size[e]
-                     && me.start[e] < b.start[e] + b.size[e];
-                    aligned = aligned
-                     && b.start[e] == me.start[e] && b.size[e] == me.size[e];
-                }
-                if (touches)
-                {
-                    nbr = (nbr == noNeighbour && aligned)
-                        ? proci : severalNeighbours;
-                }
-            }
-        }
-    }
+    localBox_ = local;
 }
 
 
@@ -303,7 +245,6 @@ Foam::cartesianGrid::cartesianGrid(const fvMesh& mesh)
     findLattice(mesh);
     findPeriodicity(mesh);
     indexCells(mesh);
-    findNeighbours();
 
     if (debug)
     {
@@ -323,8 +264,7 @@ void Foam::cartesianGrid::writeInfo(Ostream& os) const
         << "    nCells    " << nCells_ << nl
         << "    periodic  " << periodic_ << nl
         << "    empty     " << empty_ << nl
-        << "    box       start " << b.start << " size " << b.size << nl
-        << "    neighbours " << neighbours_ << endl;
+        << "    box       start " << b.start << " size " << b.size << endl;
 }
 
 

@@ -5,9 +5,9 @@ Class
 Description
     The uniform Cartesian structure of an fvMesh: global origin, spacing and
     cell counts, periodic (cyclic) and empty (2D) directions, this
-    processor's box of cells in global (i,j,k), the neighbour processor in
-    each direction, and O(1) maps between global (i,j,k) and local cell
-    labels.
+    processor's box of cells in global (i,j,k), and O(1) maps between global
+    (i,j,k) and local cell labels.  The boxes of all processors and their
+    neighbours are the parallel layer's (processorBoxes, src/parallel).
 
     Construction verifies that the mesh (serial, or one processor's part
     after decomposePar) is a uniform grid of axis-aligned hexahedra and that
@@ -65,13 +65,6 @@ public:
         labelVector size;
     };
 
-    //- Marks a missing neighbour (a wall or an empty direction)
-    static const label noNeighbour = -1;
-
-    //- Marks a face not shared with exactly one box of the same extent
-    //  (several processors, or one whose box is not aligned with this one)
-    static const label severalNeighbours = -2;
-
 
 private:
 
@@ -92,11 +85,8 @@ private:
         //- Directions with empty patches (one cell thick, 2D case)
         FixedList<bool, 3> empty_;
 
-        //- Every processor's box (one entry in serial)
-        List<box> procBoxes_;
-
-        //- Neighbour processor below (0) and above (1) in each direction
-        FixedList<FixedList<label, 2>, 3> neighbours_;
+        //- This processor's box
+        box localBox_;
 
         //- Local cell label at each local linear index (i fastest)
         labelList cellAt_;
@@ -115,9 +105,6 @@ private:
 
         //- Index the cells and check that they form a box
         void indexCells(const fvMesh& mesh);
-
-        //- Find the neighbour processor in each direction
-        void findNeighbours();
 
         //- Stop on all processors if any one failed a check
         static void check(bool ok, const std::string& what);
@@ -159,12 +146,6 @@ public:
         // This processor
 
             inline const box& localBox() const;
-            inline const List<box>& procBoxes() const;
-
-            //- Neighbour processor in direction d: side 0 below, 1 above.
-            //  The processor itself when it closes a periodic direction
-            //  alone; noNeighbour at walls and in empty directions.
-            inline label neighbour(direction d, label side) const;
 
             //- Is global (i,j,k) one of this processor's cells?
             inline bool isLocal(const labelVector& ijk) const;

@@ -57,24 +57,7 @@ inline Foam::labelVector Foam::cartesianGrid::wrap(const labelVector& ijk) const
 
 inline const Foam::cartesianGrid::box& Foam::cartesianGrid::localBox() const
 {
-    return procBoxes_[Pstream::myProcNo()];
-}
-
-
-inline const Foam::List<Foam::cartesianGrid::box>&
-Foam::cartesianGrid::procBoxes() const
-{
-    return procBoxes_;
-}
-
-
-inline Foam::label Foam::cartesianGrid::neighbour
-(
-    const direction d,
-    const label side
-) const
-{
-    return neighbours_[d][side];
+    return localBox_;
 }
 
 

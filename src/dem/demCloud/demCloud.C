@@ -286,7 +286,7 @@ Foam::labelVector Foam::demCloud::cellIjk(const point& p) const
 Foam::label Foam::demCloud::ownerOf(const point& p) const
 {
     const labelVector ijk(cellIjk(p));
-    const List<cartesianGrid::box>& boxes = grid_.procBoxes();
+    const List<cartesianGrid::box>& boxes = exchange_.procBoxes().boxes();
     forAll(boxes, proci)
     {
         bool inside = true;

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "poissonFFT.H"
+#include "processorBoxes.H"
 #include "checkedInput.H"
 #include "OSspecific.H"
 #include "UPstream.H"
@@ -106,7 +107,7 @@ void Foam::poissonFFT::indexBoxesSlabs()
 {
     const label me = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
-    const List<cartesianGrid::box>& boxes = grid_.procBoxes();
+    const List<cartesianGrid::box>& boxes = processorBoxes::New(grid_.mesh()).boxes();
 
     // The part of box owner p's box in slab owner q's planes
     auto cut = [&](label p, label q, label& jlo, label& jhi)

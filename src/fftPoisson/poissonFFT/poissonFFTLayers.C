@@ -14,6 +14,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "poissonFFT.H"
+#include "processorBoxes.H"
 #include "UPstream.H"
 #include <algorithm>
 #include <numeric>
@@ -37,7 +38,7 @@ bool Foam::poissonFFT::layerSplit() const
     {
         return false;
     }
-    const List<cartesianGrid::box>& boxes = grid_.procBoxes();
+    const List<cartesianGrid::box>& boxes = processorBoxes::New(grid_.mesh()).boxes();
     for (const cartesianGrid::box& b : boxes)
     {
         if (b.size.x() != Nx_ || b.size.z() != Nz_ || b.size.y() < 1)
@@ -69,7 +70,7 @@ bool Foam::poissonFFT::layerSplit() const
 void Foam::poissonFFT::setChain(const labelList& members)
 {
     // members: the processors of layerComm_, in its rank order
-    const List<cartesianGrid::box>& boxes = grid_.procBoxes();
+    const List<cartesianGrid::box>& boxes = processorBoxes::New(grid_.mesh()).boxes();
     layerStart_.setSize(members.size());
     layerSize_.setSize(members.size());
     forAll(members, i)

@@ -8,6 +8,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "poissonFFT.H"
+#include "processorBoxes.H"
 #include "UPstream.H"
 #include <algorithm>
 
@@ -50,7 +51,7 @@ Foam::label Foam::poissonFFT::pencilDirection() const
     // The boxes are known on every processor: the same answer everywhere.
     // One periodic direction r complete in every box, the other (a) split;
     // y split too (walls only) in equal groups of boxes sharing their planes
-    const List<cartesianGrid::box>& boxes = grid_.procBoxes();
+    const List<cartesianGrid::box>& boxes = processorBoxes::New(grid_.mesh()).boxes();
     bool xWhole = true, zWhole = true, ySplit = false;
     for (const cartesianGrid::box& b : boxes)
     {
@@ -111,7 +112,7 @@ void Foam::poissonFFT::setPencils()
     const direction a = pencilDir_;
     const direction r = a == vector::X ? vector::Z : vector::X;
     const labelVector& n = grid_.nCells();
-    const List<cartesianGrid::box>& boxes = grid_.procBoxes();
+    const List<cartesianGrid::box>& boxes = processorBoxes::New(grid_.mesh()).boxes();
     const cartesianGrid::box& myBox = boxes[me];
     Na_ = n[a];
     Nr_ = n[r];

@@ -2,7 +2,6 @@
 #include "checkedInput.H"
 #include "lowStorageRK3.H"
 #include "clockTime.H"
-#include "IOmanip.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -11,40 +10,22 @@ namespace Foam
     defineTypeNameAndDebug(immersedBoundary, 0);
 }
 
-const Foam::scalar Foam::immersedBoundary::minDensityRatio = 0.3;
-const Foam::scalar Foam::immersedBoundary::minRigidRatio = 1.2;
-
-namespace
-{
-    //- The treatments of the fluid inside free spheres
-    const Foam::Enum<int> innerFluidNames({{0, "integral"}, {1, "rigid"}});
-}
-
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::immersedBoundary::readDict()
+void Foam::immersedBoundary::readDict(const wordList& otherKeywords)
 {
-    checkedInput::checkKeywords
-    (
-        dict_,
-        {
-            "active", "cloud", "kernel", "nPasses", "retraction",
-            "volumeSamples", "virtualMass", "innerFluid"
-        }
-    );
+    wordList keywords
+    ({
+        "active", "cloud", "kernel", "nPasses", "retraction"
+    });
+    keywords.append(otherKeywords);
+    checkedInput::checkKeywords(dict_, keywords);
     active_ = checkedInput::getSwitch(dict_, "active");
     cloudName_ = dict_.getOrDefault<word>("cloud", "particles");
     kernel_ = deltaKernel::New(dict_);
     nPasses_ = checkedInput::getOrDefault<label>(dict_, "nPasses", 2, 1, 20);
     retraction_ =
         checkedInput::getOrDefault<scalar>(dict_, "retraction", 0.3, 0, 0.5);
-    volumeSamples_ =
-        checkedInput::getOrDefault<label>(dict_, "volumeSamples", 4, 1, 16);
-    virtualMass_ =
-        checkedInput::getOrDefault<scalar>(dict_, "virtualMass", 1, 0, 4);
-    rigidInner_ =
-        dict_.found("innerFluid", keyType::LITERAL)
-     && checkedInput::getEnum(dict_, "innerFluid", innerFluidNames) == 1;
 }
 
 
@@ -100,50 +81,14 @@ void Foam::immersedBoundary::supportRange
 }
 
 
-bool Foam::immersedBoundary::meets
-(
-    const labelVector& lo,
-    const labelVector& hi,
-    const cartesianGrid::box& bx
-) const
-{
-    for (direction d = 0; d < 3; ++d)
-    {
-        const label n = grid_.nCells()[d];
-        const label a = bx.start[d], b = bx.start[d] + bx.size[d] - 1;
-        bool any = false;
-        if (grid_.periodic(d))
-        {
-            if (hi[d] - lo[d] + 1 >= n)
-            {
-                continue;
-            }
-            for (label shift = -n; shift <= n; shift += n)
-            {
-                any = any || (lo[d] + shift <= b && hi[d] + shift >= a);
-            }
-        }
-        else
-        {
-            any = lo[d] <= b && hi[d] >= a;
-        }
-        if (!any)
-        {
-            return false;
-        }
-    }
-    return true;
-}
-
-
 void Foam::immersedBoundary::setProcs(body& b) const
 {
     labelVector lo, hi;
     supportRange(b, lo, hi);
     DynamicList<label> procs;
-    forAll(grid_.procBoxes(), proci)
+    forAll(procBoxes_.boxes(), proci)
     {
-        if (proci == b.owner || meets(lo, hi, grid_.procBoxes()[proci]))
+        if (proci == b.owner || procBoxes_.meets(lo, hi, proci))
         {
             procs.append(proci);
         }
@@ -155,10 +100,15 @@ void Foam::immersedBoundary::setProcs(body& b) const
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::immersedBoundary::immersedBoundary(const fvMesh& mesh)
+Foam::immersedBoundary::immersedBoundary
+(
+    const fvMesh& mesh,
+    const wordList& otherKeywords
+)
 :
     mesh_(mesh),
     grid_(cartesianGrid::New(mesh)),
+    procBoxes_(processorBoxes::New(mesh)),
     dict_
     (
         IOobject
@@ -174,9 +124,6 @@ Foam::immersedBoundary::immersedBoundary(const fvMesh& mesh)
     cloudName_("particles"),
     nPasses_(0),
     retraction_(0),
-    volumeSamples_(4),
-    virtualMass_(1),
-    rigidInner_(false),
     perStage_(false),
     h_(grid_.spacing().x()),
     rCellVolume_(1/cmptProduct(grid_.spacing())),
@@ -197,7 +144,7 @@ Foam::immersedBoundary::immersedBoundary(const fvMesh& mesh)
     {
         return;
     }
-    readDict();
+    readDict(otherKeywords);
     if (!active_)
     {
         return;
@@ -243,65 +190,14 @@ Foam::immersedBoundary::immersedBoundary(const fvMesh& mesh)
 void Foam::immersedBoundary::attach(const demCloud& cloud)
 {
     label nFree = 0;
-    scalar dMin = GREAT;
     if (!cloud.holdAll() && !cloud.prescribed())
     {
         forAll(cloud.fixed(), i)
         {
             nFree += !cloud.fixed()[i];
-            dMin = cloud.fixed()[i] ? dMin : min(dMin, cloud.d()[i]);
         }
     }
-    reduce(nFree, sumOp<label>());
-    reduce(dMin, minOp<scalar>());
-    perStage_ = nFree > 0;
-    if (!perStage_)
-    {
-        return;
-    }
-    const scalar ratio = cloud.rhoP()/max(cloud.rhoF(), VSMALL);
-    if (rigidInner_ && ratio < minRigidRatio)
-    {
-        FatalErrorInFunction
-            << setprecision(6) << "The density ratio rhoP/rhoF = " << ratio
-            << " of the free particles of cloud " << cloud.name()
-            << " (keywords rhoP and rhoF in constant/" << cloud.name()
-            << "Properties) is below " << minRigidRatio << ", the lowest"
-            << " at which 'innerFluid rigid' (" << dict_.name() << ") is"
-            << " stable: use innerFluid integral" << exit(FatalError);
-    }
-    if (ratio < minDensityRatio)
-    {
-        FatalErrorInFunction
-            << setprecision(6) << "The density ratio rhoP/rhoF = " << ratio
-            << " of the "
-            << nFree << " free particles of cloud " << cloud.name()
-            << " (keywords rhoP and rhoF in constant/" << cloud.name()
-            << "Properties) is below " << minDensityRatio << ", the lowest"
-            << " at which the coupling is stable" << exit(FatalError);
-    }
-    // Measured (tutorials/ibmDemFoam/TO1/README.md): a released bed at
-    // D/h 5 diverges with virtual mass 1, not with 2 or 3; at D/h 10 1 holds
-    if (!rigidInner_ && dMin/h_ < 8 && virtualMass_ < 2)
-    {
-        WarningInFunction
-            << "Free spheres of " << dMin/h_ << " cells per diameter with "
-            << "virtualMass " << virtualMass_ << " (" << dict_.name()
-            << "): in a dense bed below 8 cells per diameter the coupling "
-            << "can diverge; virtualMass 2-3 kept such a bed stable" << endl;
-    }
-    Info<< "Immersed boundaries: " << nFree << " free spheres (density"
-        << " ratio " << ratio << ") move at every stage, the fluid inside"
-        << " them ";
-    if (rigidInner_)
-    {
-        Info<< "moving with them (innerFluid rigid)" << nl << endl;
-    }
-    else
-    {
-        Info<< "sampled at " << volumeSamples_ << "^2 chords per cell,"
-            << " virtual mass " << virtualMass_ << nl << endl;
-    }
+    perStage_ = returnReduce(nFree, sumOp<label>()) > 0;
 }
 
 
@@ -379,127 +275,12 @@ void Foam::immersedBoundary::beginStep(demCloud& cloud, const scalar dt)
 }
 
 
-void Foam::immersedBoundary::beginStage
-(
-    demCloud& cloud,
-    const vectorField& u,
-    const label stage,
-    const scalar dt
-)
+void Foam::immersedBoundary::beginStage(demCloud& cloud, const scalar dt)
 {
     clockTime clock;
-    if (stage == 0)
-    {
-        cloud.clearExternalImpulse();
-    }
     dt_ = dt;
     takeBodies(cloud);
-    wallTime_[0] += clock.timeIncrement();
-    if (!rigidInner_ && !innerFromLastStage(stage))
-    {
-        findInnerCells(0);
-        innerMoments(u, innerP0_, innerL0_);
-    }
-    innerEnd_.clear();
-    wallTime_[3] += clock.timeIncrement();
-}
-
-
-bool Foam::immersedBoundary::innerFromLastStage(const label stage)
-{
-    // Within a step the last stage's end, over the volume the sphere was
-    // predicted to take, is this stage's start: the stages' integrals then
-    // add up to the step's.  A body new here had none of that volume in
-    // this processor's cells (it lies within the kernels' reach of the
-    // last stage): zero, as the sum over the processors needs.  Each step
-    // starts afresh, as a restart does
-    if (stage == 0)
-    {
-        return false;
-    }
-    innerP0_.setSize(bodies_.size());
-    innerL0_.setSize(bodies_.size());
-    forAll(bodies_, bi)
-    {
-        const auto iter = innerEnd_.cfind(bodies_[bi].id);
-        innerP0_[bi] = iter.found() ? iter().first() : Zero;
-        innerL0_[bi] = iter.found() ? iter().second() : Zero;
-    }
-    return true;
-}
-
-
-void Foam::immersedBoundary::endStage
-(
-    demCloud& cloud,
-    const vectorField& u,
-    const label stage,
-    const scalar dt
-)
-{
-    clockTime clock;
-    List<vector> P(bodies_.size(), Zero), L(bodies_.size(), Zero);
-    const scalar dtk = 2*lowStorageRK3::alpha[stage]*dt;
-    if (!rigidInner_)
-    {
-        // d/dt of the integral over the moving volume: at the stage's end
-        // over the body advanced by U dt_k.  Over the cells of its start
-        // (a fixed volume) the surface's flux u (U.n) is lost: a sphere
-        // carried at 4 u_g by a stream then settled 50% too slowly
-        findInnerCells(dtk);
-        innerMoments(u, P, L);
-        forAll(P, bi)
-        {
-            innerEnd_.set(bodies_[bi].id, Pair<vector>(P[bi], L[bi]));
-            P[bi] -= innerP0_[bi];
-            L[bi] -= innerL0_[bi];
-        }
-        sumShared(P, L);
-    }
-    // The stage's impulse J = rhoF (-dt sum F dV + d(int u)) with the
-    // virtual mass C: (M) Du = J + C Du_old + (W + contacts) with
-    // M = m_p + C (- m_f with the rigid inner fluid).  The DEM applies W and
-    // the contacts to m_p itself, so the cloud gets the impulse
-    // I = (m_p J + m_f m_p Du_old + (C - m_f) I_old)/M, with the last
-    // stage's W + contacts = m_p Du_old - I_old: a bed at rest then carries
-    // its whole weight on its contacts (with W alone in the balance the
-    // fluid held C/M of it: 55% at C_v 3, rhoP/rhoF 2.5)
-    const scalar rhoF = cloud.rhoF();
-    const scalar dtkOld =
-        stage > 0
-      ? 2*lowStorageRK3::alpha[stage - 1]*dt
-      : 2*lowStorageRK3::alpha[2]*mesh_.time().deltaT0Value();
-    const scalar massRatio = virtualMass_*rhoF/cloud.rhoP();
-    vectorField& fExt = cloud.externalForce();
-    vectorField& tExt = cloud.externalTorque();
-    forAll(bodies_, bi)
-    {
-        const body& b = bodies_[bi];
-        const label i = b.local;
-        if (i < 0 || !b.free)
-        {
-            continue;
-        }
-        const vector J(rhoF*(dt*force_[i] + P[bi]));
-        const vector H(rhoF*(dt*torque_[i] + L[bi]));
-        const scalar m = cloud.mass(i), I = cloud.inertia(i);
-        const scalar C = massRatio*m, Cr = massRatio*I;
-        const scalar mf = rigidInner_ ? rhoF/cloud.rhoP()*m : 0;
-        const scalar If = rigidInner_ ? rhoF/cloud.rhoP()*I : 0;
-        const vector dU(cloud.U()[i] - cloud.Uold()[i]);
-        const vector dOmega(cloud.omega()[i] - cloud.omegaOld()[i]);
-        const vector impulse
-        (
-            (m*J + mf*m*dU + (C - mf)*dtkOld*fExt[i])/(m + C - mf)
-        );
-        const vector angularImpulse
-        (
-            (I*H + If*I*dOmega + (Cr - If)*dtkOld*tExt[i])/(I + Cr - If)
-        );
-        fExt[i] = impulse/dtk;
-        tExt[i] = angularImpulse/dtk;
-    }
-    wallTime_[3] += clock.elapsedTime();
+    wallTime_[0] += clock.elapsedTime();
 }
 
 
@@ -580,14 +361,6 @@ void Foam::immersedBoundary::correct
         residual();
         wallTime_[1] += clock.timeIncrement();
     }
-}
-
-
-void Foam::immersedBoundary::endStep(demCloud& cloud) const
-{
-    const scalar rhoF = cloud.rhoF();
-    cloud.externalForce() = rhoF*force_;
-    cloud.externalTorque() = rhoF*torque_;
 }
 
 

@@ -14,8 +14,8 @@ Description
     (deltaKernel: roma3, peskin4), adds dF = (U_d - U~)/dt to the markers'
     forces with U_d = u_c + omega_c x (X - x_c), spreads dF back to the
     cells and updates u~ += dt df (as the interpolation of u~ plus dt that
-    of f: the field u~ itself is not changed).  The forcing f of all passes goes into
-    the momentum step.  The same weights serve interpolation and spreading
+    of f: the field u~ itself is not changed).  The forcing f of all
+    passes goes into the momentum step.  The same weights serve interpolation and spreading
     (exact adjoints); kernel cells outside the domain (beyond a wall) are
     left out of both.
 
@@ -25,55 +25,15 @@ Description
 
     Spheres with given motion (held fixed: holdAll or the fixed flag, or
     moving with the cloud's prescribedMotion) take their markers once per
-    step, at each stage's end time (x_c + u_c tau_k); endStep() hands the
-    step's force and torque to the cloud, which moves the spheres once.
+    step, at each stage's end time (x_c + u_c tau_k); the step's force and
+    torque go to the cloud (particleCoupling::endStep), which moves the
+    spheres once.
 
-    Free spheres (Uhlmann 2005; Kempe & Froehlich 2012, Breugem 2012) move
-    at every stage k: beginStage() takes them where the last stage left
-    them, correct() forces the fluid towards their velocity, and after the
-    stage's projection endStage() adds to the marker force the rate of
-    change of the fluid momentum inside each sphere,
-        J = rhoF [-dt sum_l F_l dV_l + (int_V(k) u^k - int_V(k-1) u^(k-1)) dV]
-    (and the same for the angular momentum about the centre), with the
-    integrals over the moving volume: V(k) is the sphere advanced by
-    u_c dt_k (over the start's cells at both ends the flux of the diffuse
-    surface's fluid through the moving volume was lost: a sphere carried
-    at 4 u_g across a grid of D/dx 5 settled 50% slower); within a step a
-    stage starts from the last one's end.  Each covers the cells of the
-    sphere there, each weighted by its solid
-    volume fraction (the sphere's exact chords along x through volumeSamples^2
-    rows per cell in y and z; at the default 4 the fractions of a sphere of
-    D = 8 h sum to its volume within 0.2%, at 8 within 0.02%).
-    The fluid the forcing drags along outside the sphere (its kernels
-    reach ~1.2 h beyond the surface) acts like an added mass m_a that the
-    explicit coupling sees one stage late: the stage's velocity change is
-    multiplied by -m_a/m_p, which is unstable for light spheres (m_p < m_a;
-    at D/dx = 8 about rhoP/rhoF < 0.8).  The virtual mass of Schwarz, Kempe
-    & Froehlich (2015) adds C = C_v rhoF V to both sides of the particle
-    equation, the right side with the velocity change of the last stage
-    (Du_old): (m_p + C) Du = J + C Du_old + W dt_k, so that the factor
-    becomes (C - m_a)/(m_p + C), stable for C > (m_a - m_p)/2; over a step
-    of constant acceleration the lagged term cancels.  The weight and the
-    contacts belong in that balance too, but the DEM applies them to m_p
-    itself while it substeps the stage's dt_k = 2 alpha_k dt (Kidanemariam
-    & Uhlmann 2014).  So the cloud holds the impulse I = (m_p J + C I_old)/
-    (m_p + C) over dt_k, I_old the last stage's (the last stage's weight and
-    contacts, m_p Du_old - I_old, standing in for this stage's): the same
-    factor (C - m_a)/(m_p + C), and a sphere at rest on its contacts feels
-    no force from a fluid at rest (with the weight alone in the balance the
-    fluid held C/(m_p + C) of it).  The same holds for the spin.  The
-    cloud writes the force it holds (externalForce, externalTorque) so that
-    a restart continues it.
-
-    innerFluid rigid takes Uhlmann's (2005) approximation instead: the fluid
-    inside moves with the sphere, int_V u = V u_c, which turns the mass on
-    the left into m_p - rhoF V + C (no integrals: cheaper; without the
-    virtual mass it diverged at rhoP/rhoF = 1.5 and D/dx = 8; ratios below
-    1.2 are refused).
-
-    write() writes the step's hydrodynamic force and torque (hydroForce,
-    hydroTorque): for free spheres the mean over the stages of the force the
-    cloud held (its impulse over the step / dt).
+    Free spheres move at every stage: beginStage() takes them where the
+    last stage left them and correct() forces the fluid towards their
+    velocity; their particle equation (the stage's impulse from the marker
+    forces and the fluid inside them, the virtual mass, the hand-over to
+    the DEM) is particleCoupling's (src/coupling).
 
     Parallel: every processor holds the spheres whose kernel support
     reaches its box (the cloud's owned ones plus those sent by their owners
@@ -101,35 +61,28 @@ Usage
     retraction  0.3;        // optional: r_d, markers on the radius
                             // R - r_d h, [0, 0.5]; default 0.3 (0: on
                             // the surface)
-    volumeSamples 4;        // optional: rows per direction (y, z) of a
-                            // cell for the fluid inside free spheres,
-                            // [1, 16]; default 4
-    virtualMass 1;          // optional: C_v of free spheres, [0, 4];
-                            // default 1 (0: none)
-    innerFluid  integral;   // optional: integral (default) or rigid
+    // The particle equation of free spheres reads its keywords from the
+    // same file (particleCoupling.H): volumeSamples, virtualMass,
+    // innerFluid
     \endverbatim
-    In the solver (forcing.H):
+    In the solver (forcing.H; particleCoupling calls beginStage for free
+    spheres):
     \verbatim
-    immersedBoundary ibm(mesh);
+    immersedBoundary ibm(mesh, particleCoupling::keywords);
     ibm.attach(cloud);                       // at the start
     // given motion:
     ibm.beginStep(cloud, dt);                // once per step
     ibm.correct(uTilde, fIbm, stage, dt);    // each stage
-    ibm.endStep(cloud);                      // force and torque to cloud
-    cloud.evolve(dt);
     // free spheres, each stage:
-    ibm.beginStage(cloud, U, stage, dt);     // before the stage's forcing
+    ibm.beginStage(cloud, dt);               // before the stage's forcing
     ibm.correct(uTilde, fIbm, stage, dt);
-    ibm.endStage(cloud, U, stage, dt);       // after its projection
-    cloud.evolve(2*alpha_k*dt);
-    ibm.write(cloud);                        // after cloud.write()
+    ibm.report(Info);                        // each step
     \endverbatim
 
 SourceFiles
     immersedBoundary.C
     immersedBoundaryForcing.C
     immersedBoundaryExchange.C
-    immersedBoundaryInner.C
     immersedBoundaryIO.C
 
 \*---------------------------------------------------------------------------*/
@@ -140,13 +93,12 @@ SourceFiles
 #include "fvMesh.H"
 #include "IOdictionary.H"
 #include "cartesianGrid.H"
+#include "processorBoxes.H"
 #include "deltaKernel.H"
 #include "sphereMarkers.H"
 #include "demCloud.H"
 #include "PtrList.H"
 #include "DynamicField.H"
-#include "Map.H"
-#include "Pair.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -198,6 +150,7 @@ private:
 
         const fvMesh& mesh_;
         const cartesianGrid& grid_;
+        const processorBoxes& procBoxes_;
 
         //- constant/immersedBoundaryProperties (empty if absent)
         IOdictionary dict_;
@@ -207,15 +160,6 @@ private:
         autoPtr<deltaKernel> kernel_;
         label nPasses_;
         scalar retraction_;
-        label volumeSamples_;
-
-        //- Virtual mass of free spheres, in units of the fluid they
-        //  displace (Schwarz, Kempe & Froehlich 2015)
-        scalar virtualMass_;
-
-        //- The fluid inside free spheres moves with them (Uhlmann 2005's
-        //  approximation: no integrals; density ratio >= minRigidRatio)
-        bool rigidInner_;
 
         //- Do the spheres move at every stage (free spheres in the cloud)?
         bool perStage_;
@@ -277,24 +221,6 @@ private:
         vectorField force_;
         vectorField torque_;
 
-        // Fluid inside the free spheres (perStage_)
-
-            //- Per body: its first inner cell (and one past the last)
-            labelList innerStart_;
-            //- The cells a body covers here, their solid volume and its
-            //  centroid relative to the body's centre
-            DynamicList<label> innerCell_;
-            DynamicField<scalar> innerVol_;
-            DynamicField<vector> innerR_;
-            //- Per body, its partial integrals of u and (x - x_c) x u over
-            //  its cells here at the stage's start
-            List<vector> innerP0_;
-            List<vector> innerL0_;
-            //- By body id: those integrals at the last stage's end (over
-            //  the volume advanced by U dt_k), the next stage's start
-            //  within a step
-            Map<Pair<vector>> innerEnd_;
-
         // Diagnostics
 
             scalar residualMax_;
@@ -303,16 +229,15 @@ private:
             //- Wall time of: placement and exchange of spheres,
             //  interpolation and the exchange of partial sums, spreading;
             //  and of the waits for partial sums (part of the second)
-            //  and of the inner integrals and particle forces
-            FixedList<scalar, 4> wallTime_;
+            FixedList<scalar, 3> wallTime_;
             scalar waitTime_;
             scalar markerPasses_;
 
 
     // Private Member Functions
 
-        //- Read and check the dictionary
-        void readDict();
+        //- Read and check the dictionary, which may hold otherKeywords too
+        void readDict(const wordList& otherKeywords);
 
         //- Index of the marker shape of diameter d (made when new)
         label shapeOf(const scalar d);
@@ -323,14 +248,6 @@ private:
             const body& b,
             labelVector& lo,
             labelVector& hi
-        ) const;
-
-        //- Does a range of cells (periodic directions wrap) meet a box?
-        bool meets
-        (
-            const labelVector& lo,
-            const labelVector& hi,
-            const cartesianGrid::box& bx
         ) const;
 
         //- Processors the body's kernels reach, and its owner
@@ -346,20 +263,6 @@ private:
 
         //- Buffers and offsets of the partial sums
         void setExchange();
-
-        //- This box's index in direction d of the global cell index i
-        //  (periodic directions wrap); -1 beyond a wall or outside the box
-        inline label localIndex(const direction d, label i) const
-        {
-            const label nd = grid_.nCells()[d];
-            if (grid_.periodic(d))
-            {
-                i = ((i % nd) + nd) % nd;
-            }
-            const cartesianGrid::box& bx = grid_.localBox();
-            const label li = i - bx.start[d];
-            return i >= 0 && i < nd && li >= 0 && li < bx.size[d] ? li : -1;
-        }
 
         //- Kernel cells and weights of a point
         void kernelAt(const point& X, markerKernel& k) const;
@@ -397,45 +300,23 @@ private:
         //  send), their markers' layout and the exchange
         void takeBodies(demCloud& cloud);
 
-        //- The cells each body covers here, with solid volumes, the
-        //  bodies advanced by their velocity over the time 'advance'
-        void findInnerCells(const scalar advance);
-
-        //- Take the stage's start integrals from the last stage's end
-        //  (within a step); false at a step's start: compute them
-        bool innerFromLastStage(const label stage);
-
-        //- Each body's partial integrals of u and (x - x_c) x u here
-        void innerMoments
-        (
-            const vectorField& u,
-            List<vector>& P,
-            List<vector>& L
-        ) const;
-
-        //- Complete the shared bodies' P and L with the other processors'
-        //  partial sums (in the order of the processors)
-        void sumShared(List<vector>& P, List<vector>& L) const;
-
 
 public:
 
     //- Runtime type information
     ClassName("immersedBoundary");
 
-    //- Lowest density ratio rhoP/rhoF of free spheres (the inner-fluid
-    //  term is measured stable down to it: tests/validation/hardCases)
-    static const scalar minDensityRatio;
-
-    //- Lowest density ratio with innerFluid rigid
-    static const scalar minRigidRatio;
-
 
     // Constructors
 
         //- Construct from the mesh, reading
-        //  constant/immersedBoundaryProperties if present (inactive if not)
-        explicit immersedBoundary(const fvMesh& mesh);
+        //  constant/immersedBoundaryProperties if present (inactive if not);
+        //  otherKeywords are those of the file that others read
+        explicit immersedBoundary
+        (
+            const fvMesh& mesh,
+            const wordList& otherKeywords = wordList()
+        );
 
         //- No copy construct
         immersedBoundary(const immersedBoundary&) = delete;
@@ -451,6 +332,44 @@ public:
             bool active() const
             {
                 return active_;
+            }
+
+            //- constant/immersedBoundaryProperties (empty if absent)
+            const IOdictionary& dict() const
+            {
+                return dict_;
+            }
+
+            const cartesianGrid& grid() const
+            {
+                return grid_;
+            }
+
+            //- Cell label of each index of this processor's box
+            const labelList& cellOfBox() const
+            {
+                return cellOfBox_;
+            }
+
+            //- This box's index in direction d of the global cell index i
+            //  (periodic directions wrap); -1 beyond a wall or outside the box
+            inline label localIndex(const direction d, label i) const
+            {
+                const label nd = grid_.nCells()[d];
+                if (grid_.periodic(d))
+                {
+                    i = ((i % nd) + nd) % nd;
+                }
+                const cartesianGrid::box& bx = grid_.localBox();
+                const label li = i - bx.start[d];
+                return i >= 0 && i < nd && li >= 0 && li < bx.size[d] ? li : -1;
+            }
+
+            //- The bodies shared with each processor, in id order (the same
+            //  order on both sides)
+            const labelListList& shared() const
+            {
+                return shared_;
             }
 
             const word& cloudName() const
@@ -489,8 +408,7 @@ public:
         // Forcing
 
             //- Take the cloud: free spheres (any mobile particle without
-            //  holdAll or prescribedMotion) move at every stage; their
-            //  density ratio must be at least minDensityRatio
+            //  holdAll or prescribedMotion) move at every stage
             void attach(const demCloud& cloud);
 
             //- Do the spheres move at every stage?
@@ -502,26 +420,8 @@ public:
             //- Given motion: take the cloud's spheres for a step of dt
             void beginStep(demCloud& cloud, const scalar dt);
 
-            //- Free spheres: take them at the stage's start, with the fluid
-            //  inside them (u = u^(k-1))
-            void beginStage
-            (
-                demCloud& cloud,
-                const vectorField& u,
-                const label stage,
-                const scalar dt
-            );
-
-            //- Free spheres: after the stage's projection (u = u^k), the
-            //  stage's hydrodynamic force and torque to the cloud (to hold
-            //  over its 2 alpha_k dt)
-            void endStage
-            (
-                demCloud& cloud,
-                const vectorField& u,
-                const label stage,
-                const scalar dt
-            );
+            //- Free spheres: take them at the stage's start
+            void beginStage(demCloud& cloud, const scalar dt);
 
             //- The forcing f of a stage from the predictor u~ (f is set in
             //  the cells the kernels reach, and zeroed where they reached
@@ -533,9 +433,6 @@ public:
                 const label stage,
                 const scalar dt
             );
-
-            //- Hand the step's force and torque to the cloud
-            void endStep(demCloud& cloud) const;
 
 
         // Kernel operations on a field (tests, diagnostics)
@@ -560,12 +457,14 @@ public:
 
         // Output
 
-            //- Write hydroForce and hydroTorque with the cloud at a write
-            //  time (after cloud.write(): the cloud's order)
-            void write(const demCloud& cloud) const;
-
             //- The forcing residual and marker count of the step
             void report(Ostream& os) const;
+
+            //- Marker-passes so far (on this processor)
+            scalar markerPasses() const
+            {
+                return markerPasses_;
+            }
 
             //- Wall time per marker-pass by part
             void writeTiming(Ostream& os) const;

@@ -1,19 +1,21 @@
-#include "immersedBoundary.H"
+#include "particleCoupling.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::immersedBoundary::findInnerCells(const scalar advance)
+void Foam::particleCoupling::findInnerCells(const scalar advance)
 {
-    const cartesianGrid::box& bx = grid_.localBox();
+    const DynamicList<immersedBoundary::body>& bodies = ibm_.bodies();
+    const labelList& cellOfBox = ibm_.cellOfBox();
+    const cartesianGrid::box& bx = ibm_.grid().localBox();
     const label stride[3] = {1, bx.size.x(), bx.size.x()*bx.size.y()};
-    const point& o = grid_.origin();
+    const point& o = ibm_.grid().origin();
     const scalar h = h_, rh = 1/h_;
     const label n = volumeSamples_;
     const scalar hs = h/n;
     // A row's chord of length l (in units of h) in a cell: volume l h hs^2
     const scalar rowVolume = h*hs*hs;
 
-    innerStart_.setSize(bodies_.size() + 1);
+    innerStart_.setSize(bodies.size() + 1);
     innerCell_.clear();
     innerVol_.clear();
     innerR_.clear();
@@ -25,9 +27,9 @@ void Foam::immersedBoundary::findInnerCells(const scalar advance)
     DynamicList<label> fullRows;
     DynamicList<vector> fullYZ;
 
-    forAll(bodies_, bi)
+    forAll(bodies, bi)
     {
-        const body& b = bodies_[bi];
+        const immersedBoundary::body& b = bodies[bi];
         innerStart_[bi] = innerCell_.size();
         if (!b.free)
         {
@@ -54,10 +56,10 @@ void Foam::immersedBoundary::findInnerCells(const scalar advance)
         // through the difference lists: O(1) per row)
         for (label k = lo.z(); k <= hi.z(); ++k)
         {
-            const label lk = localIndex(2, k);
+            const label lk = ibm_.localIndex(2, k);
             for (label j = lo.y(); j <= hi.y() && lk >= 0; ++j)
             {
-                const label lj = localIndex(1, j);
+                const label lj = ibm_.localIndex(1, j);
                 if (lj < 0)
                 {
                     continue;
@@ -113,7 +115,7 @@ void Foam::immersedBoundary::findInnerCells(const scalar advance)
                     rows += fullRows[i - lo.x()];
                     yz += fullYZ[i - lo.x()];
                     scalar l = length[i - lo.x()] + rows;
-                    const label li = localIndex(0, i);
+                    const label li = ibm_.localIndex(0, i);
                     if (li < 0 || l <= 0)
                     {
                         continue;
@@ -125,7 +127,7 @@ void Foam::immersedBoundary::findInnerCells(const scalar advance)
                     );
                     innerCell_.append
                     (
-                        cellOfBox_[li*stride[0] + lj*stride[1] + lk*stride[2]]
+                        cellOfBox[li*stride[0] + lj*stride[1] + lk*stride[2]]
                     );
                     innerVol_.append(l*rowVolume);
                     innerR_.append(m/l);
@@ -137,16 +139,17 @@ void Foam::immersedBoundary::findInnerCells(const scalar advance)
 }
 
 
-void Foam::immersedBoundary::innerMoments
+void Foam::particleCoupling::innerMoments
 (
     const vectorField& u,
     List<vector>& P,
     List<vector>& L
 ) const
 {
-    P.setSize(bodies_.size());
-    L.setSize(bodies_.size());
-    forAll(bodies_, bi)
+    const DynamicList<immersedBoundary::body>& bodies = ibm_.bodies();
+    P.setSize(bodies.size());
+    L.setSize(bodies.size());
+    forAll(bodies, bi)
     {
         vector p(Zero), l(Zero);
         for (label c = innerStart_[bi]; c < innerStart_[bi + 1]; ++c)
@@ -161,7 +164,7 @@ void Foam::immersedBoundary::innerMoments
 }
 
 
-void Foam::immersedBoundary::sumShared(List<vector>& P, List<vector>& L) const
+void Foam::particleCoupling::sumShared(List<vector>& P, List<vector>& L) const
 {
     if (!Pstream::parRun())
     {
@@ -169,18 +172,20 @@ void Foam::immersedBoundary::sumShared(List<vector>& P, List<vector>& L) const
     }
     const label me = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
+    const DynamicList<immersedBoundary::body>& bodies = ibm_.bodies();
+    const labelListList& shared = ibm_.shared();
 
     // The buffers to and from q list the bodies shared with q in the same
-    // order on both sides (setExchange): six values each
+    // order on both sides (immersedBoundary::shared): six values each
     List<scalarList> sendBuf(nProcs), recvBuf(nProcs);
     const label start = UPstream::nRequests();
-    forAll(shared_, q)
+    forAll(shared, q)
     {
-        if (shared_[q].empty())
+        if (shared[q].empty())
         {
             continue;
         }
-        recvBuf[q].setSize(6*shared_[q].size());
+        recvBuf[q].setSize(6*shared[q].size());
         UIPstream::read
         (
             Pstream::commsTypes::nonBlocking,
@@ -189,9 +194,9 @@ void Foam::immersedBoundary::sumShared(List<vector>& P, List<vector>& L) const
             recvBuf[q].byteSize()
         );
         scalarList& buf = sendBuf[q];
-        buf.setSize(6*shared_[q].size());
+        buf.setSize(6*shared[q].size());
         scalar* v = buf.data();
-        for (const label bi : shared_[q])
+        for (const label bi : shared[q])
         {
             for (direction d = 0; d < 3; ++d)
             {
@@ -211,9 +216,9 @@ void Foam::immersedBoundary::sumShared(List<vector>& P, List<vector>& L) const
 
     // The totals, summed in the order of the processors on all of them
     List<vector> P0(P), L0(L);
-    forAll(bodies_, bi)
+    forAll(bodies, bi)
     {
-        if (bodies_[bi].procs.size() > 1)
+        if (bodies[bi].procs.size() > 1)
         {
             P[bi] = Zero;
             L[bi] = Zero;
@@ -223,9 +228,9 @@ void Foam::immersedBoundary::sumShared(List<vector>& P, List<vector>& L) const
     {
         if (q == me)
         {
-            forAll(bodies_, bi)
+            forAll(bodies, bi)
             {
-                if (bodies_[bi].procs.size() > 1)
+                if (bodies[bi].procs.size() > 1)
                 {
                     P[bi] += P0[bi];
                     L[bi] += L0[bi];
@@ -234,7 +239,7 @@ void Foam::immersedBoundary::sumShared(List<vector>& P, List<vector>& L) const
             continue;
         }
         const scalar* v = recvBuf[q].cdata();
-        for (const label bi : shared_[q])
+        for (const label bi : shared[q])
         {
             for (direction d = 0; d < 3; ++d)
             {

@@ -1,8 +1,10 @@
 // What is solved (constant/couplingProperties: fluid, dem, fixedBed,
-// coupled), the immersed boundaries (constant/immersedBoundaryProperties)
-// and the cloud of their spheres; the fringe
+// coupled), the immersed boundaries and the particle equation of their
+// spheres (constant/immersedBoundaryProperties), the cloud of the spheres;
+// the fringe
 
-immersedBoundary ibm(mesh);
+immersedBoundary ibm(mesh, particleCoupling::keywords);
+particleCoupling particleEqn(mesh, ibm);
 const couplingMode coupling(mesh, ibm);
 const bool immersed = coupling.immersed();
 
@@ -16,7 +18,7 @@ if (coupling.particles())
     }
     if (immersed)
     {
-        ibm.attach(particles());
+        particleEqn.attach(particles());
     }
 }
 

@@ -49,7 +49,7 @@ SourceFiles
 #ifndef neighbourExchange_H
 #define neighbourExchange_H
 
-#include "cartesianGrid.H"
+#include "processorBoxes.H"
 #include "DynamicList.H"
 #include "boolList.H"
 #include "FixedList.H"
@@ -62,6 +62,9 @@ namespace Foam
 class neighbourExchange
 {
     // Private data
+
+        //- Every processor's box of cells
+        const processorBoxes& procBoxes_;
 
         //- Every processor's box
         List<point> boxLo_;
@@ -98,6 +101,9 @@ public:
     // Member Functions
 
         // Geometry
+
+            //- Every processor's box of cells
+            inline const processorBoxes& procBoxes() const;
 
             inline const point& boxLo(const label proci) const;
             inline const point& boxHi(const label proci) const;

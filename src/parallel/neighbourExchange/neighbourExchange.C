@@ -109,17 +109,18 @@ Foam::neighbourExchange::neighbourExchange
     const scalar reach
 )
 :
-    boxLo_(grid.procBoxes().size()),
-    boxHi_(grid.procBoxes().size()),
+    procBoxes_(processorBoxes::New(grid.mesh())),
+    boxLo_(procBoxes_.size()),
+    boxHi_(procBoxes_.size()),
     lo_(grid.origin()),
     hi_(grid.origin() + cmptMultiply(grid.spacing(), vector(grid.nCells()))),
     reach_(reach),
-    isNeighbour_(grid.procBoxes().size(), false),
+    isNeighbour_(procBoxes_.size(), false),
     tag_(UPstream::msgType() + 7)
 {
     forAll(boxLo_, q)
     {
-        const cartesianGrid::box& b = grid.procBoxes()[q];
+        const cartesianGrid::box& b = procBoxes_[q];
         boxLo_[q] = lo_ + cmptMultiply(grid.spacing(), vector(b.start));
         boxHi_[q] = boxLo_[q] + cmptMultiply(grid.spacing(), vector(b.size));
     }

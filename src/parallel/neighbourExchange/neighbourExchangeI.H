@@ -1,5 +1,11 @@
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+inline const Foam::processorBoxes& Foam::neighbourExchange::procBoxes() const
+{
+    return procBoxes_;
+}
+
+
 inline const Foam::point& Foam::neighbourExchange::boxLo(const label proci) const
 {
     return boxLo_[proci];

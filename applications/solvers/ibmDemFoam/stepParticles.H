@@ -4,16 +4,15 @@
 
 if (immersed && !ibm.perStage())
 {
-    ibm.endStep(particles());
-    section(6);
+    particleEqn.endStep(particles());
+    timers.stop(particleEquationsTime);
     particles->evolve(runTime.deltaTValue());
-    section(7);
+    timers.stop(demTime);
 }
 else if (!coupling.fluid())
 {
-    sectionClock.timeIncrement();
     particles->evolve(runTime.deltaTValue());
-    section(7);
+    timers.stop(demTime);
 }
 if (immersed)
 {

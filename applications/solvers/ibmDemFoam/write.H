@@ -1,0 +1,20 @@
+// Output of the step: the driving force's series, the fields at write
+// times, and the cloud with the spheres' hydrodynamic force and torque
+
+if (coupling.fluid())
+{
+    driving->write(U);
+}
+
+runTime.write();
+
+if (particles.valid())
+{
+    particles->write();
+    if (immersed)
+    {
+        particleEqn.write(particles());
+    }
+}
+
+runTime.printExecutionTime(Info);

@@ -1,0 +1,254 @@
+#include "particleCoupling.H"
+#include "checkedInput.H"
+#include "lowStorageRK3.H"
+#include "clockTime.H"
+#include "IOmanip.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::wordList Foam::particleCoupling::keywords
+({
+    "volumeSamples", "virtualMass", "innerFluid"
+});
+
+const Foam::scalar Foam::particleCoupling::minDensityRatio = 0.3;
+const Foam::scalar Foam::particleCoupling::minRigidRatio = 1.2;
+
+namespace
+{
+    //- The treatments of the fluid inside free spheres
+    const Foam::Enum<int> innerFluidNames({{0, "integral"}, {1, "rigid"}});
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::particleCoupling::particleCoupling
+(
+    const fvMesh& mesh,
+    immersedBoundary& ibm
+)
+:
+    mesh_(mesh),
+    ibm_(ibm),
+    volumeSamples_(4),
+    virtualMass_(1),
+    rigidInner_(false),
+    h_(ibm.grid().spacing().x()),
+    wallTime_(0)
+{
+    // Empty without the file (the forcing checked it): the defaults
+    const IOdictionary& dict = ibm.dict();
+    volumeSamples_ =
+        checkedInput::getOrDefault<label>(dict, "volumeSamples", 4, 1, 16);
+    virtualMass_ =
+        checkedInput::getOrDefault<scalar>(dict, "virtualMass", 1, 0, 4);
+    rigidInner_ =
+        dict.found("innerFluid", keyType::LITERAL)
+     && checkedInput::getEnum(dict, "innerFluid", innerFluidNames) == 1;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::particleCoupling::attach(const demCloud& cloud)
+{
+    ibm_.attach(cloud);
+    if (!ibm_.perStage())
+    {
+        return;
+    }
+    label nFree = 0;
+    scalar dMin = GREAT;
+    forAll(cloud.fixed(), i)
+    {
+        nFree += !cloud.fixed()[i];
+        dMin = cloud.fixed()[i] ? dMin : min(dMin, cloud.d()[i]);
+    }
+    reduce(nFree, sumOp<label>());
+    reduce(dMin, minOp<scalar>());
+
+    const word& dictName = ibm_.dict().name();
+    const scalar ratio = cloud.rhoP()/max(cloud.rhoF(), VSMALL);
+    if (rigidInner_ && ratio < minRigidRatio)
+    {
+        FatalErrorInFunction
+            << setprecision(6) << "The density ratio rhoP/rhoF = " << ratio
+            << " of the free particles of cloud " << cloud.name()
+            << " (keywords rhoP and rhoF in constant/" << cloud.name()
+            << "Properties) is below " << minRigidRatio << ", the lowest"
+            << " at which 'innerFluid rigid' (" << dictName << ") is"
+            << " stable: use innerFluid integral" << exit(FatalError);
+    }
+    if (ratio < minDensityRatio)
+    {
+        FatalErrorInFunction
+            << setprecision(6) << "The density ratio rhoP/rhoF = " << ratio
+            << " of the "
+            << nFree << " free particles of cloud " << cloud.name()
+            << " (keywords rhoP and rhoF in constant/" << cloud.name()
+            << "Properties) is below " << minDensityRatio << ", the lowest"
+            << " at which the coupling is stable" << exit(FatalError);
+    }
+    // Measured (tutorials/ibmDemFoam/TO1/README.md): a released bed at
+    // D/h 5 diverges with virtual mass 1, not with 2 or 3; at D/h 10 1 holds
+    if (!rigidInner_ && dMin/h_ < 8 && virtualMass_ < 2)
+    {
+        WarningInFunction
+            << "Free spheres of " << dMin/h_ << " cells per diameter with "
+            << "virtualMass " << virtualMass_ << " (" << dictName
+            << "): in a dense bed below 8 cells per diameter the coupling "
+            << "can diverge; virtualMass 2-3 kept such a bed stable" << endl;
+    }
+    Info<< "Immersed boundaries: " << nFree << " free spheres (density"
+        << " ratio " << ratio << ") move at every stage, the fluid inside"
+        << " them ";
+    if (rigidInner_)
+    {
+        Info<< "moving with them (innerFluid rigid)" << nl << endl;
+    }
+    else
+    {
+        Info<< "sampled at " << volumeSamples_ << "^2 chords per cell,"
+            << " virtual mass " << virtualMass_ << nl << endl;
+    }
+}
+
+
+void Foam::particleCoupling::endStep(demCloud& cloud) const
+{
+    const scalar rhoF = cloud.rhoF();
+    cloud.externalForce() = rhoF*ibm_.force();
+    cloud.externalTorque() = rhoF*ibm_.torque();
+}
+
+
+void Foam::particleCoupling::beginStage
+(
+    demCloud& cloud,
+    const vectorField& u,
+    const label stage,
+    const scalar dt
+)
+{
+    clockTime clock;
+    if (stage == 0)
+    {
+        cloud.clearExternalImpulse();
+    }
+    wallTime_ += clock.timeIncrement();
+    ibm_.beginStage(cloud, dt);
+    clock.timeIncrement();
+    if (!rigidInner_ && !innerFromLastStage(stage))
+    {
+        findInnerCells(0);
+        innerMoments(u, innerP0_, innerL0_);
+    }
+    innerEnd_.clear();
+    wallTime_ += clock.timeIncrement();
+}
+
+
+bool Foam::particleCoupling::innerFromLastStage(const label stage)
+{
+    // Within a step the last stage's end, over the volume the sphere was
+    // predicted to take, is this stage's start: the stages' integrals then
+    // add up to the step's.  A body new here had none of that volume in
+    // this processor's cells (it lies within the kernels' reach of the
+    // last stage): zero, as the sum over the processors needs.  Each step
+    // starts afresh, as a restart does
+    if (stage == 0)
+    {
+        return false;
+    }
+    const DynamicList<immersedBoundary::body>& bodies = ibm_.bodies();
+    innerP0_.setSize(bodies.size());
+    innerL0_.setSize(bodies.size());
+    forAll(bodies, bi)
+    {
+        const auto iter = innerEnd_.cfind(bodies[bi].id);
+        innerP0_[bi] = iter.found() ? iter().first() : Zero;
+        innerL0_[bi] = iter.found() ? iter().second() : Zero;
+    }
+    return true;
+}
+
+
+void Foam::particleCoupling::endStage
+(
+    demCloud& cloud,
+    const vectorField& u,
+    const label stage,
+    const scalar dt
+)
+{
+    clockTime clock;
+    const DynamicList<immersedBoundary::body>& bodies = ibm_.bodies();
+    List<vector> P(bodies.size(), Zero), L(bodies.size(), Zero);
+    const scalar dtk = 2*lowStorageRK3::alpha[stage]*dt;
+    if (!rigidInner_)
+    {
+        // d/dt of the integral over the moving volume: at the stage's end
+        // over the body advanced by U dt_k.  Over the cells of its start
+        // (a fixed volume) the surface's flux u (U.n) is lost: a sphere
+        // carried at 4 u_g by a stream then settled 50% too slowly
+        findInnerCells(dtk);
+        innerMoments(u, P, L);
+        forAll(P, bi)
+        {
+            innerEnd_.set(bodies[bi].id, Pair<vector>(P[bi], L[bi]));
+            P[bi] -= innerP0_[bi];
+            L[bi] -= innerL0_[bi];
+        }
+        sumShared(P, L);
+    }
+    // The stage's impulse J = rhoF (-dt sum F dV + d(int u)) with the
+    // virtual mass C: (M) Du = J + C Du_old + (W + contacts) with
+    // M = m_p + C (- m_f with the rigid inner fluid).  The DEM applies W and
+    // the contacts to m_p itself, so the cloud gets the impulse
+    // I = (m_p J + m_f m_p Du_old + (C - m_f) I_old)/M, with the last
+    // stage's W + contacts = m_p Du_old - I_old: a bed at rest then carries
+    // its whole weight on its contacts (with W alone in the balance the
+    // fluid held C/M of it: 55% at C_v 3, rhoP/rhoF 2.5)
+    const scalar rhoF = cloud.rhoF();
+    const scalar dtkOld =
+        stage > 0
+      ? 2*lowStorageRK3::alpha[stage - 1]*dt
+      : 2*lowStorageRK3::alpha[2]*mesh_.time().deltaT0Value();
+    const scalar massRatio = virtualMass_*rhoF/cloud.rhoP();
+    const vectorField& force = ibm_.force();
+    const vectorField& torque = ibm_.torque();
+    vectorField& fExt = cloud.externalForce();
+    vectorField& tExt = cloud.externalTorque();
+    forAll(bodies, bi)
+    {
+        const immersedBoundary::body& b = bodies[bi];
+        const label i = b.local;
+        if (i < 0 || !b.free)
+        {
+            continue;
+        }
+        const vector J(rhoF*(dt*force[i] + P[bi]));
+        const vector H(rhoF*(dt*torque[i] + L[bi]));
+        const scalar m = cloud.mass(i), I = cloud.inertia(i);
+        const scalar C = massRatio*m, Cr = massRatio*I;
+        const scalar mf = rigidInner_ ? rhoF/cloud.rhoP()*m : 0;
+        const scalar If = rigidInner_ ? rhoF/cloud.rhoP()*I : 0;
+        const vector dU(cloud.U()[i] - cloud.Uold()[i]);
+        const vector dOmega(cloud.omega()[i] - cloud.omegaOld()[i]);
+        const vector impulse
+        (
+            (m*J + mf*m*dU + (C - mf)*dtkOld*fExt[i])/(m + C - mf)
+        );
+        const vector angularImpulse
+        (
+            (I*H + If*I*dOmega + (Cr - If)*dtkOld*tExt[i])/(I + Cr - If)
+        );
+        fExt[i] = impulse/dtk;
+        tExt[i] = angularImpulse/dtk;
+    }
+    wallTime_ += clock.elapsedTime();
+}
+
+
+// ************************************************************************* //
