@@ -56,6 +56,7 @@ else
 
 const cartesianGrid& grid = cartesianGrid::New(mesh);
 grid.writeInfo(Info);
+processorBoxes::New(mesh).writeInfo(Info);
 
 // Inverse spacing, zero across an empty (2D) direction
 vector rSpacing(Zero);

@@ -70,6 +70,7 @@ Usage
 
 #include "fvCFD.H"
 #include "cartesianGrid.H"
+#include "processorBoxes.H"
 #include "drivingForce.H"
 #include "lowStorageRK3.H"
 #include "cartesianStage.H"

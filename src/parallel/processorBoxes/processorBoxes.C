@@ -131,9 +131,7 @@ bool Foam::processorBoxes::meets
 
 void Foam::processorBoxes::writeInfo(Ostream& os) const
 {
-    os  << "processorBoxes:" << nl
-        << "    processors " << boxes_.size() << nl
-        << "    neighbours " << neighbours_ << endl;
+    os  << "    neighbours " << neighbours_ << endl;
 }
 
 

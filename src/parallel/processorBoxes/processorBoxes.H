@@ -122,7 +122,8 @@ public:
             const label proci
         ) const;
 
-        //- Print the neighbours
+        //- Print the neighbours: a line that continues the grid's
+        //  summary (cartesianGrid::writeInfo)
         void writeInfo(Ostream& os) const;
 };
 
