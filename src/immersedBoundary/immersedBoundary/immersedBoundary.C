@@ -29,75 +29,6 @@ void Foam::immersedBoundary::readDict(const wordList& otherKeywords)
 }
 
 
-Foam::label Foam::immersedBoundary::shapeOf(const scalar d)
-{
-    forAll(shapeD_, i)
-    {
-        if (shapeD_[i] == d)
-        {
-            return i;
-        }
-    }
-    const scalar R = 0.5*d - retraction_*h_;
-    if (R <= 0)
-    {
-        FatalErrorInFunction
-            << "A sphere of diameter " << d << " is smaller than the "
-            << "retraction (" << retraction_ << " of the spacing " << h_
-            << ", keyword 'retraction' in " << dict_.name() << ")"
-            << exit(FatalError);
-    }
-    shapeD_.append(d);
-    shapes_.append(new sphereMarkers(R, h_));
-    return shapeD_.size() - 1;
-}
-
-
-Foam::scalar Foam::immersedBoundary::supportReach(const body& b) const
-{
-    return shapes_[b.shape].radius() + mag(b.U)*dt_ + kernel_->halfWidth()*h_;
-}
-
-
-void Foam::immersedBoundary::supportRange
-(
-    const body& b,
-    labelVector& lo,
-    labelVector& hi
-) const
-{
-    const scalar reach = supportReach(b);
-    for (direction d = 0; d < 3; ++d)
-    {
-        const scalar s = (b.x[d] - grid_.origin()[d])/h_ - 0.5;
-        lo[d] = label(std::floor(s - reach/h_)) + 1;
-        hi[d] = label(std::floor(s + reach/h_));
-        if (!grid_.periodic(d))
-        {
-            lo[d] = max(lo[d], label(0));
-            hi[d] = min(hi[d], grid_.nCells()[d] - 1);
-        }
-    }
-}
-
-
-void Foam::immersedBoundary::setProcs(body& b) const
-{
-    labelVector lo, hi;
-    supportRange(b, lo, hi);
-    DynamicList<label> procs;
-    forAll(procBoxes_.boxes(), proci)
-    {
-        if (proci == b.owner || procBoxes_.meets(lo, hi, proci))
-        {
-            procs.append(proci);
-        }
-    }
-    b.procs.transfer(procs);
-    b.offset.setSize(b.procs.size(), -1);
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::immersedBoundary::immersedBoundary
@@ -108,7 +39,6 @@ Foam::immersedBoundary::immersedBoundary
 :
     mesh_(mesh),
     grid_(cartesianGrid::New(mesh)),
-    procBoxes_(processorBoxes::New(mesh)),
     dict_
     (
         IOobject
@@ -126,18 +56,15 @@ Foam::immersedBoundary::immersedBoundary
     retraction_(0),
     perStage_(false),
     h_(grid_.spacing().x()),
-    rCellVolume_(1/cmptProduct(grid_.spacing())),
-    direct_(true),
     markersPlaced_(false),
     still_(false),
+    bodies_(mesh),
     dt_(0),
-    requests_(-1),
-    nSharedMarkers_(0),
+    markers_(mesh),
     residualMax_(0),
     residualRms_(0),
     nMarkersOwned_(0),
     wallTime_(Zero),
-    waitTime_(0),
     markerPasses_(0)
 {
     if (!checkedInput::present(dict_))
@@ -149,6 +76,7 @@ Foam::immersedBoundary::immersedBoundary
     {
         return;
     }
+    bodies_.setForcing(retraction_, kernel_->halfWidth(), dict_.name());
 
     const vector& h = grid_.spacing();
     for (direction d = 0; d < 3; ++d)
@@ -163,20 +91,7 @@ Foam::immersedBoundary::immersedBoundary
         }
     }
 
-    const cartesianGrid::box& bx = grid_.localBox();
-    cellOfBox_.setSize(cmptProduct(bx.size));
-    forAll(cellOfBox_, n)
-    {
-        const label nx = bx.size.x(), nxy = nx*bx.size.y();
-        const labelVector ijk
-        (
-            bx.start.x() + n % nx,
-            bx.start.y() + (n % nxy)/nx,
-            bx.start.z() + n/nxy
-        );
-        cellOfBox_[n] = grid_.cellLabel(ijk);
-        direct_ = direct_ && cellOfBox_[n] == n;
-    }
+    markers_.setKernel(*kernel_);
 
     Info<< "Immersed boundaries: kernel " << kernel_->type()
         << ", " << nPasses_ << " forcing passes per stage, retraction "
@@ -201,51 +116,56 @@ void Foam::immersedBoundary::attach(const demCloud& cloud)
 }
 
 
-void Foam::immersedBoundary::takeBodies(demCloud& cloud)
+void Foam::immersedBoundary::placeMarkers(const scalar tau)
 {
-    const bool holdAll = cloud.holdAll();
-    DynamicList<body> last;
-    last.transfer(bodies_);
-    forAll(cloud.x(), i)
+    // Spheres at rest keep their markers from stage to stage
+    if (markersPlaced_ && still_)
     {
-        const bool moves = !holdAll && !cloud.fixed()[i];
-        body b;
-        b.id = cloud.id()[i];
-        b.owner = Pstream::myProcNo();
-        b.local = i;
-        b.d = cloud.d()[i];
-        b.x = cloud.x()[i];
-        b.U = moves ? cloud.U()[i] : Zero;
-        b.omega = moves ? cloud.omega()[i] : Zero;
-        b.free = moves && !cloud.prescribed();
-        b.shape = shapeOf(b.d);
-        b.start = 0;
-        b.key = 0;
-        b.nMarkers = shapes_[b.shape].size();
-        bodies_.append(b);
+        return;
     }
-    distribute(cloud);
+    markersPlaced_ = true;
+    markers_.place(bodies_, tau);
+    F_.setSize(markers_.size());
+    U0_.setSize(markers_.size());
+}
 
-    // Markers of the bodies in order; the same spheres all at rest as at
-    // the last placement keep their markers
-    label start = 0;
-    bool same = markersPlaced_ && last.size() == bodies_.size();
-    forAll(bodies_, bi)
-    {
-        body& b = bodies_[bi];
-        b.start = start;
-        start += b.nMarkers;
-        same = same && b.U == vector::zero && b.omega == vector::zero
-            && b.id == last[bi].id && b.x == last[bi].x && b.d == last[bi].d;
-    }
-    still_ = same;
-    nSharedMarkers_ = 0;
+
+void Foam::immersedBoundary::residual()
+{
+    const DynamicField<vector>& Ud = markers_.Ud();
+    const DynamicField<vector>& Ui = markers_.Ui();
+    scalar maxErr = 0, sum2 = 0;
+    label n = 0;
     for (const body& b : bodies_)
     {
-        nSharedMarkers_ += b.procs.size() > 1 ? b.nMarkers : 0;
+        if (b.local < 0)
+        {
+            continue;
+        }
+        for (label l = b.start; l < b.start + b.nMarkers; ++l)
+        {
+            const scalar e = mag(Ud[l] - Ui[l]);
+            maxErr = max(maxErr, e);
+            sum2 += e*e;
+        }
+        n += b.nMarkers;
     }
+    reduce(maxErr, maxOp<scalar>());
+    reduce(sum2, sumOp<scalar>());
+    reduce(n, sumOp<label>());
+    residualMax_ = maxErr;
+    residualRms_ = n ? std::sqrt(sum2/n) : 0;
+    nMarkersOwned_ = n;
+}
+
+
+void Foam::immersedBoundary::takeBodies(demCloud& cloud)
+{
+    // The same spheres all at rest as at the last placement keep their
+    // markers
+    const bool unchanged = bodies_.take(cloud, dt_);
+    still_ = markersPlaced_ && unchanged;
     markersPlaced_ = markersPlaced_ && still_;
-    setExchange();
 
     force_.setSize(cloud.size());
     torque_.setSize(cloud.size());
@@ -310,26 +230,30 @@ void Foam::immersedBoundary::correct
 
     // The predictor with the forcing so far is u~ + dt f: its
     // interpolation is that of u~ (once) plus dt that of f (linear)
-    interpolateAll(uTilde);
-    U0_ = Ui_;
-    vectorField dF(X_.size());
+    const DynamicField<vector>& X = markers_.X();
+    const DynamicField<vector>& Ud = markers_.Ud();
+    const DynamicField<scalar>& dV = markers_.dV();
+    DynamicField<vector>& Ui = markers_.Ui();
+    markers_.interpolate(uTilde, bodies_);
+    U0_ = Ui;
+    vectorField dF(X.size());
     for (label pass = 0; pass < nPasses_; ++pass)
     {
         if (pass > 0)
         {
-            interpolateAll(f);
+            markers_.interpolate(f, bodies_);
         }
         forAll(dF, l)
         {
-            const vector U(pass > 0 ? U0_[l] + dt*Ui_[l] : U0_[l]);
-            dF[l] = (Ud_[l] - U)/dt;
+            const vector U(pass > 0 ? U0_[l] + dt*Ui[l] : U0_[l]);
+            dF[l] = (Ud[l] - U)/dt;
         }
         F_ += dF;
         wallTime_[1] += clock.timeIncrement();
-        spreadAll(dF, f);
+        markers_.spread(dF, f);
         wallTime_[2] += clock.timeIncrement();
     }
-    markerPasses_ += scalar(nPasses_)*X_.size();
+    markerPasses_ += scalar(nPasses_)*X.size();
 
     // Force and torque of the owned spheres: each stage's forcing enters
     // the momentum with the whole dt (Uhlmann 2005), so the step's force is
@@ -344,8 +268,8 @@ void Foam::immersedBoundary::correct
         vector Fb(Zero), Tb(Zero);
         for (label l = b.start; l < b.start + b.nMarkers; ++l)
         {
-            Fb += dV_[l]*F_[l];
-            Tb += dV_[l]*((X_[l] - xc) ^ F_[l]);
+            Fb += dV[l]*F_[l];
+            Tb += dV[l]*((X[l] - xc) ^ F_[l]);
         }
         force_[b.local] -= Fb;
         torque_[b.local] -= Tb;
@@ -353,10 +277,10 @@ void Foam::immersedBoundary::correct
 
     if (stage == lowStorageRK3::nStages - 1)
     {
-        interpolateAll(f);
-        forAll(Ui_, l)
+        markers_.interpolate(f, bodies_);
+        forAll(Ui, l)
         {
-            Ui_[l] = U0_[l] + dt*Ui_[l];
+            Ui[l] = U0_[l] + dt*Ui[l];
         }
         residual();
         wallTime_[1] += clock.timeIncrement();
@@ -369,8 +293,8 @@ Foam::tmp<Foam::vectorField> Foam::immersedBoundary::interpolateMarkers
     const vectorField& u
 )
 {
-    interpolateAll(u);
-    return tmp<vectorField>::New(Ui_);
+    markers_.interpolate(u, bodies_);
+    return tmp<vectorField>::New(markers_.Ui());
 }
 
 
@@ -380,7 +304,7 @@ Foam::tmp<Foam::vectorField> Foam::immersedBoundary::spreadMarkers
 ) const
 {
     auto tf = tmp<vectorField>::New(mesh_.nCells(), Zero);
-    spreadAll(F, tf.ref());
+    markers_.spread(F, tf.ref());
     return tf;
 }
 

@@ -36,13 +36,11 @@ Description
     the DEM) is particleCoupling's (src/coupling).
 
     Parallel: every processor holds the spheres whose kernel support
-    reaches its box (the cloud's owned ones plus those sent by their owners
-    once per step) and interpolates from its own cells only.  For a sphere
-    shared by several processors each sends the partial sums of its
-    markers to the others, which add them in the order of the processors;
-    then all have the same marker forces, and each spreads into its own
-    cells.  The messages go to the processors sharing spheres only, sized
-    by those spheres' markers, and need no exchange of sizes.
+    reaches its box (immersedBodies: the cloud's owned ones plus those sent
+    by their owners once per step) and interpolates from its own cells
+    only.  For a sphere shared by several processors the partial sums of
+    its markers are added in the order of the processors, so that all have
+    the same marker forces, and each spreads into its own cells.
 
     The defaults are what the validation measured best
     (tests/validation/stokesArray): with 2 passes and retraction 0.3 the
@@ -81,8 +79,6 @@ Usage
 
 SourceFiles
     immersedBoundary.C
-    immersedBoundaryForcing.C
-    immersedBoundaryExchange.C
     immersedBoundaryIO.C
 
 \*---------------------------------------------------------------------------*/
@@ -93,11 +89,9 @@ SourceFiles
 #include "fvMesh.H"
 #include "IOdictionary.H"
 #include "cartesianGrid.H"
-#include "processorBoxes.H"
 #include "deltaKernel.H"
-#include "sphereMarkers.H"
-#include "demCloud.H"
-#include "PtrList.H"
+#include "immersedBodies.H"
+#include "markerSet.H"
 #include "DynamicField.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -110,38 +104,7 @@ class immersedBoundary
 public:
 
     //- A sphere as the forcing sees it this step
-    struct body
-    {
-        label id;
-        //- Processor owning it; its index in the cloud there (-1: not here)
-        label owner;
-        label local;
-        scalar d;
-        point x;
-        vector U;
-        vector omega;
-        //- Does it move under the forces (a free sphere)?
-        bool free;
-        //- The global cell holding its centre (the order of the bodies)
-        int64_t key;
-        //- Its markers: shape, first marker, count
-        label shape;
-        label start;
-        label nMarkers;
-        //- Processors its kernels reach, and its owner, in increasing
-        //  order; where its partial sums are in their buffers
-        labelList procs;
-        labelList offset;
-    };
-
-    //- Kernel cells of a marker: local box index per direction (already
-    //  times the box strides) and weight (zero outside this box or the
-    //  domain)
-    struct markerKernel
-    {
-        label idx[3][deltaKernel::maxWidth];
-        scalar w[3][deltaKernel::maxWidth];
-    };
+    typedef immersedBodies::body body;
 
 
 private:
@@ -150,7 +113,6 @@ private:
 
         const fvMesh& mesh_;
         const cartesianGrid& grid_;
-        const processorBoxes& procBoxes_;
 
         //- constant/immersedBoundaryProperties (empty if absent)
         IOdictionary dict_;
@@ -164,56 +126,29 @@ private:
         //- Do the spheres move at every stage (free spheres in the cloud)?
         bool perStage_;
 
-        //- Grid spacing (cubic cells) and 1/h^3
+        //- Grid spacing (cubic cells)
         scalar h_;
-        scalar rCellVolume_;
-
-        //- Cell label of each index of this processor's box; is it the
-        //  index itself (blockMesh's order)?
-        labelList cellOfBox_;
-        bool direct_;
 
         //- Are the markers placed, and do the spheres stay where they are
         //  (same spheres as at the last placement, all at rest)?
         bool markersPlaced_;
         bool still_;
 
-        //- Marker shapes, one per diameter
-        DynamicList<scalar> shapeD_;
-        PtrList<sphereMarkers> shapes_;
-
-        //- This step's spheres, in the order of their ids
-        DynamicList<body> bodies_;
+        //- This step's spheres and the exchange of their partial sums
+        immersedBodies bodies_;
 
         //- Step size of the step
         scalar dt_;
 
-        // Markers of the stage (of all bodies, in order)
+        //- The markers of the stage (of all bodies, in order) and their
+        //  kernels
+        markerSet markers_;
 
-            DynamicField<vector> X_;
-            DynamicField<vector> Ud_;
-            DynamicField<scalar> dV_;
-            //- Force of the stage [m/s^2] and a pass's interpolation
-            DynamicField<vector> F_;
-            DynamicField<vector> Ui_;
-            //- The interpolation of the stage's predictor
-            DynamicField<vector> U0_;
-            DynamicList<markerKernel> kernel3_;
+        //- Force of the stage at the markers [m/s^2]
+        DynamicField<vector> F_;
 
-            //- Does the marker's kernel reach a cell of this processor?
-            //  (not all of a shared sphere's markers do)
-            DynamicList<bool> local_;
-
-        // Exchange of partial sums
-
-            //- Bodies shared with each processor, in id order
-            labelListList shared_;
-            List<scalarList> sendBuf_;
-            List<scalarList> recvBuf_;
-            label requests_;
-
-            //- Markers of the shared bodies (they come first)
-            label nSharedMarkers_;
+        //- The interpolation of the stage's predictor to the markers
+        DynamicField<vector> U0_;
 
         //- -sum_l F_l dV_l and -sum_l (X_l - x_c) x F_l dV_l of the step
         //  (given motion) or the stage (free spheres), per owned particle
@@ -230,7 +165,6 @@ private:
             //  interpolation and the exchange of partial sums, spreading;
             //  and of the waits for partial sums (part of the second)
             FixedList<scalar, 3> wallTime_;
-            scalar waitTime_;
             scalar markerPasses_;
 
 
@@ -239,61 +173,8 @@ private:
         //- Read and check the dictionary, which may hold otherKeywords too
         void readDict(const wordList& otherKeywords);
 
-        //- Index of the marker shape of diameter d (made when new)
-        label shapeOf(const scalar d);
-
-        //- The range of cells the kernels of a sphere may reach this step
-        void supportRange
-        (
-            const body& b,
-            labelVector& lo,
-            labelVector& hi
-        ) const;
-
-        //- Processors the body's kernels reach, and its owner
-        void setProcs(body& b) const;
-
-        //- Distance from a body's centre beyond which its kernels touch
-        //  no cell centre, in each direction
-        scalar supportReach(const body& b) const;
-
-        //- Send the spheres to the processors they reach, through the
-        //  cloud's neighbourExchange (widened to the kernels' reach); sort
-        void distribute(demCloud& cloud);
-
-        //- Buffers and offsets of the partial sums
-        void setExchange();
-
-        //- Kernel cells and weights of a point
-        void kernelAt(const point& X, markerKernel& k) const;
-
-        //- Interpolate u to the markers begin to end from this
-        //  processor's cells (Ui_), for kernels N cells wide, cells in the
-        //  box's order or mapped
-        template<int N, bool Direct>
-        void interpolate
-        (
-            const vectorField& u,
-            const label begin,
-            const label end
-        );
-
-        //- Send the partial sums of the shared bodies' markers (and post
-        //  the receives); wait for them and complete the sums
-        void sendPartialSums();
-        void completePartialSums();
-
-        //- Add the force density of the marker forces dF to f
-        template<int N, bool Direct>
-        void spread(const vectorField& dF, vectorField& f) const;
-
-        //- spread() of the kernel's width and cell order
-        void spreadAll(const vectorField& dF, vectorField& f) const;
-
-        //- Interpolation of the kernel's width, and exchange
-        void interpolateAll(const vectorField& u);
-
-        //- Residual U_d - U~ of the owned bodies' markers (Ui_)
+        //- Residual U_d - U~ of the owned bodies' markers (their last
+        //  interpolation)
         void residual();
 
         //- The bodies of the cloud's particles (owned, and those others
@@ -348,28 +229,21 @@ public:
             //- Cell label of each index of this processor's box
             const labelList& cellOfBox() const
             {
-                return cellOfBox_;
+                return markers_.cellOfBox();
             }
 
             //- This box's index in direction d of the global cell index i
             //  (periodic directions wrap); -1 beyond a wall or outside the box
-            inline label localIndex(const direction d, label i) const
+            label localIndex(const direction d, const label i) const
             {
-                const label nd = grid_.nCells()[d];
-                if (grid_.periodic(d))
-                {
-                    i = ((i % nd) + nd) % nd;
-                }
-                const cartesianGrid::box& bx = grid_.localBox();
-                const label li = i - bx.start[d];
-                return i >= 0 && i < nd && li >= 0 && li < bx.size[d] ? li : -1;
+                return markers_.localIndex(d, i);
             }
 
             //- The bodies shared with each processor, in id order (the same
             //  order on both sides)
             const labelListList& shared() const
             {
-                return shared_;
+                return bodies_.shared();
             }
 
             const word& cloudName() const
@@ -385,12 +259,12 @@ public:
             //- This step's spheres, and the markers of the last stage
             const DynamicList<body>& bodies() const
             {
-                return bodies_;
+                return bodies_.list();
             }
 
             const DynamicField<vector>& markers() const
             {
-                return X_;
+                return markers_.X();
             }
 
             //- The step's force and torque per owned particle
@@ -444,7 +318,7 @@ public:
             //- Forcing volume of each marker
             const DynamicField<scalar>& markerVolumes() const
             {
-                return dV_;
+                return markers_.dV();
             }
 
             //- Velocity of u at the markers (of every sphere held here)

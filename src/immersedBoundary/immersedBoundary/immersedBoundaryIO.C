@@ -33,7 +33,7 @@ void Foam::immersedBoundary::writeTiming(Ostream& os) const
             << 1e9*wallTime_[i]/markerPasses_ << " ns" << nl;
     }
     os  << "    of which waiting for other processors' partial sums: "
-        << 1e9*waitTime_/markerPasses_ << " ns" << nl
+        << 1e9*bodies_.waitTime()/markerPasses_ << " ns" << nl
         << "    total: "
         << 1e9*(wallTime_[0] + wallTime_[1] + wallTime_[2])/markerPasses_
         << " ns" << endl;

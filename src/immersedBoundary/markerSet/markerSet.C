@@ -1,8 +1,8 @@
-#include "immersedBoundary.H"
+#include "markerSet.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::immersedBoundary::kernelAt(const point& X, markerKernel& k) const
+void Foam::markerSet::kernelAt(const point& X, markerKernel& k) const
 {
     const cartesianGrid::box& bx = grid_.localBox();
     const label stride[3] = {1, bx.size.x(), bx.size.x()*bx.size.y()};
@@ -26,56 +26,8 @@ void Foam::immersedBoundary::kernelAt(const point& X, markerKernel& k) const
 }
 
 
-void Foam::immersedBoundary::placeMarkers(const scalar tau)
-{
-    // Spheres at rest keep their markers from stage to stage
-    if (markersPlaced_ && still_)
-    {
-        return;
-    }
-    markersPlaced_ = true;
-    const label n =
-        bodies_.empty() ? 0 : bodies_.last().start + bodies_.last().nMarkers;
-    X_.setSize(n);
-    Ud_.setSize(n);
-    dV_.setSize(n);
-    F_.setSize(n);
-    Ui_.setSize(n);
-    U0_.setSize(n);
-    kernel3_.setSize(n);
-    local_.setSize(n);
-
-    for (const body& b : bodies_)
-    {
-        const sphereMarkers& m = shapes_[b.shape];
-        const point xc = b.x + tau*b.U;
-        forAll(m.unit(), j)
-        {
-            const label l = b.start + j;
-            const vector r = m.radius()*m.unit()[j];
-            X_[l] = xc + r;
-            Ud_[l] = b.U + (b.omega ^ r);
-            dV_[l] = m.dV();
-            kernelAt(X_[l], kernel3_[l]);
-            const markerKernel& k = kernel3_[l];
-            bool local = true;
-            for (direction d = 0; d < 3; ++d)
-            {
-                bool any = false;
-                for (label a = 0; a < deltaKernel::maxWidth; ++a)
-                {
-                    any = any || k.w[d][a] != 0;
-                }
-                local = local && any;
-            }
-            local_[l] = local;
-        }
-    }
-}
-
-
 template<int N, bool Direct>
-void Foam::immersedBoundary::interpolate
+void Foam::markerSet::interpolate
 (
     const vectorField& u,
     const label begin,
@@ -151,7 +103,7 @@ void Foam::immersedBoundary::interpolate
 
 
 template<int N, bool Direct>
-void Foam::immersedBoundary::spread(const vectorField& dF, vectorField& f) const
+void Foam::markerSet::spread(const vectorField& dF, vectorField& f) const
 {
     const label* cells = cellOfBox_.cdata();
     scalar* fc = reinterpret_cast<scalar*>(f.data());
@@ -205,7 +157,85 @@ void Foam::immersedBoundary::spread(const vectorField& dF, vectorField& f) const
 }
 
 
-void Foam::immersedBoundary::interpolateAll(const vectorField& u)
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::markerSet::markerSet(const fvMesh& mesh)
+:
+    grid_(cartesianGrid::New(mesh)),
+    kernel_(nullptr),
+    h_(grid_.spacing().x()),
+    rCellVolume_(1/cmptProduct(grid_.spacing())),
+    direct_(true)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::markerSet::setKernel(const deltaKernel& kernel)
+{
+    kernel_ = &kernel;
+    const cartesianGrid::box& bx = grid_.localBox();
+    cellOfBox_.setSize(cmptProduct(bx.size));
+    forAll(cellOfBox_, n)
+    {
+        const label nx = bx.size.x(), nxy = nx*bx.size.y();
+        const labelVector ijk
+        (
+            bx.start.x() + n % nx,
+            bx.start.y() + (n % nxy)/nx,
+            bx.start.z() + n/nxy
+        );
+        cellOfBox_[n] = grid_.cellLabel(ijk);
+        direct_ = direct_ && cellOfBox_[n] == n;
+    }
+}
+
+
+void Foam::markerSet::place(const immersedBodies& bodies, const scalar tau)
+{
+    const label n =
+        bodies.empty() ? 0 : bodies.last().start + bodies.last().nMarkers;
+    X_.setSize(n);
+    Ud_.setSize(n);
+    dV_.setSize(n);
+    Ui_.setSize(n);
+    kernel3_.setSize(n);
+    local_.setSize(n);
+
+    for (const immersedBodies::body& b : bodies)
+    {
+        const sphereMarkers& m = bodies.shape(b.shape);
+        const point xc = b.x + tau*b.U;
+        forAll(m.unit(), j)
+        {
+            const label l = b.start + j;
+            const vector r = m.radius()*m.unit()[j];
+            X_[l] = xc + r;
+            Ud_[l] = b.U + (b.omega ^ r);
+            dV_[l] = m.dV();
+            kernelAt(X_[l], kernel3_[l]);
+            const markerKernel& k = kernel3_[l];
+            bool local = true;
+            for (direction d = 0; d < 3; ++d)
+            {
+                bool any = false;
+                for (label a = 0; a < deltaKernel::maxWidth; ++a)
+                {
+                    any = any || k.w[d][a] != 0;
+                }
+                local = local && any;
+            }
+            local_[l] = local;
+        }
+    }
+}
+
+
+void Foam::markerSet::interpolate
+(
+    const vectorField& u,
+    immersedBodies& bodies
+)
 {
     // The kernel's width and the cell order (the box's, or mapped) known
     // at compile time: the loops unroll
@@ -227,14 +257,14 @@ void Foam::immersedBoundary::interpolateAll(const vectorField& u)
     };
     // The shared spheres' markers first: their partial sums travel while
     // the rest are interpolated
-    range(0, nSharedMarkers_);
-    sendPartialSums();
-    range(nSharedMarkers_, X_.size());
-    completePartialSums();
+    range(0, bodies.nSharedMarkers());
+    bodies.sendPartialSums(Ui_);
+    range(bodies.nSharedMarkers(), X_.size());
+    bodies.completePartialSums(Ui_);
 }
 
 
-void Foam::immersedBoundary::spreadAll
+void Foam::markerSet::spread
 (
     const vectorField& dF,
     vectorField& f
@@ -249,33 +279,6 @@ void Foam::immersedBoundary::spreadAll
     {
         three ? spread<3, false>(dF, f) : spread<4, false>(dF, f);
     }
-}
-
-
-void Foam::immersedBoundary::residual()
-{
-    scalar maxErr = 0, sum2 = 0;
-    label n = 0;
-    for (const body& b : bodies_)
-    {
-        if (b.local < 0)
-        {
-            continue;
-        }
-        for (label l = b.start; l < b.start + b.nMarkers; ++l)
-        {
-            const scalar e = mag(Ud_[l] - Ui_[l]);
-            maxErr = max(maxErr, e);
-            sum2 += e*e;
-        }
-        n += b.nMarkers;
-    }
-    reduce(maxErr, maxOp<scalar>());
-    reduce(sum2, sumOp<scalar>());
-    reduce(n, sumOp<label>());
-    residualMax_ = maxErr;
-    residualRms_ = n ? std::sqrt(sum2/n) : 0;
-    nMarkersOwned_ = n;
 }
 
 

@@ -1,11 +1,11 @@
-#include "immersedBoundary.H"
+#include "immersedBodies.H"
 #include "neighbourBuffers.H"
 #include "clockTime.H"
 #include <algorithm>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::immersedBoundary::distribute(demCloud& cloud)
+void Foam::immersedBodies::distribute(demCloud& cloud)
 {
     const label me = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
@@ -131,7 +131,7 @@ void Foam::immersedBoundary::distribute(demCloud& cloud)
 }
 
 
-void Foam::immersedBoundary::setExchange()
+void Foam::immersedBodies::setExchange()
 {
     const label me = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
@@ -169,7 +169,7 @@ void Foam::immersedBoundary::setExchange()
 }
 
 
-void Foam::immersedBoundary::sendPartialSums()
+void Foam::immersedBodies::sendPartialSums(const vectorField& Ui)
 {
     requests_ = -1;
     if (!Pstream::parRun())
@@ -204,9 +204,9 @@ void Foam::immersedBoundary::sendPartialSums()
             const body& b = bodies_[bi];
             for (label l = b.start; l < b.start + b.nMarkers; ++l)
             {
-                *p++ = Ui_[l].x();
-                *p++ = Ui_[l].y();
-                *p++ = Ui_[l].z();
+                *p++ = Ui[l].x();
+                *p++ = Ui[l].y();
+                *p++ = Ui[l].z();
             }
         }
         UOPstream::write
@@ -220,7 +220,7 @@ void Foam::immersedBoundary::sendPartialSums()
 }
 
 
-void Foam::immersedBoundary::completePartialSums()
+void Foam::immersedBodies::completePartialSums(vectorField& Ui)
 {
     if (requests_ < 0)
     {
@@ -249,7 +249,7 @@ void Foam::immersedBoundary::completePartialSums()
                 const label q = b.procs[j];
                 if (q == me)
                 {
-                    sum += Ui_[l];
+                    sum += Ui[l];
                 }
                 else
                 {
@@ -257,7 +257,7 @@ void Foam::immersedBoundary::completePartialSums()
                     sum += vector(v[0], v[1], v[2]);
                 }
             }
-            Ui_[l] = sum;
+            Ui[l] = sum;
         }
     }
 }
