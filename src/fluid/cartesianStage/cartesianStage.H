@@ -48,7 +48,8 @@ Usage
         pRefValue       0;
     }
     \endverbatim
-    In the solver (see UEqnCartesian.H, pEqnCartesian.H of ibmDemFoam)
+    In the solver (see explicitTerms.H, forcing.H, momentum.H and
+    projection.H of ibmDemFoam)
     \verbatim
     cartesianStage ops(mesh);
     ops.explicitTerms(U, phi, gradP, nu, stage, dt, crankNicolson);
