@@ -1,11 +1,11 @@
 /*---------------------------------------------------------------------------*\
-    demCloud: soft-sphere DEM, construction and time integration
+    demCloud: soft-sphere DEM, construction, the rebuild and the substeps
 \*---------------------------------------------------------------------------*/
 
 #include "demCloud.H"
 #include "checkedInput.H"
 #include "initialParticles.H"
-#include "demCloudContactKernel.H"
+#include "demLanes.H"
 #include <chrono>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -21,24 +21,24 @@ namespace Foam
 void Foam::demCloud::readVectorise()
 {
     // yes: the widest kernel of this CPU; a named one must be there
-    typedef demKernel::isa isa;
+    typedef demLanes::isa isa;
     const word w(dict_.getOrDefault<word>("vectorise", "yes"));
     const wordList yes({"yes", "on", "true"}), no({"no", "off", "false"});
     isa k = isa::none;
     if (yes.found(w))
     {
-        k = demKernel::widest();
+        k = demLanes::widest();
     }
     else if (w == "avx2" || w == "avx512")
     {
         k = w == "avx2" ? isa::avx2 : isa::avx512;
-        if (!demKernel::cpuHas(k))
+        if (!demLanes::cpuHas(k))
         {
             FatalIOErrorInFunction(dict_)
                 << "Keyword 'vectorise' in dictionary " << dict_.name()
                 << " is " << w << ", which this CPU does not have; allowed"
                 << " here: yes, no"
-                << (demKernel::cpuHas(isa::avx2) ? ", avx2" : "")
+                << (demLanes::cpuHas(isa::avx2) ? ", avx2" : "")
                 << exit(FatalIOError);
         }
     }
@@ -50,7 +50,7 @@ void Foam::demCloud::readVectorise()
             << " kernel of the CPU), no (none), avx2, avx512"
             << exit(FatalIOError);
     }
-    lanes_ = demKernel::lanes(k);
+    lanes_ = demLanes::lanes(k);
 }
 
 
@@ -128,21 +128,18 @@ void Foam::demCloud::createParticles()
     DynamicList<label> mine;
     forAll(ip.x(), i)
     {
-        if (grid_.isLocal(cellIjk(ip.x()[i])))
+        if (grid_.isLocal(ghosts_.cellIjk(ip.x()[i])))
         {
             mine.append(i);
         }
     }
-    id_ = mine;
-    d_ = scalarField(ip.d(), mine);
-    x_ = vectorField(ip.x(), mine);
-    fixed_ = boolList(UIndirectList<bool>(ip.fixed(), mine));
-    U_.setSize(mine.size(), Zero);
-    omega_.setSize(mine.size(), Zero);
-    fc_.setSize(mine.size(), Zero);
-    tc_.setSize(mine.size(), Zero);
-    const contactState rest{vector::zero, vector::zero, 0, 0};
-    cs_.setSize(mine.size(), rest);
+    particles_.create
+    (
+        mine,
+        scalarField(ip.d(), mine),
+        vectorField(ip.x(), mine),
+        boolList(UIndirectList<bool>(ip.fixed(), mine))
+    );
 }
 
 
@@ -161,158 +158,110 @@ void Foam::demCloud::makeContactModel(const scalar dMax)
         }
     }
     contact_ = contactModel::New(dict_, ref);
-    gEff_ = (rho/rhoP_)*g_;
-    rMax_ = 0.5*dMax;
-    skin_ = 0.1*dMax;
-    candidateMargin_ = 0.1*skin_;
-    cutoff_ = dMax + contact_->range() + skin_;
-    exchange_.require(cutoff_);
-    for (direction d = 0; d < 3; ++d)
-    {
-        // Until the next rebuild a particle moves less than half the skin
-        const scalar reach = rMax_ + contact_->range() + 0.5*skin_;
-        const scalar margin = 1e-9*(mag(lo_[d]) + mag(hi_[d]) + reach);
-        wallLo_[d] = periodic_[d] ? -GREAT : lo_[d] + reach + margin;
-        wallHi_[d] = periodic_[d] ? GREAT : hi_[d] - reach - margin;
-    }
+    verlet_.setWeight((rho/rhoP_)*g_, lanes_);
+    contacts_.setLaw(contact_->range(), lanes_);
+    lists_.setup(dMax, contact_->range(), ghosts_.exchange());
+}
 
-    // The key grid over the domain, and its cells over this processor's box
-    const label me = Pstream::myProcNo();
-    for (direction d = 0; d < 3; ++d)
-    {
-        const scalar L = hi_[d] - lo_[d];
-        keyCells_[d] = max(label(1), label(L/cutoff_));
-        keyCellSize_[d] = L/keyCells_[d];
-    }
-    keyLo_ = keyCell(exchange_.boxLo(me));
-    keyHi_ = keyCell(exchange_.boxHi(me));
 
+Foam::FixedList<bool, 3> Foam::demCloud::periodicDirs(const cartesianGrid& grid)
+{
+    FixedList<bool, 3> p;
     for (direction d = 0; d < 3; ++d)
     {
-        if (periodic_[d] && hi_[d] - lo_[d] < cutoff_)
+        p[d] = grid.periodic(d);
+    }
+    return p;
+}
+
+
+Foam::labelList Foam::demCloud::walls(const cartesianGrid& grid)
+{
+    DynamicList<label> walls;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid.periodic(d))
         {
-            FatalErrorInFunction
-                << "The periodic length " << hi_[d] - lo_[d] << " in"
-                << " direction " << label(d) << " is shorter than 1.1 times"
-                << " the largest diameter plus the force range (" << cutoff_ << ");"
-                << " enlarge the domain" << exit(FatalError);
+            walls.append(d);
         }
     }
+    return labelList(walls);
 }
 
 
-namespace
+void Foam::demCloud::rebuild()
 {
-    //- a = a[order] through scratch (swapped in: no allocation when the
-    //  size stays)
-    template<class ListType, class T>
-    void permute
-    (
-        ListType& a,
-        const Foam::labelUList& order,
-        Foam::List<T>& scratch
-    )
+    // Wrap into the domain (only here, so that images stay consistent)
+    vectorField& x = particles_.x();
+    forAll(x, i)
     {
-        scratch.setSize(order.size());
-        forAll(order, k)
-        {
-            scratch[k] = a[order[k]];
-        }
-        a.swap(scratch);
-    }
-}
-
-
-void Foam::demCloud::subset(const labelUList& keep)
-{
-    permute(id_, keep, scratchL_);
-    permute(d_, keep, scratchS_);
-    permute(x_, keep, scratchV_);
-    permute(U_, keep, scratchV_);
-    permute(omega_, keep, scratchV_);
-    permute(fixed_, keep, scratchB_);
-    permute(fExt_, keep, scratchV_);
-    permute(tExt_, keep, scratchV_);
-    permute(Uold_, keep, scratchV_);
-    permute(omegaOld_, keep, scratchV_);
-    permute(impulseF_, keep, scratchV_);
-    permute(impulseT_, keep, scratchV_);
-    permute(fc_, keep, scratchV_);
-    permute(tc_, keep, scratchV_);
-    permute(cs_, keep, scratchC_);
-    permute(key_, keep, scratchK_);
-    // The derived values move with their particles (cheaper than anew)
-    scalarField* derived[6] =
-        {&radius_, &mass_, &invMass_, &invInertia_, &wallCn_, &wallCt_};
-    for (scalarField* f : derived)
-    {
-        permute(*f, keep, scratchS_);
-    }
-}
-
-
-void Foam::demCloud::setDerived(const label start)
-{
-    const label n = size();
-    radius_.setSize(n);
-    mass_.setSize(n);
-    invMass_.setSize(n);
-    invInertia_.setSize(n);
-    wallCn_.setSize(n);
-    wallCt_.setSize(n);
-    for (label i = start; i < n; ++i)
-    {
-        contact_->damping(mass(i), wallCn_[i], wallCt_[i]);
-        radius_[i] = 0.5*d_[i];
-        mass_[i] = mass(i);
-        invMass_[i] = fixed_[i] ? 0 : 1/mass_[i];
-        invInertia_[i] = fixed_[i] ? 0 : 1/inertia(i);
-    }
-}
-
-
-Foam::labelVector Foam::demCloud::cellIjk(const point& p) const
-{
-    labelVector ijk;
-    for (direction d = 0; d < 3; ++d)
-    {
-        const scalar s = (p[d] - lo_[d])/grid_.spacing()[d];
-        ijk[d] = label(std::floor(max(scalar(0), min(s, grid_.nCells()[d] - 0.5))));
-    }
-    return ijk;
-}
-
-
-Foam::label Foam::demCloud::ownerOf(const point& p) const
-{
-    const labelVector ijk(cellIjk(p));
-    const List<cartesianGrid::box>& boxes = grid_.procBoxes();
-    forAll(boxes, proci)
-    {
-        bool inside = true;
         for (direction d = 0; d < 3; ++d)
         {
-            const label i = ijk[d] - boxes[proci].start[d];
-            inside = inside && i >= 0 && i < boxes[proci].size[d];
-        }
-        if (inside)
-        {
-            return proci;
+            if (periodic_[d])
+            {
+                const scalar L = hi_[d] - lo_[d];
+                if (x[i][d] >= hi_[d])
+                {
+                    x[i][d] -= L;
+                }
+                else if (x[i][d] < lo_[d])
+                {
+                    x[i][d] += L;
+                }
+            }
         }
     }
-    return Pstream::myProcNo();
+    ghosts_.migrate(particles_, *contact_);
+    lists_.sort(particles_, ghosts_.kept());
+    // Particles arriving bring their external forces
+    verlet_.setExternal(particles_);
+    ghosts_.select(particles_, lists_.cutoff());
+    ghosts_.update(particles_);
+    lists_.build(particles_, ghosts_, *contact_);
+    // No contact sums yet
+    contacts_.clear(particles_.size());
+    ghosts_.keepUsed(lists_.ghostPairG());
+    lists_.rebuilt(particles_);
+    ++nRebuilds_;
 }
 
 
-void Foam::demCloud::setExternal()
+void Foam::demCloud::pairForces(const scalar dt, const bool diagnose)
 {
-    fExtZero_ = true;
-    tExtZero_ = true;
-    forAll(fExt_, i)
+    contacts_.evaluate
+    (
+        *contact_,
+        particles_,
+        lists_.jobs(particles_, ghosts_, dt),
+        lists_.wallCandidates(),
+        dt,
+        diagnose
+    );
+}
+
+
+void Foam::demCloud::sumForces
+(
+    const scalar dt,
+    const demIntegrator::stage what
+)
+{
+    verlet_.sum(particles_, contacts_, dt, what);
+    if
+    (
+        what == demIntegrator::stage::kickDrift
+     || what == demIntegrator::stage::kickKickDrift
+    )
     {
-        fExtZero_ = fExtZero_ && fExt_[i] == vector::zero;
-        tExtZero_ = tExtZero_ && tExt_[i] == vector::zero;
+        lists_.moved(dt*verlet_.maxSpeed());
     }
+}
+
+
+void Foam::demCloud::contactForces()
+{
+    pairForces(0, true);
+    sumForces(0, demIntegrator::stage::forces);
 }
 
 
@@ -348,68 +297,29 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     substepsPerContact_(10),
     lo_(grid_.origin()),
     hi_(grid_.origin() + cmptMultiply(grid_.spacing(), vector(grid_.nCells()))),
-    exchange_(grid_, 0),
-    skin_(0),
-    cutoff_(0),
-    keyCells_(Zero),
-    keyCellSize_(Zero),
-    keyLo_(Zero),
-    keyHi_(Zero),
-    gEff_(Zero),
-    fExtZero_(true),
-    tExtZero_(true),
-    dt_(0),
-    ghostRequests_(-1),
-    candidatesFound_(false),
-    candidateMove_(0),
-    candidateMargin_(0),
-    moveBound_(0),
-    localMaxSpeed_(0),
-    maxSpeed_(0),
-    rMax_(0),
-    wallLo_(Zero),
-    wallHi_(Zero),
-    nRebuilds_(0),
+    periodic_(periodicDirs(grid_)),
+    wallDirs_(walls(grid_)),
+    particles_(),
+    ghosts_(grid_),
+    lists_(lo_, hi_, periodic_, wallDirs_),
+    contacts_(lo_, hi_, wallDirs_),
+    verlet_(),
     contactForcesRead_(false),
+    dt_(0),
+    nRebuilds_(0),
     wallTime_(Zero),
-    particleSteps_(0),
-    nContacts_(0),
-    maxOverlap_(0),
-    elasticEnergy_(0),
-    nLimited_(0)
+    particleSteps_(0)
 {
     readDict();
-
-    DynamicList<label> walls;
-    for (direction d = 0; d < 3; ++d)
-    {
-        periodic_[d] = grid_.periodic(d);
-        if (!periodic_[d])
-        {
-            walls.append(d);
-        }
-    }
-    wallDirs_.transfer(walls);
+    particles_.density(rhoP_);
 
     const bool restart = readState();
     if (!restart)
     {
         createParticles();
     }
-    fExt_.setSize(size(), Zero);
-    tExt_.setSize(size(), Zero);
-    if (Uold_.size() != size())
-    {
-        Uold_ = U_;
-        omegaOld_ = omega_;
-    }
-    clearExternalImpulse();
-    forAll(cs_, i)
-    {
-        cs_[i].Up = U_[i];
-        cs_[i].omegaP = omega_[i];
-    }
-    setDerived();
+    particles_.completeState();
+    particles_.setDerived(*contact_);
     prescribeMotion(0);
 
     rebuild();
@@ -419,9 +329,9 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     }
 
     label nFixed = 0;
-    forAll(fixed_, i)
+    for (const bool f : particles_.fixed())
     {
-        nFixed += fixed_[i];
+        nFixed += f;
     }
     Info<< "demCloud " << name_ << ": " << nParticles() << " particles ("
         << returnReduce(nFixed, sumOp<label>()) << " fixed)"
@@ -452,7 +362,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
 
 void Foam::demCloud::requireReach(const scalar r)
 {
-    exchange_.require(r + 0.5*skin_);
+    ghosts_.exchange().require(r + 0.5*lists_.skin());
 }
 
 
@@ -463,7 +373,7 @@ Foam::label Foam::demCloud::nSubSteps(const scalar deltaT) const
         return nSubSteps_;
     }
     scalar mMin = GREAT;
-    forAll(d_, i)
+    forAll(particles_.d(), i)
     {
         mMin = min(mMin, mass(i));
     }
@@ -486,19 +396,17 @@ void Foam::demCloud::evolve(const scalar deltaT)
 
 void Foam::demCloud::clearExternalImpulse()
 {
-    impulseF_.setSize(size());
-    impulseT_.setSize(size());
-    impulseF_ = Zero;
-    impulseT_ = Zero;
+    particles_.clearExternalImpulse();
 }
 
 
 void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
 {
-    Uold_ = U_;
-    omegaOld_ = omega_;
-    impulseF_ += deltaT*fExt_;
-    impulseT_ += deltaT*tExt_;
+    demParticles& p = particles_;
+    p.Uold() = p.U();
+    p.omegaOld() = p.omega();
+    p.impulseF() += deltaT*p.fExt();
+    p.impulseT() += deltaT*p.tExt();
     if (prescribed_ && !holdAll_)
     {
         prescribeMotion(deltaT);
@@ -507,7 +415,7 @@ void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
     {
         const scalar dt = deltaT/nSub;
         dt_ = dt;
-        setExternal();
+        verlet_.setExternal(particles_);
 
         // Velocity Verlet: half kick, drift; forces; half kick.  The
         // second half kick of a substep and the first of the next (the
@@ -518,16 +426,16 @@ void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
             return std::chrono::duration<scalar>(b - a).count();
         };
         clock::time_point t0 = clock::now();
-        sumForces(dt, stage::kickDrift);
+        sumForces(dt, demIntegrator::stage::kickDrift);
         clock::time_point t1 = clock::now();
         wallTime_[1] += seconds(t0, t1);
         for (label s = 0; s < nSub; ++s)
         {
             t0 = t1;
             // The ghost messages travel during the list check's reduction
-            sendGhosts();
-            const bool valid = listsValid();
-            receiveGhosts();
+            ghosts_.send(particles_);
+            const bool valid = lists_.valid(particles_, verlet_.maxSpeed());
+            ghosts_.receive();
             if (!valid)
             {
                 rebuild();
@@ -536,7 +444,13 @@ void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
             wallTime_[valid ? 2 : 3] += seconds(t0, t1);
             pairForces(dt, s + 1 == nSub);
             clock::time_point t2 = clock::now();
-            sumForces(dt, s + 1 < nSub ? stage::kickKickDrift : stage::kick);
+            sumForces
+            (
+                dt,
+                s + 1 < nSub
+              ? demIntegrator::stage::kickKickDrift
+              : demIntegrator::stage::kick
+            );
             t0 = t1;
             t1 = clock::now();
             wallTime_[0] += seconds(t0, t2);
@@ -584,21 +498,22 @@ void Foam::demCloud::prescribeMotion(const scalar deltaT)
     {
         return;
     }
-    forAll(x_, i)
+    demParticles& p = particles_;
+    forAll(p.x(), i)
     {
-        if (!fixed_[i])
+        if (!p.fixed()[i])
         {
-            U_[i] = prescribedU_;
-            omega_[i] = prescribedOmega_;
-            cs_[i].Up = U_[i];
-            cs_[i].omegaP = omega_[i];
-            x_[i] += deltaT*U_[i];
+            p.U()[i] = prescribedU_;
+            p.omega()[i] = prescribedOmega_;
+            p.cs()[i].Up = p.U()[i];
+            p.cs()[i].omegaP = p.omega()[i];
+            p.x()[i] += deltaT*p.U()[i];
         }
     }
     if (deltaT > 0)
     {
-        moveBound_ += deltaT*mag(prescribedU_);
-        if (moveBound_ > 0.5*skin_)
+        lists_.moved(deltaT*mag(prescribedU_));
+        if (lists_.moveBound() > 0.5*lists_.skin())
         {
             rebuild();
         }
@@ -624,16 +539,16 @@ void Foam::demCloud::holdAll(const bool hold)
 
 void Foam::demCloud::stop()
 {
-    U_ = Zero;
-    omega_ = Zero;
-    Uold_ = Zero;
-    omegaOld_ = Zero;
-    for (contactState& c : cs_)
+    particles_.U() = Zero;
+    particles_.omega() = Zero;
+    particles_.Uold() = Zero;
+    particles_.omegaOld() = Zero;
+    for (contactState& c : particles_.cs())
     {
         c.Up = Zero;
         c.omegaP = Zero;
     }
-    updateGhosts();
+    ghosts_.update(particles_);
     contactForces();
 }
 

@@ -26,21 +26,25 @@ Description
     (tangential, rotation included).  Resolved contacts (a binary
     collision at >= 10 substeps) are not affected (src/dem/README.md).
 
-    The state is a structure of arrays.  Each processor owns the particles
-    whose centres lie in its box of the grid (at the last rebuild) and
-    holds ghost copies of the particles within reach of its box: other
-    processors' particles and periodic images.  Contacts are found through
-    neighbour lists (searched in the cells of the key grid, of size >=
-    largest diameter + Delta_c + skin, skin = a tenth of the largest
-    diameter, in which the particles are stored), rebuilt whenever a
-    particle has moved half the skin and before the state is written; a
-    rebuild wraps positions into the domain, migrates particles to their
-    new owner, sorts them by key and chooses the ghosts, which are
-    refreshed at every substep.  Owned pairs are evaluated once (-F on the
-    partner), in the order of the pairs' keys, so that the force on a
-    particle sums its contacts in the order of the partners' keys (cell of
-    a global grid at the last rebuild, id, periodic image): serial and
-    parallel runs agree to the last bit, and a restart continues exactly.
+    The cloud is a facade over parts with one job each:
+    - demParticles: the owned particles (structure of arrays) and their
+      state in <time>/lagrangian/<cloudName>/;
+    - demGhosts: migration to the processors owning the centres, and the
+      ghost copies (other processors' particles, periodic images) over
+      neighbourExchange, refreshed every substep;
+    - demNeighbourLists: the key grid and the spatial sort, the neighbour
+      lists (skin a tenth of the largest diameter, rebuilt whenever a
+      particle has moved half the skin and before the state is written),
+      the candidate pairs of each substep and the wall candidates;
+    - demContacts: the contact loop over the candidates and the walls,
+      instantiated for the law (contactLaw), with the law's vector kernel
+      where it has one;
+    - demIntegrator: the sums, kicks and drift of velocity Verlet.
+    Owned pairs are evaluated once (-F on the partner), in the order of the
+    pairs' keys, so that the force on a particle sums its contacts in the
+    order of the partners' keys (cell of a global grid at the last
+    rebuild, id, periodic image): serial and parallel runs agree to the
+    last bit, and a restart continues exactly.
 
     The state is read from and written to <time>/lagrangian/<cloudName>/
     as an OpenFOAM cloud (positions and coordinates for ParaView and
@@ -113,8 +117,6 @@ Usage
 SourceFiles
     demCloud.C
     demCloudI.H
-    demCloudContacts.C
-    demCloudExchange.C
     demCloudIO.C
 
 \*---------------------------------------------------------------------------*/
@@ -126,12 +128,11 @@ SourceFiles
 #include "IOdictionary.H"
 #include "cartesianGrid.H"
 #include "contactModel.H"
-#include "neighbourExchange.H"
-#include "vectorField.H"
-#include "scalarField.H"
-#include "boolList.H"
-#include "DynamicField.H"
-#include <cstdint>
+#include "demParticles.H"
+#include "demGhosts.H"
+#include "demNeighbourLists.H"
+#include "demContacts.H"
+#include "demIntegrator.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -142,67 +143,11 @@ class demCloud
 {
 public:
 
-    //- What a contact needs of a particle besides its position and
-    //  velocity, refreshed every substep (one cache line)
-    struct contactState
-    {
-        //- Velocity and spin predicted to the end of the substep
-        vector Up;
-        vector omegaP;
-
-        //- Sum over the last contacts of c_n/m and of 3.5 c_t/m [1/s]
-        scalar dampN;
-        scalar dampT;
-    };
-
-    //- What contacts give a particle: force (0-2), torque (3-5), normal
-    //  and tangential damping rates (6, 7); one cache line, summed
-    //  component by component
-    struct contactEnd
-    {
-        scalar v[8];
-    };
-
-    //- The order of the contact sums: a particle's key is its cell of the
-    //  global grid (cells >= cutoff) at the last rebuild, then its id, then
-    //  the periodic image (13: none); a pair's key is the smaller key of
-    //  its ends, then the larger
-    typedef std::uint64_t sortKey;
-
-    //- A pair's data needed only when it is in reach of contact
-    struct pairData
-    {
-        //- Do the ends receive the force (mobile and owned)?
-        bool toI;
-        bool toJ;
-
-        //- Effective mass, dashpot coefficients (contactModel::damping),
-        //  radii, inverse masses of the ends
-        scalar mEff;
-        scalar cn;
-        scalar ct;
-        scalar ri;
-        scalar rj;
-        scalar invMi;
-        scalar invMj;
-
-        //- Share of the contact count (a ghost's owner counts the rest)
-        scalar share;
-    };
-
-    //- A candidate pair, as the contact loop and its vector kernel take
-    //  it: the owned end i, the far end j (-1: a ghost), where the far
-    //  end's state and the pair's data are (valid until the next search
-    //  of candidates: the arrays do not move between rebuilds)
-    struct contactJob
-    {
-        const vector* xj;
-        const vector* Uj;
-        const contactState* cj;
-        const pairData* d;
-        label i;
-        label j;
-    };
+    typedef dem::contactState contactState;
+    typedef dem::contactEnd contactEnd;
+    typedef dem::sortKey sortKey;
+    typedef dem::pairData pairData;
+    typedef dem::contactJob contactJob;
 
 
 private:
@@ -230,8 +175,8 @@ private:
             vector prescribedU_;
             vector prescribedOmega_;
 
-            //- Lanes of the vector contact kernel (demCloudContactKernel.H):
-            //  8 (AVX-512), 4 (AVX2), 0 (none: the scalar loop)
+            //- Lanes of the vector kernels (demLanes.H): 8 (AVX-512), 4
+            //  (AVX2), 0 (none: the scalar loop)
             label lanes_;
 
             //- Substeps per step; 0: derived from the contact duration
@@ -247,228 +192,43 @@ private:
             //- The non-periodic directions (walls at lo and hi)
             labelList wallDirs_;
 
-            //- Every processor's box and the neighbours within reach of
-            //  this one's: the ghosts, the migration and the immersed
-            //  boundaries' spheres travel through it
-            neighbourExchange exchange_;
+        // The parts
 
-            //- Margin of the neighbour lists: a tenth of the largest diameter
-            scalar skin_;
-
-            //- Reach of ghosts and smallest size of the key grid's cells:
-            //  largest diameter + Delta_c + skin
-            scalar cutoff_;
-
-            //- The global grid of the sort keys: cells per direction and
-            //  their size; the range of its cells over this processor's box
-            labelVector keyCells_;
-            vector keyCellSize_;
-            labelVector keyLo_;
-            labelVector keyHi_;
-
-        // Owned particles (structure of arrays)
-
-            labelList id_;
-            scalarField d_;
-            vectorField x_;
-            //- Velocity; the half-step velocity within a substep
-            vectorField U_;
-            vectorField omega_;
-            boolList fixed_;
-            vectorField fExt_;
-            vectorField tExt_;
-            //- Velocity and spin at the start of the last evolve()
-            vectorField Uold_;
-            vectorField omegaOld_;
-            //- Impulse of the external force and torque since the last
-            //  clearExternalImpulse()
-            vectorField impulseF_;
-            vectorField impulseT_;
-            vectorField fc_;
-            vectorField tc_;
-            //- Predicted velocities and damping rates
-            List<contactState> cs_;
-
-            // Derived from d, fixed and id (setDerived)
-
-                scalarField radius_;
-                scalarField mass_;
-                //- 1/m and 1/I; zero for fixed particles
-                scalarField invMass_;
-                scalarField invInertia_;
-                //- Dashpot coefficients against a wall
-                scalarField wallCn_;
-                scalarField wallCt_;
-                //- Sort keys (set by sortSpatially)
-                List<sortKey> key_;
-
-            //- Acceleration by the weight (gravity and buoyancy), the same
-            //  for every particle (one density)
-            vector gEff_;
-
-            //- Is every external force, and every external torque, zero?
-            //  (set at the start of evolve(): the sums skip them)
-            bool fExtZero_;
-            bool tExtZero_;
-
-            //- The substep of the current evolve() (0 before any)
-            scalar dt_;
-
-        // Ghosts: other processors' particles and periodic images
-
-            // Fixed until the next rebuild
-
-                DynamicList<sortKey> gKey_;
-                DynamicField<scalar> gRadius_;
-                DynamicField<scalar> gMass_;
-                DynamicList<bool> gFixed_;
-
-            // Refreshed every substep
-
-                DynamicField<vector> gX_;
-                DynamicField<vector> gUh_;
-                DynamicList<contactState> gCs_;
-
-            //- Where each processor's ghosts start (this processor's own
-            //  periodic images at its own place); size nProcs + 1
-            labelList ghostStart_;
-
-            //- Particles (and periodic images) sent as ghosts to each
-            //  processor, this one included
-            labelListList sendIdx_;
-            List<List<labelVector>> sendImage_;
-
-            //- Buffers of the ghost refresh, per processor, and the first
-            //  of its requests (-1: none pending)
-            List<scalarList> ghostSend_;
-            List<scalarList> ghostRecv_;
-            label ghostRequests_;
-
-        // Neighbour lists, valid while no particle moved half the skin
-
-            //- Pairs of owned particles (i < j in storage, which is key
-            //  order), each once, in the order of their keys; pairCut_
-            //  their reach of contact r_i + r_j + Delta_c with a margin of
-            //  round-off
-            DynamicList<label> pairI_;
-            DynamicList<label> pairJ_;
-            DynamicField<scalar> pairCut_;
-
-            //- The rest of each pair's data
-            DynamicList<pairData> pairData_;
-
-            //- Pairs of an owned mobile particle and a ghost, in the order
-            //  of their keys (ghostPairKey_)
-            DynamicList<label> ghostPairI_;
-            DynamicList<label> ghostPairG_;
-            DynamicField<scalar> ghostPairCut_;
-            DynamicList<pairData> ghostPairData_;
-            DynamicList<sortKey> ghostPairKeyMin_;
-            DynamicList<sortKey> ghostPairKeyMax_;
-
-            //- The owned and ghost pairs within reach of contact
-            //  (findCandidates): within their cut plus candidateMargin_
-            //  plus the last substep's relative displacement at the search,
-            //  merged in the order of their keys
-            DynamicList<label> candidates_;
-            DynamicList<label> ghostCandidates_;
-            DynamicList<contactJob> jobs_;
-
-            //- Are the candidates those of the lists (false at a rebuild)?
-            bool candidatesFound_;
-
-            //- Bound of the relative displacement of any two particles
-            //  since the search (the sum of 2 dt times the largest speed),
-            //  and the margin it may use up: a tenth of the skin
-            scalar candidateMove_;
-            scalar candidateMargin_;
-
-            //- The contacts' sums per owned particle, in the order of the
-            //  pairs' keys: for each particle in the order of the partners'
-            //  keys (reset when summed)
-            List<contactEnd> acc_;
-
-            //- Mobile particles that may touch a wall before the next
-            //  rebuild, in storage order
-            DynamicList<label> wallCandidates_;
-
-            //- Wall contacts of this substep in storage order of their
-            //  particles and per particle in the order of the walls: the
-            //  particle and its end
-            DynamicList<label> wallP_;
-            DynamicList<contactEnd> wallEnds_;
-
-            //- Where each key cell's particles start (sortSpatially; the
-            //  list search reads it)
-            labelList keyCellStart_;
-
-            //- The particles staying here at the migration (and those
-            //  arriving), for the sort to keep
-            DynamicList<label> kept_;
-
-            //- Rebuild scratch (kept, so that rebuilds do not allocate):
-            //  cells, sort order, and one buffer per type for reordering
-            DynamicList<label> pairScratch_;
-            labelList order_;
-            List<sortKey> scratchK_;
-            List<vector> scratchV_;
-            List<scalar> scratchS_;
-            List<label> scratchL_;
-            List<bool> scratchB_;
-            List<contactState> scratchC_;
-
-            //- Positions at the build
-            vectorField xBuild_;
-
-            //- Bound of the largest displacement since the build (the sum
-            //  over the substeps of dt times the largest speed)
-            scalar moveBound_;
-
-            //- The largest speed after the last drift: of this processor's
-            //  particles, and of all (listsValid)
-            scalar localMaxSpeed_;
-            scalar maxSpeed_;
-
-            //- Largest radius of all particles
-            scalar rMax_;
-
-            //- A particle whose centre lay below wallLo_ or above wallHi_
-            //  at the last rebuild may touch a wall before the next (-inf
-            //  and inf in periodic directions)
-            vector wallLo_;
-            vector wallHi_;
-
-            //- Rebuilds so far (diagnostics)
-            label nRebuilds_;
+            demParticles particles_;
+            demGhosts ghosts_;
+            demNeighbourLists lists_;
+            demContacts contacts_;
+            demIntegrator verlet_;
 
         autoPtr<contactModel> contact_;
 
         //- Were the contact forces part of the state read?
         bool contactForcesRead_;
 
-        // Timing of evolve() on this processor [s]: contacts (pairForces),
-        // sums/kicks/drift, ghost refresh and list check, rebuilds; and the
+        //- The substep of the current evolve() (0 before any)
+        scalar dt_;
+
+        //- Rebuilds so far (diagnostics)
+        label nRebuilds_;
+
+        // Timing of evolve() on this processor [s]: contacts, sums/kicks/
+        // drift, ghost refresh and list check, rebuilds; and the
         // particle-substeps done
 
             FixedList<scalar, 4> wallTime_;
             scalar particleSteps_;
 
-        // Diagnostics of the last contact evaluation (this processor)
-
-            scalar nContacts_;
-            scalar maxOverlap_;
-            scalar elasticEnergy_;
-
-            //- Contacts whose dashpots the damping limiter scaled down
-            scalar nLimited_;
-
 
     // Private Member Functions
+
+        //- The periodic directions and the walls of the grid
+        static FixedList<bool, 3> periodicDirs(const cartesianGrid& grid);
+        static labelList walls(const cartesianGrid& grid);
 
         //- Read the physics keywords
         void readDict();
 
-        //- The keyword vectorise: the lanes of the contact kernel
+        //- The keyword vectorise: the lanes of the kernels
         void readVectorise();
 
         //- The optional dictionary prescribedMotion
@@ -487,97 +247,20 @@ private:
         //- Select the contact model; set the reach of contacts
         void makeContactModel(const scalar dMax);
 
-        //- Keep the particles listed (in this order); the keys must be
-        //  set for all
-        void subset(const labelUList& keep);
-
-        //- Radius, mass, inverse mass and inertia, wall dashpots (of the
-        //  particles from start on)
-        void setDerived(const label start = 0);
-
-        //- Grid cell (i,j,k) holding a point, clamped into the domain
-        labelVector cellIjk(const point& p) const;
-
-        //- Processor whose box holds a point
-        label ownerOf(const point& p) const;
-
-
-        //- Send particles to the processors owning their centres
-        void migrate();
-
-        //- The cell of the global key grid holding a point
-        labelVector keyCell(const point& p) const;
-
-        //- Set the keys; order the owned particles by key (by cell of the
-        //  key grid, then by id), keeping only those in kept_
-        void sortSpatially();
-
-        //- Choose the ghosts; exchange what they keep until the rebuild
-        void selectGhosts();
-
-        //- Refresh the ghosts' positions, velocities and damping rates:
-        //  post the messages (and copy the own periodic images), then wait
-        //  for them; or both
-        void sendGhosts();
-        void receiveGhosts();
-        void updateGhosts();
-
-        //- Neighbour lists of the owned particles
-        void buildLists();
-
-        //- Keep only the ghosts in ghost pairs, here and in their
-        //  senders' lists: the refresh every substep sends no others
-        void keepUsedGhosts();
-
         //- Wrap, migrate, sort, select ghosts, build the lists
         void rebuild();
 
-        //- Has no particle moved more than half the skin since the build?
-        //  (Also sets maxSpeed_)
-        bool listsValid();
+        //- The contacts of the substep dt just drifted (0: no motion
+        //  before), with diagnose also the diagnostics of the report
+        void pairForces(const scalar dt, const bool diagnose);
+
+        //- The integrator's stage; a drift adds to the lists' bound of the
+        //  displacements
+        void sumForces(const scalar dt, const demIntegrator::stage what);
 
         //- Contact forces and torques at the current positions, without
         //  motion (dt = 0)
         void contactForces();
-
-        //- The contacts of the substep dt just drifted (0: no motion
-        //  before): their forces, torques and damping rates in the slots
-        //  and wall lists; with diagnose also the contact count, largest
-        //  penetration and elastic energy (for the report)
-        void pairForces(const scalar dt, const bool diagnose);
-
-        //- pairForces with the law (the contact model, or its final class:
-        //  then the law inlines into the loops)
-        template<class Law>
-        void pairForces(const Law& law, const scalar dt, const bool diagnose);
-
-        //- What sumForces does after summing
-        enum class stage
-        {
-            forces,         //!< sum only
-            kick,           //!< then the second half kick
-            kickKickDrift,  //!< then also the next first half kick, drift
-            kickDrift       //!< no sum: half kick with fc_, tc_, drift
-        };
-
-        //- Sum each particle's contacts into fc_, tc_, dampN_, dampT_
-        //  (fc_, tc_ only where they are needed later: not before a
-        //  kickKickDrift), then the kicks and the drift of the stage; a
-        //  drift also finds the largest speed
-        void sumForces(const scalar dt, const stage what);
-
-        //- sumForces of a stage
-        template<stage What>
-        void sumForces(const scalar dt);
-
-        //- Find the wall candidates (wallLo_, wallHi_ at the build)
-        void findWallCandidates();
-
-        //- Find the pairs within their cut plus reach now
-        void findCandidates(const scalar reach);
-
-        //- fExtZero_ and tExtZero_
-        void setExternal();
 
         //- Print the state summary line
         void report(const label nSub) const;

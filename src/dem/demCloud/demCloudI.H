@@ -22,98 +22,98 @@ inline const Foam::contactModel& Foam::demCloud::contact() const
 
 inline Foam::label Foam::demCloud::size() const
 {
-    return x_.size();
+    return particles_.size();
 }
 
 
 inline const Foam::labelList& Foam::demCloud::id() const
 {
-    return id_;
+    return particles_.id();
 }
 
 
 inline const Foam::neighbourExchange& Foam::demCloud::exchange() const
 {
-    return exchange_;
+    return ghosts_.exchange();
 }
 
 
 inline const Foam::scalarField& Foam::demCloud::d() const
 {
-    return d_;
+    return particles_.d();
 }
 
 
 inline const Foam::vectorField& Foam::demCloud::x() const
 {
-    return x_;
+    return particles_.x();
 }
 
 
 inline const Foam::vectorField& Foam::demCloud::U() const
 {
-    return U_;
+    return particles_.U();
 }
 
 
 inline const Foam::vectorField& Foam::demCloud::omega() const
 {
-    return omega_;
+    return particles_.omega();
 }
 
 
 inline const Foam::boolList& Foam::demCloud::fixed() const
 {
-    return fixed_;
+    return particles_.fixed();
 }
 
 
 inline Foam::vectorField& Foam::demCloud::externalForce()
 {
-    return fExt_;
+    return particles_.fExt();
 }
 
 
 inline const Foam::vectorField& Foam::demCloud::externalForce() const
 {
-    return fExt_;
+    return particles_.fExt();
 }
 
 
 inline Foam::vectorField& Foam::demCloud::externalTorque()
 {
-    return tExt_;
+    return particles_.tExt();
 }
 
 
 inline const Foam::vectorField& Foam::demCloud::externalTorque() const
 {
-    return tExt_;
+    return particles_.tExt();
 }
 
 
 inline const Foam::vectorField& Foam::demCloud::Uold() const
 {
-    return Uold_;
+    return particles_.Uold();
 }
 
 
 inline const Foam::vectorField& Foam::demCloud::omegaOld() const
 {
-    return omegaOld_;
+    return particles_.omegaOld();
 }
 
 
 inline const Foam::vectorField& Foam::demCloud::externalImpulse() const
 {
-    return impulseF_;
+    return particles_.impulseF();
 }
 
 
 inline const Foam::vectorField&
 Foam::demCloud::externalAngularImpulse() const
 {
-    return impulseT_;
+    return particles_.impulseT();
 }
 
 
@@ -149,32 +149,32 @@ inline Foam::label Foam::demCloud::nRebuilds() const
 
 inline Foam::vectorField& Foam::demCloud::fExt()
 {
-    return fExt_;
+    return particles_.fExt();
 }
 
 
 inline Foam::vectorField& Foam::demCloud::tExt()
 {
-    return tExt_;
+    return particles_.tExt();
 }
 
 
 inline Foam::scalar Foam::demCloud::mass(const label i) const
 {
-    return rhoP_*constant::mathematical::pi/6*pow3(d_[i]);
+    return particles_.mass(i);
 }
 
 
 inline Foam::scalar Foam::demCloud::inertia(const label i) const
 {
-    return 0.1*mass(i)*sqr(d_[i]);
+    return particles_.inertia(i);
 }
 
 
 inline Foam::vector Foam::demCloud::weight(const label i) const
 {
     const scalar rho = buoyancy_ ? rhoP_ - rhoF_ : rhoP_;
-    return (rho*constant::mathematical::pi/6*pow3(d_[i]))*g_;
+    return (rho*constant::mathematical::pi/6*pow3(particles_.d()[i]))*g_;
 }
 
 

@@ -1,137 +1,22 @@
 /*---------------------------------------------------------------------------*\
-    demCloud: the state as a lagrangian cloud; global diagnostics and the
-    log line
+    demCloud: reading and writing the state; global diagnostics, the log
+    line and the timing report
 \*---------------------------------------------------------------------------*/
 
 #include "demCloud.H"
-#include "passiveParticleCloud.H"
-#include "IOField.H"
-
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-    using namespace Foam;
-
-    //- Read field name of the cloud if any processor has it; check size
-    template<class T>
-    bool readField
-    (
-        const passiveParticleCloud& cloud,
-        const word& name,
-        List<T>& f,
-        const label n,
-        const bool required
-    )
-    {
-        IOobject io(cloud.fieldIOobject(name, IOobject::MUST_READ));
-        const bool here = io.typeHeaderOk<IOField<T>>(true);
-        if (!returnReduce(here, orOp<bool>()))
-        {
-            if (required)
-            {
-                FatalErrorInFunction
-                    << "The particle state in " << io.path() << " lacks the"
-                    << " field " << name << exit(FatalError);
-            }
-            return false;
-        }
-        IOField<T> field(io, here);
-        if (n >= 0 && field.size() != n)
-        {
-            FatalErrorInFunction
-                << "Field " << field.objectPath() << " has " << field.size()
-                << " values for " << n << " particles" << exit(FatalError);
-        }
-        f.transfer(field);
-        return true;
-    }
-}
-
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
 bool Foam::demCloud::readState()
 {
-    const passiveParticleCloud cloud
-    (
-        mesh_, name_, IDLList<passiveParticle>()
-    );
-
-    vectorField x;
-    if (!readField(cloud, "centre", x, -1, false))
+    if (!particles_.read(mesh_, name_, contactForcesRead_))
     {
         return false;
     }
-    const label n = x.size();
-    x_.transfer(x);
-    readField(cloud, "d", d_, n, true);
-    readField(cloud, "U", U_, n, true);
-    readField(cloud, "omega", omega_, n, true);
-    readField(cloud, "id", id_, n, true);
-    if
-    (
-        !readField(cloud, "Uold", Uold_, n, false)
-     || !readField(cloud, "omegaOld", omegaOld_, n, false)
-    )
-    {
-        Uold_ = U_;
-        omegaOld_ = omega_;
-    }
-    // The force the coupling held over the last stage (its virtual mass
-    // relaxes towards the fluid's): read so that a restart continues it
-    if
-    (
-        !readField(cloud, "externalForce", fExt_, n, false)
-     || !readField(cloud, "externalTorque", tExt_, n, false)
-    )
-    {
-        fExt_.setSize(n);
-        tExt_.setSize(n);
-        fExt_ = Zero;
-        tExt_ = Zero;
-    }
-    labelList fixed;
-    readField(cloud, "fixed", fixed, n, true);
-    fixed_.setSize(n);
-    forAll(fixed, i)
-    {
-        fixed_[i] = fixed[i] != 0;
-    }
-
-    scalarField dampN, dampT;
-    contactForcesRead_ =
-        readField(cloud, "contactForce", fc_, n, false)
-     && readField(cloud, "contactTorque", tc_, n, false)
-     && readField(cloud, "normalDampingRate", dampN, n, false)
-     && readField(cloud, "tangentialDampingRate", dampT, n, false);
-    if (!contactForcesRead_)
-    {
-        fc_.setSize(n, Zero);
-        tc_.setSize(n, Zero);
-        dampN.setSize(n, Zero);
-        dampT.setSize(n, Zero);
-    }
-    cs_.setSize(n);
-    forAll(cs_, i)
-    {
-        cs_[i].dampN = dampN[i];
-        cs_[i].dampT = dampT[i];
-    }
-
-    forAll(d_, i)
-    {
-        if (!(d_[i] > 0))
-        {
-            FatalErrorInFunction
-                << "Particle " << id_[i] << " of the state at time "
-                << mesh_.time().timeName() << " has diameter " << d_[i]
-                << "; allowed range is (0, inf)" << exit(FatalError);
-        }
-    }
+    const scalarField& d = particles_.d();
     makeContactModel
     (
-        returnReduce(d_.size() ? max(d_) : scalar(0), maxOp<scalar>())
+        returnReduce(d.size() ? max(d) : scalar(0), maxOp<scalar>())
     );
     return true;
 }
@@ -147,10 +32,12 @@ Foam::label Foam::demCloud::nParticles() const
 
 Foam::scalar Foam::demCloud::kineticEnergy() const
 {
+    const vectorField& U = particles_.U();
+    const vectorField& omega = particles_.omega();
     scalar E = 0;
-    forAll(x_, i)
+    forAll(U, i)
     {
-        E += 0.5*(mass(i)*magSqr(U_[i]) + inertia(i)*magSqr(omega_[i]));
+        E += 0.5*(mass(i)*magSqr(U[i]) + inertia(i)*magSqr(omega[i]));
     }
     return returnReduce(E, sumOp<scalar>());
 }
@@ -158,10 +45,11 @@ Foam::scalar Foam::demCloud::kineticEnergy() const
 
 Foam::scalar Foam::demCloud::potentialEnergy() const
 {
+    const vectorField& x = particles_.x();
     scalar E = 0;
-    forAll(x_, i)
+    forAll(x, i)
     {
-        E -= weight(i) & x_[i];
+        E -= weight(i) & x[i];
     }
     return returnReduce(E, sumOp<scalar>());
 }
@@ -169,24 +57,25 @@ Foam::scalar Foam::demCloud::potentialEnergy() const
 
 Foam::scalar Foam::demCloud::elasticEnergy() const
 {
-    return returnReduce(elasticEnergy_, sumOp<scalar>());
+    return returnReduce(contacts_.elasticEnergy(), sumOp<scalar>());
 }
 
 
 Foam::scalar Foam::demCloud::maxOverlap() const
 {
-    return returnReduce(maxOverlap_, maxOp<scalar>());
+    return returnReduce(contacts_.maxOverlap(), maxOp<scalar>());
 }
 
 
 Foam::scalar Foam::demCloud::weightTimesDiameter() const
 {
+    const boolList& fixed = particles_.fixed();
     scalar s = 0;
-    forAll(x_, i)
+    forAll(fixed, i)
     {
-        if (!fixed_[i])
+        if (!fixed[i])
         {
-            s += mag(weight(i))*d_[i];
+            s += mag(weight(i))*particles_.d()[i];
         }
     }
     return returnReduce(s, sumOp<scalar>());
@@ -199,53 +88,14 @@ void Foam::demCloud::writeState()
     // centre; and the run goes on from a rebuild, as a restart does
     rebuild();
 
-    passiveParticleCloud cloud(mesh_, name_, IDLList<passiveParticle>());
-    forAll(x_, i)
+    // Owned centres lie in this processor's box
+    const vectorField& x = particles_.x();
+    labelList celli(x.size());
+    forAll(x, i)
     {
-        // Owned centres lie in this processor's box
-        const label celli = grid_.cellLabel(cellIjk(x_[i]));
-        passiveParticle* p = new passiveParticle(mesh_, x_[i], celli);
-        p->origId() = id_[i];
-        p->origProc() = 0;
-        cloud.addParticle(p);
+        celli[i] = grid_.cellLabel(ghosts_.cellIjk(x[i]));
     }
-    cloud.write();
-
-    // Full precision in ascii, so that a restart continues exactly
-    const unsigned prec = IOstream::defaultPrecision();
-    IOstream::defaultPrecision(max(prec, 17u));
-
-    auto io = [&](const word& name)
-    {
-        return cloud.fieldIOobject(name, IOobject::NO_READ);
-    };
-    labelList fixed(size());
-    forAll(fixed, i)
-    {
-        fixed[i] = fixed_[i];
-    }
-    IOField<vector>(io("centre"), x_).write();
-    IOField<scalar>(io("d"), d_).write();
-    IOField<vector>(io("U"), U_).write();
-    IOField<vector>(io("omega"), omega_).write();
-    IOField<label>(io("fixed"), fixed).write();
-    IOField<label>(io("id"), id_).write();
-    IOField<vector>(io("Uold"), Uold_).write();
-    IOField<vector>(io("omegaOld"), omegaOld_).write();
-    IOField<vector>(io("externalForce"), fExt_).write();
-    IOField<vector>(io("externalTorque"), tExt_).write();
-    IOField<vector>(io("contactForce"), fc_).write();
-    IOField<vector>(io("contactTorque"), tc_).write();
-    scalarField dampN(size()), dampT(size());
-    forAll(cs_, i)
-    {
-        dampN[i] = cs_[i].dampN;
-        dampT[i] = cs_[i].dampT;
-    }
-    IOField<scalar>(io("normalDampingRate"), dampN).write();
-    IOField<scalar>(io("tangentialDampingRate"), dampT).write();
-
-    IOstream::defaultPrecision(prec);
+    particles_.write(mesh_, name_, celli);
 }
 
 
@@ -289,25 +139,27 @@ void Foam::demCloud::report(const label nSub) const
     // One pass and two reductions for the whole summary
     // (the same terms as kineticEnergy(), potentialEnergy() and
     // weightTimesDiameter())
+    const demParticles& p = particles_;
     List<scalar> sums(8, Zero);
-    forAll(x_, i)
+    forAll(p.x(), i)
     {
         const vector W(weight(i));
-        sums[1] += fixed_[i];
-        sums[2] += 0.5*(mass(i)*magSqr(U_[i]) + inertia(i)*magSqr(omega_[i]));
-        sums[3] -= W & x_[i];
-        if (!fixed_[i])
+        sums[1] += p.fixed()[i];
+        sums[2] +=
+            0.5*(mass(i)*magSqr(p.U()[i]) + inertia(i)*magSqr(p.omega()[i]));
+        sums[3] -= W & p.x()[i];
+        if (!p.fixed()[i])
         {
-            sums[4] += mag(W)*d_[i];
+            sums[4] += mag(W)*p.d()[i];
         }
     }
     sums[0] = size();
-    sums[5] = nContacts_;
-    sums[6] = elasticEnergy_;
-    sums[7] = nLimited_;
+    sums[5] = contacts_.nContacts();
+    sums[6] = contacts_.elasticEnergy();
+    sums[7] = contacts_.nLimited();
     Pstream::listCombineGather(sums, plusEqOp<scalar>());
     Pstream::listCombineScatter(sums);
-    scalar overlap = -maxOverlap_;
+    scalar overlap = -contacts_.maxOverlap();
     reduce(overlap, minOp<scalar>());
 
     const scalar K = sums[2];

@@ -4,6 +4,7 @@
 
 #include "contactModel.H"
 #include "checkedInput.H"
+#include "demContacts.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -31,6 +32,14 @@ Foam::contactModel::contactModel
         )
     )
 {}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::contactModel::evaluate(demContacts& contacts) const
+{
+    contacts.run(*this);
+}
 
 
 // ************************************************************************* //

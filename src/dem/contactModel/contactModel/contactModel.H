@@ -21,11 +21,13 @@ Description
     coefficients it needs to judge that.
 
     The cloud keeps each pair's dashpot coefficients (damping() of its
-    effective mass) and calls pairForce() with them.  Its contact loop is a
-    template on the law: for a final law class with an inline pairForce()
-    of that signature (linearSpringDashpot) the law inlines into the loop;
-    any other law works through the virtual force() and energy().  Both
-    give the same numbers as pairForce() to the last bit.
+    effective mass) and calls pairForce() with them.  Its contact loop
+    (demContacts) is a template on the law, and evaluate() runs it: here
+    with this base (the virtual force() and energy()); a law derived from
+    contactLaw<Law> runs it instantiated for its own class, so that its
+    pairForce() inlines into the loop, and a law with a vector kernel
+    (hasLaneForce, laneForce(): see contactLaw.H) takes several pairs at
+    once.  All give the same numbers as pairForce() to the last bit.
 
 Usage
     In constant/<cloudName>Properties:
@@ -60,9 +62,14 @@ SourceFiles
 namespace Foam
 {
 
+class demContacts;
+
 class contactModel
 {
 public:
+
+    //- Has the law a vector kernel (laneForce)?  The base has none
+    static const bool hasLaneForce = false;
 
     //- Scales the laws may be given relative to
     struct reference
@@ -169,6 +176,10 @@ public:
 
         //- Print the parameters in use
         virtual void writeInfo(Ostream& os) const = 0;
+
+        //- The contacts of the substep set in contacts, through this law
+        //  (demContacts::run with the law's class: here the base)
+        virtual void evaluate(demContacts& contacts) const;
 
         //- Force over a substep that ends at gap and began at gapOld
         //  (substepForce() with this law)

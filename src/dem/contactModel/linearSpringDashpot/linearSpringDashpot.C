@@ -27,7 +27,7 @@ Foam::contactModels::linearSpringDashpot::linearSpringDashpot
     const reference& ref
 )
 :
-    contactModel(coeffs, ref),
+    contactLaw<linearSpringDashpot>(coeffs, ref),
     kn_(0),
     epsD_(0),
     xi_(0),

@@ -22,9 +22,12 @@ Description
     c_t = c_n unless ct is given.
 
     The class is final and its force is inline, so that the cloud's contact
-    loop inlines it (pairForce() with the pair's dashpots given); force(),
-    damping() and energy() give the same numbers through the virtual
-    interface.
+    loop, instantiated for it (contactLaw), inlines it (pairForce() with
+    the pair's dashpots given); force(), damping() and energy() give the
+    same numbers through the virtual interface.  laneForce() is the law
+    for the lanes of the vector kernel (demContactsKernel.H): the
+    operations of law() in the same order, the cap as a selection of
+    lanes.
 
 Usage
     \verbatim
@@ -55,7 +58,7 @@ SourceFiles
 #ifndef linearSpringDashpot_H
 #define linearSpringDashpot_H
 
-#include "contactModel.H"
+#include "contactLaw.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -66,7 +69,7 @@ namespace contactModels
 
 class linearSpringDashpot final
 :
-    public contactModel
+    public contactLaw<linearSpringDashpot>
 {
     // Private data
 
@@ -170,6 +173,9 @@ public:
     //- Runtime type information
     TypeName("linearSpringDashpot");
 
+    //- The law has a vector kernel (laneForce)
+    static const bool hasLaneForce = true;
+
 
     // Constructors
 
@@ -216,8 +222,7 @@ public:
 
         virtual void writeInfo(Ostream& os) const;
 
-        //- Normal stiffness [N/m] and friction coefficient (for the
-        //  cloud's vector kernel)
+        //- Normal stiffness [N/m] and friction coefficient
         scalar kn() const
         {
             return kn_;
@@ -250,6 +255,56 @@ public:
                 pairLaw(*this, cn, ct), gap, gapOld, n, uRel, mEff, sn, st
             );
         }
+
+        //- law() for the lanes of Ln (demLanes.H): the dashpots c, ctc,
+        //  penetration, normal, relative velocity and dashpot scales of
+        //  each lane; inlined into the kernel, which has Ln's instruction
+        //  set (the vector arguments have no ABI of their own)
+        #pragma GCC diagnostic push
+        #pragma GCC diagnostic ignored "-Wpsabi"
+        template<class Ln>
+        inline void laneForce
+        (
+            const typename Ln::V& c,
+            const typename Ln::V& ctc,
+            const typename Ln::V& overlap,
+            const typename Ln::V n[3],
+            const typename Ln::V uRel[3],
+            const typename Ln::V& sn,
+            const typename Ln::V& st,
+            typename Ln::V F[3]
+        ) const
+        {
+            typedef typename Ln::V V;
+            typedef typename Ln::M M;
+            const V kn = Ln::dup(kn_);
+            const V muC = Ln::dup(muC_);
+            const V un = Ln::dot(uRel, n);
+            const V fn = Ln::add(Ln::mul(kn, overlap), Ln::mul(Ln::mul(sn, c), un));
+            const V s = Ln::mul(Ln::neg(st), ctc);
+            V Ft[3];
+            for (int k = 0; k < 3; ++k)
+            {
+                Ft[k] = Ln::mul(s, Ln::sub(uRel[k], Ln::mul(un, n[k])));
+            }
+            const V cap = Ln::mul(muC, Ln::vabs(fn));
+            const V ft2 = Ln::dot(Ft, Ft);
+            const M slide = Ln::gt(ft2, Ln::mul(cap, cap));
+            if (Ln::bits(slide))
+            {
+                const V q =
+                    Ln::div(cap, Ln::vsqrt(Ln::select(slide, ft2, Ln::dup(1))));
+                for (int k = 0; k < 3; ++k)
+                {
+                    Ft[k] = Ln::select(slide, Ln::mul(Ft[k], q), Ft[k]);
+                }
+            }
+            for (int k = 0; k < 3; ++k)
+            {
+                F[k] = Ln::sub(Ft[k], Ln::mul(fn, n[k]));
+            }
+        }
+        #pragma GCC diagnostic pop
 };
 
 

@@ -1,31 +1,14 @@
 /*---------------------------------------------------------------------------*\
 Description
-    demCloud: the contact kernel of demCloudContactKernel.H for L lanes,
-    written once for every instruction set.  Included (no guard) inside
-    the namespace of an instruction set, under its target pragma, after
-    its lane type V, mask type M, row type Row, lane count L and the
-    operations on them: add, sub, mul, div, vsqrt, lt, gt, mxor, mor,
-    select, vmin, vmax, neg, vabs, dup, zero, bits, rows<n> (columns of
-    rows of n doubles), toRows and addRow.
+    demContacts: the contact kernel of demContactsKernel.H, written once for
+    every instruction set.  Included (no guard) in the body of a class
+    derived from a lanes class of demLanes.H (its V, M, Row, L and
+    operations), typedef Ln of that lanes class, under its target pragma.
 
 \*---------------------------------------------------------------------------*/
 
-//- a & b
-DEM_INLINE V dot(const V a[3], const V b[3])
-{
-    return add(add(mul(a[0], b[0]), mul(a[1], b[1])), mul(a[2], b[2]));
-}
-
-//- a ^ b
-DEM_INLINE void cross(const V a[3], const V b[3], V c[3])
-{
-    c[0] = sub(mul(a[1], b[2]), mul(a[2], b[1]));
-    c[1] = sub(mul(a[2], b[0]), mul(a[0], b[2]));
-    c[2] = sub(mul(a[0], b[1]), mul(a[1], b[0]));
-}
-
 //- dampingScale: h > 0.9 ? 0.9/h : 1
-DEM_INLINE V dampingScale(const V h)
+static inline V dampingScale(const V h)
 {
     const V limit = dup(0.9);
     const M over = gt(h, limit);
@@ -37,60 +20,19 @@ DEM_INLINE V dampingScale(const V h)
     return select(over, div(limit, select(over, h, one)), one);
 }
 
-//- linearSpringDashpot::law
-DEM_INLINE void law
+//- The contacts of L pairs added to the sums (demContacts::evaluate's
+//  contact and add), the force by the law's laneForce
+template<class Law>
+__attribute__((flatten)) static void contactKernel
 (
-    const V kn,
-    const V muC,
-    const V c,
-    const V ctc,
-    const V overlap,
-    const V n[3],
-    const V uRel[3],
-    const V sn,
-    const V st,
-    V F[3]
-)
-{
-    const V un = dot(uRel, n);
-    const V fn = add(mul(kn, overlap), mul(mul(sn, c), un));
-    const V s = mul(neg(st), ctc);
-    V Ft[3];
-    for (int k = 0; k < 3; ++k)
-    {
-        Ft[k] = mul(s, sub(uRel[k], mul(un, n[k])));
-    }
-    const V cap = mul(muC, vabs(fn));
-    const V ft2 = dot(Ft, Ft);
-    const M slide = gt(ft2, mul(cap, cap));
-    if (bits(slide))
-    {
-        const V q = div(cap, vsqrt(select(slide, ft2, dup(1))));
-        for (int k = 0; k < 3; ++k)
-        {
-            Ft[k] = select(slide, mul(Ft[k], q), Ft[k]);
-        }
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-        F[k] = sub(Ft[k], mul(fn, n[k]));
-    }
-}
-
-
-//- The contacts of L pairs added to the sums (demCloud::pairForces's
-//  contact and add)
-static inline void contactKernel
-(
+    const Law& law,
     const contactJob job[L],
     const vector* x,
     const vector* U,
-    const demCloud::contactState* cs,
-    demCloud::contactEnd* acc,
+    const contactState* cs,
+    contactEnd* acc,
     const double dtS,
-    const double rangeS,
-    const double knS,
-    const double muCS
+    const double rangeS
 )
 {
     const V dt = dup(dtS);
@@ -200,10 +142,8 @@ static inline void contactKernel
     const V st = dampingScale(mul(dt, add(ci1[3], cj1[3])));
 
     // contactModel::substepForce
-    const V kn = dup(knS);
-    const V muC = dup(muCS);
     V F[3];
-    law(kn, muC, cn, ct, sub(range, gap), n, uRel, sn, st, F);
+    law.template laneForce<Ln>(cn, ct, sub(range, gap), n, uRel, sn, st, F);
     for (int k = 0; k < 3; ++k)
     {
         F[k] = select(now, F[k], zero());
@@ -216,7 +156,7 @@ static inline void contactKernel
         const V den = select(now, sub(gapOld, gap), sub(gap, gapOld));
         const V part = sub(div(num, select(change, den, one)), dup(0.5));
         V F0[3];
-        law(kn, muC, cn, ct, zero(), n, uRel, sn, st, F0);
+        law.template laneForce<Ln>(cn, ct, zero(), n, uRel, sn, st, F0);
         for (int k = 0; k < 3; ++k)
         {
             F[k] = select(change, add(F[k], mul(part, F0[k])), F[k]);

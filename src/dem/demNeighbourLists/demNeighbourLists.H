@@ -1,0 +1,283 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::demNeighbourLists
+
+Description
+    The neighbour lists of a demCloud and the order of its contact sums.
+
+    The key grid covers the domain with cells no smaller than the cutoff
+    (largest diameter + Delta_c + skin, skin = a tenth of the largest
+    diameter).  sort() gives each owned particle its key (its cell, then
+    its id, then the periodic image) and stores the particles by cell, x
+    fastest, then by id: the particles of a row of three cells are one
+    range of indices.  build() finds the pairs closer than Delta_c + skin:
+    each owned pair once, from the particle in the smaller cell, in key
+    order as found; ghost pairs from the ghost's side, then sorted by key.
+
+    The lists stay valid while no particle has moved half the skin since
+    the build (valid(): the sum over the substeps of dt times the largest
+    speed bounds the displacements, which are computed only when the bound
+    comes near).  Each substep, jobs() gives the candidates: the pairs
+    within reach of contact plus a margin (a tenth of the skin) plus the
+    substep's slack, found by a branch-free test of squared distances and
+    kept until the relative displacements may have used up the margin,
+    merged in the order of the pairs' keys.  The wall candidates (within
+    reach of a wall before the next rebuild) are found at the build.
+
+Usage
+    \verbatim
+    demNeighbourLists lists(lo, hi, periodic, wallDirs);
+    lists.setup(dMax, law.range(), exchange);   // skin, cutoff, key grid
+    lists.sort(particles, kept);                // keys, storage order
+    lists.build(particles, ghosts, law);
+    lists.rebuilt(particles);                   // positions at the build
+    // every substep:
+    if (!lists.valid(particles, maxSpeed)) { ... rebuild ... }
+    contacts.evaluate
+    (
+        law, particles, lists.jobs(particles, ghosts, dt),
+        lists.wallCandidates(), dt, diagnose
+    );
+    lists.moved(dt*maxSpeed);                   // after a drift
+    \endverbatim
+
+SourceFiles
+    demNeighbourLists.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demNeighbourLists_H
+#define demNeighbourLists_H
+
+#include "demParticles.H"
+#include "demGhosts.H"
+#include "DynamicField.H"
+#include "FixedList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class contactModel;
+
+class demNeighbourLists
+{
+public:
+
+    typedef dem::sortKey sortKey;
+    typedef dem::pairData pairData;
+    typedef dem::contactJob contactJob;
+
+
+private:
+
+    // Private data
+
+        //- The domain, its periodic directions and its walls
+        const point lo_;
+        const point hi_;
+        const FixedList<bool, 3> periodic_;
+        const labelList wallDirs_;
+
+        //- Margin of the lists: a tenth of the largest diameter
+        scalar skin_;
+
+        //- Reach of ghosts and smallest size of the key grid's cells:
+        //  largest diameter + Delta_c + skin
+        scalar cutoff_;
+
+        //- The margin of the candidates: a tenth of the skin
+        scalar candidateMargin_;
+
+        //- A particle whose centre lay below wallLo_ or above wallHi_ at
+        //  the last rebuild may touch a wall before the next (-inf and inf
+        //  in periodic directions)
+        vector wallLo_;
+        vector wallHi_;
+
+        //- The global grid of the sort keys: cells per direction and their
+        //  size; the range of its cells over this processor's box
+        labelVector keyCells_;
+        vector keyCellSize_;
+        labelVector keyLo_;
+        labelVector keyHi_;
+
+        //- Where each key cell's particles start (sort; build reads it)
+        labelList keyCellStart_;
+
+        //- Pairs of owned particles (i < j in storage, which is key
+        //  order), each once, in the order of their keys; pairCut_ their
+        //  reach of contact r_i + r_j + Delta_c with a margin of round-off
+        DynamicList<label> pairI_;
+        DynamicList<label> pairJ_;
+        DynamicField<scalar> pairCut_;
+
+        //- The rest of each pair's data
+        DynamicList<pairData> pairData_;
+
+        //- Pairs of an owned mobile particle and a ghost, in the order of
+        //  their keys
+        DynamicList<label> ghostPairI_;
+        DynamicList<label> ghostPairG_;
+        DynamicField<scalar> ghostPairCut_;
+        DynamicList<pairData> ghostPairData_;
+        DynamicList<sortKey> ghostPairKeyMin_;
+        DynamicList<sortKey> ghostPairKeyMax_;
+
+        //- The owned and ghost pairs within reach of contact: within their
+        //  cut plus candidateMargin_ plus the last substep's relative
+        //  displacement at the search, merged in the order of their keys
+        DynamicList<label> candidates_;
+        DynamicList<label> ghostCandidates_;
+        DynamicList<contactJob> jobs_;
+
+        //- Are the candidates those of the lists (false at a rebuild)?
+        bool candidatesFound_;
+
+        //- Bound of the relative displacement of any two particles since
+        //  the search (the sum of 2 dt times the largest speed)
+        scalar candidateMove_;
+
+        //- Mobile particles that may touch a wall before the next rebuild,
+        //  in storage order
+        DynamicList<label> wallCandidates_;
+
+        //- Scratch of the sort and the build (kept: no allocation)
+        DynamicList<label> pairScratch_;
+        labelList order_;
+
+        //- Positions at the build
+        vectorField xBuild_;
+
+        //- Bound of the largest displacement since the build (the sum over
+        //  the substeps of dt times the largest speed)
+        scalar moveBound_;
+
+        //- The largest speed of all particles after the last drift
+        //  (valid())
+        scalar maxSpeed_;
+
+
+    // Private Member Functions
+
+        //- Find the wall candidates (wallLo_, wallHi_ at the build)
+        void findWallCandidates(const demParticles& particles);
+
+        //- Find the pairs within their cut plus reach now
+        void findCandidates
+        (
+            const demParticles& particles,
+            const demGhosts& ghosts,
+            const scalar reach
+        );
+
+
+public:
+
+    // Constructors
+
+        //- Construct for the domain [lo, hi]
+        demNeighbourLists
+        (
+            const point& lo,
+            const point& hi,
+            const FixedList<bool, 3>& periodic,
+            const labelUList& wallDirs
+        );
+
+        //- No copy construct
+        demNeighbourLists(const demNeighbourLists&) = delete;
+
+        //- No copy assignment
+        void operator=(const demNeighbourLists&) = delete;
+
+
+    // Member Functions
+
+        //- Skin, cutoff (required of the exchange), wall reach and key
+        //  grid for the largest diameter dMax and the force range
+        void setup
+        (
+            const scalar dMax,
+            const scalar range,
+            neighbourExchange& exchange
+        );
+
+        //- The cell of the global key grid holding a point
+        labelVector keyCell(const point& p) const;
+
+        //- Set the keys; order the owned particles by key (by cell of the
+        //  key grid, then by id), keeping only those in kept
+        void sort(demParticles& particles, const labelUList& kept);
+
+        //- The lists of the owned particles and the ghosts
+        void build
+        (
+            const demParticles& particles,
+            const demGhosts& ghosts,
+            const contactModel& law
+        );
+
+        //- After a build (and the ghosts kept): the positions at the
+        //  build, the wall candidates; candidates searched anew
+        void rebuilt(const demParticles& particles);
+
+        //- Has no particle moved more than half the skin since the build?
+        //  (Collective; also sets the largest speed of all from this
+        //  processor's localMaxSpeed)
+        bool valid(const demParticles& particles, const scalar localMaxSpeed);
+
+        //- The candidate pairs of the substep dt just drifted, in the
+        //  order of their keys (searched again when needed)
+        const UList<contactJob>& jobs
+        (
+            const demParticles& particles,
+            const demGhosts& ghosts,
+            const scalar dt
+        );
+
+        //- Add to the bound of the displacements since the build
+        void moved(const scalar d)
+        {
+            moveBound_ += d;
+        }
+
+
+        // Access
+
+            scalar skin() const
+            {
+                return skin_;
+            }
+
+            scalar cutoff() const
+            {
+                return cutoff_;
+            }
+
+            scalar moveBound() const
+            {
+                return moveBound_;
+            }
+
+            //- The ghost of each ghost pair (demGhosts::keepUsed renumbers)
+            DynamicList<label>& ghostPairG()
+            {
+                return ghostPairG_;
+            }
+
+            const DynamicList<label>& wallCandidates() const
+            {
+                return wallCandidates_;
+            }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
