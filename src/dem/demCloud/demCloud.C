@@ -5,7 +5,6 @@
 #include "demCloud.H"
 #include "checkedInput.H"
 #include "initialParticles.H"
-#include "demLanes.H"
 #include <chrono>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -17,99 +16,6 @@ namespace Foam
 
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
-
-void Foam::demCloud::readVectorise()
-{
-    // yes: the widest kernel of this CPU; a named one must be there
-    typedef demLanes::isa isa;
-    const word w(dict_.getOrDefault<word>("vectorise", "yes"));
-    const wordList yes({"yes", "on", "true"}), no({"no", "off", "false"});
-    isa k = isa::none;
-    if (yes.found(w))
-    {
-        k = demLanes::widest();
-    }
-    else if (w == "avx2" || w == "avx512")
-    {
-        k = w == "avx2" ? isa::avx2 : isa::avx512;
-        if (!demLanes::cpuHas(k))
-        {
-            FatalIOErrorInFunction(dict_)
-                << "Keyword 'vectorise' in dictionary " << dict_.name()
-                << " is " << w << ", which this CPU does not have; allowed"
-                << " here: yes, no"
-                << (demLanes::cpuHas(isa::avx2) ? ", avx2" : "")
-                << exit(FatalIOError);
-        }
-    }
-    else if (!no.found(w))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "Keyword 'vectorise' in dictionary " << dict_.name()
-            << " is " << w << "; allowed values are yes (the widest contact"
-            << " kernel of the CPU), no (none), avx2, avx512"
-            << exit(FatalIOError);
-    }
-    lanes_ = demLanes::lanes(k);
-}
-
-
-void Foam::demCloud::readDict()
-{
-    checkedInput::checkKeywords
-    (
-        dict_,
-        {
-            "rhoP", "rhoF", "g", "buoyancy", "nSubSteps",
-            "substepsPerContact", "holdAll", "vectorise", "contactModel",
-            contactModel::modelType(dict_) + "Coeffs",
-            "initialParticles", "settle", "prescribedMotion"
-        }
-    );
-    const scalar inf = checkedInput::inf;
-    rhoP_ = checkedInput::get<scalar>(dict_, "rhoP", 0, inf, true);
-    rhoF_ = checkedInput::get<scalar>(dict_, "rhoF", 0, inf);
-    if (!dict_.found("g", keyType::LITERAL))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "Keyword 'g' (gravity vector [m/s^2], e.g. (0 -9.81 0)) is"
-            << " missing in dictionary " << dict_.name() << exit(FatalIOError);
-    }
-    g_ = dict_.get<vector>("g");
-    buoyancy_ = checkedInput::getSwitch(dict_, "buoyancy");
-    holdAll_ = checkedInput::getSwitchOrDefault(dict_, "holdAll", false);
-    readVectorise();
-    readPrescribedMotion();
-    substepsPerContact_ =
-        checkedInput::getOrDefault<scalar>(dict_, "substepsPerContact", 10, 1, inf);
-
-    // auto, or a count
-    const std::string allowed("auto or an integer in [1, inf)");
-    if (!dict_.found("nSubSteps", keyType::LITERAL))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "Keyword 'nSubSteps' is missing in dictionary " << dict_.name()
-            << "; give " << allowed.c_str() << exit(FatalIOError);
-    }
-    ITstream& is = dict_.lookup("nSubSteps");
-    const token t(is);
-    if (t.isWord() && t.wordToken() == "auto")
-    {
-        nSubSteps_ = 0;
-    }
-    else if (t.isLabel() && t.labelToken() >= 1)
-    {
-        nSubSteps_ = t.labelToken();
-    }
-    else
-    {
-        FatalIOErrorInFunction(dict_)
-            << "Keyword 'nSubSteps' in dictionary " << dict_.name() << " is "
-            << t.info() << "; allowed: " << allowed.c_str()
-            << exit(FatalIOError);
-    }
-}
-
 
 void Foam::demCloud::createParticles()
 {
@@ -147,8 +53,8 @@ void Foam::demCloud::makeContactModel(const scalar dMax)
 {
     contactModel::reference ref;
     ref.diameter = dMax;
-    const scalar rho = buoyancy_ ? rhoP_ - rhoF_ : rhoP_;
-    ref.weight = mag(rho)*constant::mathematical::pi/6*pow3(dMax)*mag(g_);
+    const scalar rho = props_.netDensity();
+    ref.weight = mag(rho)*constant::mathematical::pi/6*pow3(dMax)*mag(props_.g());
     ref.spacing = 0;
     for (direction d = 0; d < 3; ++d)
     {
@@ -158,8 +64,8 @@ void Foam::demCloud::makeContactModel(const scalar dMax)
         }
     }
     contact_ = contactModel::New(dict_, ref);
-    verlet_.setWeight((rho/rhoP_)*g_, lanes_);
-    contacts_.setLaw(contact_->range(), lanes_);
+    verlet_.setWeight((rho/props_.rhoP())*props_.g(), props_.lanes());
+    contacts_.setLaw(contact_->range(), props_.lanes());
     lists_.setup(dMax, contact_->range(), ghosts_.exchange());
 }
 
@@ -284,17 +190,8 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
             false
         )
     ),
-    rhoP_(0),
-    rhoF_(0),
-    g_(Zero),
-    buoyancy_(false),
-    holdAll_(false),
-    prescribed_(false),
-    prescribedU_(Zero),
-    prescribedOmega_(Zero),
-    lanes_(0),
-    nSubSteps_(0),
-    substepsPerContact_(10),
+    props_(dict_),
+    holdAll_(props_.holdAll()),
     lo_(grid_.origin()),
     hi_(grid_.origin() + cmptMultiply(grid_.spacing(), vector(grid_.nCells()))),
     periodic_(periodicDirs(grid_)),
@@ -310,8 +207,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     wallTime_(Zero),
     particleSteps_(0)
 {
-    readDict();
-    particles_.density(rhoP_);
+    particles_.density(props_.rhoP());
 
     const bool restart = readState();
     if (!restart)
@@ -339,9 +235,9 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
         << mesh.time().timeName() << nl;
     contact_->writeInfo(Info);
     Info<< "    substeps per step: ";
-    if (nSubSteps_)
+    if (props_.nSubSteps())
     {
-        Info<< nSubSteps_;
+        Info<< props_.nSubSteps();
     }
     else
     {
@@ -349,10 +245,10 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
             << " for deltaT " << mesh.time().deltaTValue() << ")";
     }
     Info<< (holdAll_ ? "; all particles held fixed" : "");
-    if (prescribed_)
+    if (props_.prescribed())
     {
-        Info<< "; mobile particles move with U " << prescribedU_
-            << " and omega " << prescribedOmega_;
+        Info<< "; mobile particles move with U " << props_.prescribedU()
+            << " and omega " << props_.prescribedOmega();
     }
     Info<< nl << endl;
 }
@@ -368,9 +264,9 @@ void Foam::demCloud::requireReach(const scalar r)
 
 Foam::label Foam::demCloud::nSubSteps(const scalar deltaT) const
 {
-    if (nSubSteps_)
+    if (props_.nSubSteps())
     {
-        return nSubSteps_;
+        return props_.nSubSteps();
     }
     scalar mMin = GREAT;
     forAll(particles_.d(), i)
@@ -384,7 +280,12 @@ Foam::label Foam::demCloud::nSubSteps(const scalar deltaT) const
     }
     const scalar Tc =
         min(contact_->duration(0.5*mMin), contact_->duration(mMin));
-    return max(label(1), label(std::ceil(deltaT*substepsPerContact_/Tc)));
+    return
+        max
+        (
+            label(1),
+            label(std::ceil(deltaT*props_.substepsPerContact()/Tc))
+        );
 }
 
 
@@ -407,7 +308,7 @@ void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
     p.omegaOld() = p.omega();
     p.impulseF() += deltaT*p.fExt();
     p.impulseT() += deltaT*p.tExt();
-    if (prescribed_ && !holdAll_)
+    if (props_.prescribed() && !holdAll_)
     {
         prescribeMotion(deltaT);
     }
@@ -462,39 +363,9 @@ void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
 }
 
 
-void Foam::demCloud::readPrescribedMotion()
-{
-    prescribed_ = dict_.found("prescribedMotion", keyType::LITERAL);
-    if (!prescribed_)
-    {
-        return;
-    }
-    if (!dict_.isDict("prescribedMotion"))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "Keyword 'prescribedMotion' in dictionary " << dict_.name()
-            << " must be a dictionary { U (ux uy uz); omega (wx wy wz); }"
-            << exit(FatalIOError);
-    }
-    const dictionary& pm = dict_.subDict("prescribedMotion");
-    checkedInput::checkKeywords(pm, {"U", "omega"});
-    for (const word key : {"U", "omega"})
-    {
-        if (!pm.found(key, keyType::LITERAL))
-        {
-            FatalIOErrorInFunction(pm)
-                << "Keyword '" << key << "' (a vector) is missing in"
-                << " dictionary " << pm.name() << exit(FatalIOError);
-        }
-    }
-    prescribedU_ = pm.get<vector>("U");
-    prescribedOmega_ = pm.get<vector>("omega");
-}
-
-
 void Foam::demCloud::prescribeMotion(const scalar deltaT)
 {
-    if (!prescribed_ || holdAll_)
+    if (!props_.prescribed() || holdAll_)
     {
         return;
     }
@@ -503,8 +374,8 @@ void Foam::demCloud::prescribeMotion(const scalar deltaT)
     {
         if (!p.fixed()[i])
         {
-            p.U()[i] = prescribedU_;
-            p.omega()[i] = prescribedOmega_;
+            p.U()[i] = props_.prescribedU();
+            p.omega()[i] = props_.prescribedOmega();
             p.cs()[i].Up = p.U()[i];
             p.cs()[i].omegaP = p.omega()[i];
             p.x()[i] += deltaT*p.U()[i];
@@ -512,7 +383,7 @@ void Foam::demCloud::prescribeMotion(const scalar deltaT)
     }
     if (deltaT > 0)
     {
-        lists_.moved(deltaT*mag(prescribedU_));
+        lists_.moved(deltaT*mag(props_.prescribedU()));
         if (lists_.moveBound() > 0.5*lists_.skin())
         {
             rebuild();

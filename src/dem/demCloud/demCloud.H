@@ -27,6 +27,7 @@ Description
     collision at >= 10 substeps) are not affected (src/dem/README.md).
 
     The cloud is a facade over parts with one job each:
+    - demProperties: the keywords of the dictionary;
     - demParticles: the owned particles (structure of arrays) and their
       state in <time>/lagrangian/<cloudName>/;
     - demGhosts: migration to the processors owning the centres, and the
@@ -128,6 +129,7 @@ SourceFiles
 #include "IOdictionary.H"
 #include "cartesianGrid.H"
 #include "contactModel.H"
+#include "demProperties.H"
 #include "demParticles.H"
 #include "demGhosts.H"
 #include "demNeighbourLists.H"
@@ -161,27 +163,11 @@ private:
         //- constant/<cloudName>Properties
         const IOdictionary dict_;
 
-        // Physics
+        //- The physics and controls of the dictionary
+        const demProperties props_;
 
-            scalar rhoP_;
-            scalar rhoF_;
-            vector g_;
-            bool buoyancy_;
-            bool holdAll_;
-
-            //- Given translational and angular velocity of every mobile
-            //  particle (prescribedMotion), if prescribed_
-            bool prescribed_;
-            vector prescribedU_;
-            vector prescribedOmega_;
-
-            //- Lanes of the vector kernels (demLanes.H): 8 (AVX-512), 4
-            //  (AVX2), 0 (none: the scalar loop)
-            label lanes_;
-
-            //- Substeps per step; 0: derived from the contact duration
-            label nSubSteps_;
-            scalar substepsPerContact_;
+        //- Is every particle held fixed?
+        bool holdAll_;
 
         // Geometry
 
@@ -224,15 +210,6 @@ private:
         //- The periodic directions and the walls of the grid
         static FixedList<bool, 3> periodicDirs(const cartesianGrid& grid);
         static labelList walls(const cartesianGrid& grid);
-
-        //- Read the physics keywords
-        void readDict();
-
-        //- The keyword vectorise: the lanes of the kernels
-        void readVectorise();
-
-        //- The optional dictionary prescribedMotion
-        void readPrescribedMotion();
 
         //- Set the prescribed velocities; with a step, also move the
         //  particles by it (and rebuild the lists when needed)

@@ -119,13 +119,13 @@ Foam::demCloud::externalAngularImpulse() const
 
 inline Foam::scalar Foam::demCloud::rhoP() const
 {
-    return rhoP_;
+    return props_.rhoP();
 }
 
 
 inline Foam::scalar Foam::demCloud::rhoF() const
 {
-    return rhoF_;
+    return props_.rhoF();
 }
 
 
@@ -137,7 +137,7 @@ inline bool Foam::demCloud::holdAll() const
 
 inline bool Foam::demCloud::prescribed() const
 {
-    return prescribed_;
+    return props_.prescribed();
 }
 
 
@@ -173,8 +173,8 @@ inline Foam::scalar Foam::demCloud::inertia(const label i) const
 
 inline Foam::vector Foam::demCloud::weight(const label i) const
 {
-    const scalar rho = buoyancy_ ? rhoP_ - rhoF_ : rhoP_;
-    return (rho*constant::mathematical::pi/6*pow3(particles_.d()[i]))*g_;
+    const scalar rho = props_.netDensity();
+    return (rho*constant::mathematical::pi/6*pow3(particles_.d()[i]))*props_.g();
 }
 
 

@@ -5,6 +5,16 @@ Description
     derived from a lanes class of demLanes.H (its V, M, Row, L and
     operations), typedef Ln of that lanes class, under its target pragma.
 
+Usage
+    \verbatim
+    #pragma GCC target("avx2")
+    struct avx2 : public demLanes::avx2
+    {
+        typedef demLanes::avx2 Ln;
+        #include "demContactsKernelBody.H"
+    };
+    \endverbatim
+
 \*---------------------------------------------------------------------------*/
 
 //- dampingScale: h > 0.9 ? 0.9/h : 1

@@ -531,11 +531,20 @@ void Foam::demNeighbourLists::findCandidates
     const scalar reach
 )
 {
+    // Raw views: the jobs' pointers stored below could alias the fields'
+    // own data pointers, which the compiler would reload every pair
+    const vector* const x = particles.x().cdata();
+    const vector* const U = particles.U().cdata();
+    const dem::contactState* const cs = particles.cs().cdata();
+    const sortKey* const key = particles.key().cdata();
+    const vector* const gX = ghosts.x().cdata();
+    const vector* const gU = ghosts.Uh().cdata();
+    const dem::contactState* const gCs = ghosts.cs().cdata();
+    const pairData* const pd = pairData_.cdata();
+    const pairData* const gPd = ghostPairData_.cdata();
+
     // A test of squared distances without branches, with a margin of
     // round-off over the exact test of contact (in pairCut_)
-    const vectorField& x = particles.x();
-    const vectorField& gX = ghosts.x();
-    const List<sortKey>& key = particles.key();
     const label nGhostPairs = ghostPairG_.size();
     ghostCandidates_.setSize(nGhostPairs);
     label nGc = 0;
@@ -564,13 +573,7 @@ void Foam::demNeighbourLists::findCandidates
     auto ghostJob = [&](const label p)
     {
         const label g = ghostPairG_[p];
-        jobs_.append
-        (
-            {
-                &gX[g], &ghosts.Uh()[g], &ghosts.cs()[g], &ghostPairData_[p],
-                ghostPairI_[p], -1
-            }
-        );
+        jobs_.append({gX + g, gU + g, gCs + g, gPd + p, ghostPairI_[p], -1});
     };
     label gNext = 0;
     for (const label p : candidates_)
@@ -591,7 +594,7 @@ void Foam::demNeighbourLists::findCandidates
             ghostJob(ghostCandidates_[gNext++]);
         }
         const label j = pairJ_[p];
-        jobs_.append({&x[j], &particles.U()[j], &particles.cs()[j], &pairData_[p], pairI_[p], j});
+        jobs_.append({x + j, U + j, cs + j, pd + p, pairI_[p], j});
     }
     while (gNext < nGc)
     {
