@@ -161,7 +161,7 @@ def cpu_flags():
 
 def widest_kernel(flags=None):
     """The contact kernel (and kicks) 'vectorise yes' runs on this CPU, as
-    demKernel::widest() chooses: avx512 (F, DQ, VL), avx2 or no."""
+    demLanes::widest() chooses: avx512 (F, DQ, VL), avx2 or no."""
     flags = cpu_flags() if flags is None else flags
     if {"avx512f", "avx512dq", "avx512vl"} <= flags:
         return "avx512"
