@@ -8,7 +8,8 @@ every file they write, byte for byte: a change that must not move a result
 
 BASE and NEW are project folders, each built (its etc/bashrc finds its own
 binaries).  Each case is copied from that project's own tutorials and run
-there with IBMDEM_PROJECT_DIR set to it.  With --base-work, BASE's runs are
+there with IBMDEM_PROJECT_DIR set to it; the tutorial's own files that a
+run leaves as copied are inputs, not results, and are not compared.  With --base-work, BASE's runs are
 kept in DIR and reused by later calls (a case that finished leaves a file
 'done' beside it), so several builds compare against one set of runs.  Written fields, particle files
 and postProcessing series must be equal to the last byte; log files are
@@ -104,14 +105,25 @@ def log_lines(path):
     return [l for l in open(path, errors="replace") if not VOLATILE.search(l)]
 
 
-def compare(a, b):
-    """The relative paths of the files that differ (or exist on one side)."""
+def unchanged_input(case, source, rel):
+    """True when rel is a file of the tutorial source that the run left as
+    it was copied: an input, not a result."""
+    src = os.path.join(source, rel)
+    return os.path.isfile(src) and filecmp.cmp(os.path.join(case, rel), src, shallow=False)
+
+
+def compare(a, b, sourceA=None, sourceB=None):
+    """The relative paths of the files that differ (or exist on one side);
+    the tutorials' own files that both runs left as copied are left out."""
     differ = []
     for root, dirs, files in os.walk(a):
         rel = os.path.relpath(root, a)
         for f in files:
             pa, pb = os.path.join(root, f), os.path.join(b, rel, f)
             r = os.path.normpath(os.path.join(rel, f))
+            if (sourceA and os.path.exists(pb) and unchanged_input(a, sourceA, r)
+                    and unchanged_input(b, sourceB, r)):
+                continue
             if not os.path.exists(pb):
                 differ.append(r + " (only in base)")
             elif f.startswith("log.") or f == "report.json" or f.endswith(".png"):
@@ -147,7 +159,9 @@ def main():
     for name in names:
         ca = run_case(base, baseWork, name, reuse="--base-work" in sys.argv)
         cb = run_case(new, os.path.join(work, "new"), name)
-        differ = compare(ca, cb)
+        group, tutorial = CASES[name][:2]
+        differ = compare(ca, cb, *(os.path.join(p, "tutorials", group, tutorial)
+                                   for p in (base, new)))
         print("%-10s %s" % (name, "identical" if not differ else
                             "DIFFERS in %d files: %s" % (len(differ), ", ".join(differ[:12]))),
               flush=True)
