@@ -48,6 +48,9 @@ CASES = [
      ["operators", "fast", "allowed values", "generic", "cartesian"]),
     ("no operators", "system/fvSolution", "operators generic;", "",
      ["operators", "RK3", "is missing", "allowed values", "generic", "cartesian"]),
+    ("convection", "system/fvSolution", "operators generic;",
+     "operators cartesian; convection quartic;",
+     ["convection", "quartic", "linear", "cubic", "fourthOrder"]),
 ]
 
 

@@ -12,6 +12,10 @@ the generic fvm/fvc path and the analytic references.
 - on 2 ranks, split in x, y and z, and on 4 split in y (two processors
   without a wall: the wall coefficients' first use once deadlocked there),
   the cartesian path equals its serial run to 1e-10;
+- RK3 convection cubic: the same U, phi and p as the generic path with
+  div(phi,U) Gauss cubic (closed and open channel, explicit viscous terms)
+  to 1e-10; fourthOrder on 2 ranks split in x, y or z equals its serial
+  run;
 - Couette flow (top wall moving, fixedValue): the discrete solution is the
   exact linear profile u = U_w y/H, reached to 1e-10 with either path (the
   wall's boundary source of the implicit viscous operator).
@@ -50,13 +54,22 @@ def rel_diff(a, b):
     return max(abs(x - y) for x, y in zip(a, b)) / scale
 
 
-def channel(name, top, viscous, operators, parts=None, u_solver="PCG"):
+def channel(name, top, viscous, operators, parts=None, u_solver="PCG", convection="linear"):
     kw = dict(top=top, nu=0.01, endTime=0.2, deltaT=0.01, viscous=viscous, p_tol=1e-14,
               p_solver="FFT", u_solver=u_solver, operators=operators,
               U0=fc.perturbed_channel_flow(L3[1], L3[0], L3[2]))
     if parts:
         kw["decomposition"] = ("simple", parts)
     case = fc.channel_case(name, N3, L3, **kw)
+    if convection == "cubic" and operators == "generic":
+        fc.write(case, "system/fvSchemes", fc.FV_SCHEMES.replace(
+            "div(phi,U) Gauss linear;", "div(phi,U) Gauss cubic;"))
+    elif convection != "linear":
+        path = os.path.join(case, "system", "fvSolution")
+        text = open(path).read()
+        with open(path, "w") as f:
+            f.write(text.replace("operators cartesian;",
+                                 "operators cartesian; convection %s;" % convection))
     if parts:
         fc.run(case, ["decomposePar"], "decomposePar")
         fc.run(case, ["ibmDemFoam"], "ibmDemFoam", np=parts[0] * parts[1] * parts[2])
@@ -153,6 +166,40 @@ def main():
                           "to serial %.1e" % ((tag, np) + parts + (dp,)))
                     check.that(dp < 1e-10, "3D channel %s, %d ranks %d%d%d: equals serial to 1e-10"
                                % ((tag, np) + parts))
+
+    # RK3 convection cubic: the face values of Gauss cubic (walls: linear)
+    for top in ("wall", "slip"):
+        tag = "%s-explicit-cubic" % top
+        gen = fields(channel("cartesianOps-generic-" + tag, top, "explicit", "generic",
+                             u_solver="FFT", convection="cubic"))
+        cart = fields(channel("cartesianOps-cartesian-" + tag, top, "explicit", "cartesian",
+                              convection="cubic"))
+        lin = fields(channel("cartesianOps-cartesian-%s-explicit" % top, top, "explicit",
+                             "cartesian"))
+        d = {f: rel_diff(cart[f], gen[f]) for f in ("U", "phi", "p")}
+        dl = rel_diff(cart["U"], lin["U"])
+        print("  3D channel %s: cartesian vs generic Gauss cubic, relative max difference "
+              "U %.1e phi %.1e p %.1e; U differs from linear by %.1e" % (
+                  tag, d["U"], d["phi"], d["p"], dl))
+        check.that(max(d.values()) < 1e-10 and dl > 1e-6,
+                   "3D channel %s: cartesian cubic equals generic Gauss cubic to 1e-10" % tag)
+    # RK3 convection fourthOrder (no generic counterpart): on 2 ranks its
+    # serial run, and neither linear nor cubic
+    tag = "wall-explicit-fourthOrder"
+    four = fields(channel("cartesianOps-cartesian-" + tag, "wall", "explicit", "cartesian",
+                          convection="fourthOrder"))
+    cub = fields(channel("cartesianOps-cartesian-wall-explicit-cubic", "wall", "explicit",
+                         "cartesian", convection="cubic"))
+    dc = rel_diff(four["U"], cub["U"])
+    check.that(dc > 1e-6, "3D channel %s: differs from cubic (%.1e)" % (tag, dc))
+    for parts in ((2, 1, 1), (1, 2, 1), (1, 1, 2)):
+        par = fields(channel("cartesianOps-np2-%s-%d%d%d" % ((tag,) + parts), "wall",
+                             "explicit", "cartesian", parts, convection="fourthOrder"))
+        dp = max(rel_diff(par[f], four[f]) for f in ("U", "phi", "p"))
+        print("  3D channel %s on 2 ranks (%d %d %d): relative max difference to "
+              "serial %.1e" % ((tag,) + parts + (dp,)))
+        check.that(dp < 1e-10, "3D channel %s, 2 ranks %d%d%d: equals serial to 1e-10"
+                   % ((tag,) + parts))
     check.done()
 
 

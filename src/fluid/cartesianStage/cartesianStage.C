@@ -222,8 +222,19 @@ Foam::cartesianStage::cartesianStage(const fvMesh& mesh)
     grid_(cartesianGrid::New(mesh)),
     fft_(poissonFFT::New(mesh)),
     maxDivBefore_(0),
-    current_(false)
+    current_(false),
+    convection_(0)
 {
+    const dictionary& rk3 = mesh.solutionDict().subDict("RK3");
+    const word conv(rk3.lookupOrDefault<word>("convection", "linear"));
+    if (conv != "linear" && conv != "cubic" && conv != "fourthOrder")
+    {
+        FatalIOErrorInFunction(rk3)
+            << "RK3 convection " << conv << ": linear (default), cubic or"
+            << " fourthOrder" << exit(FatalIOError);
+    }
+    convection_ = conv == "cubic" ? 1 : conv == "fourthOrder" ? 2 : 0;
+
     for (direction d = 0; d < 3; ++d)
     {
         const scalar h = grid_.spacing()[d];
@@ -251,10 +262,30 @@ Foam::cartesianStage::cartesianStage(const fvMesh& mesh)
     }
     s_.setSize(nGhosted_, Zero);
     div_.setSize(mesh.nCells(), Zero);
+    if (convection_)
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            for (direction m = 0; m < 3; ++m)
+            {
+                D_[d][m].setSize(nGhosted_, Zero);
+            }
+        }
+    }
 
     Info<< "Stage operators: cartesian ((i,j,k) stencils, direct FFT"
         << " Helmholtz and Poisson solves; the fvSolution solvers p and U"
         << " are not used)" << endl;
+    if (convection_ == 1)
+    {
+        Info<< "Convection: cubic (the face values of fvSchemes Gauss cubic)"
+            << endl;
+    }
+    else if (convection_ == 2)
+    {
+        Info<< "Convection: fourthOrder (face values (7 u_P + 7 u_N - u_PP"
+            << " - u_NN)/12)" << endl;
+    }
 }
 
 

@@ -46,6 +46,15 @@ Usage
                                         // fvSolution solvers p and U)
         pRefCell        0;
         pRefValue       0;
+        convection      linear;         // optional: linear (default),
+                                        // cubic: the face value of the
+                                        // transported velocity of fvSchemes
+                                        // div(phi,U) Gauss cubic,
+                                        // (9 u_P + 9 u_N - u_PP - u_NN)/16,
+                                        // or fourthOrder:
+                                        // (7 u_P + 7 u_N - u_PP - u_NN)/12,
+                                        // inside and across coupled patches;
+                                        // linear at walls
     }
     \endverbatim
     In the solver (see UEqnCartesian.H, pEqnCartesian.H of ibmDemFoam)
@@ -151,6 +160,18 @@ class cartesianStage
             //- U_ and flux_ hold U and phi as the last correct() left them
             bool current_;
 
+        //- RK3 convection: 0 linear, 1 cubic (the face values of OpenFOAM's
+        //  Gauss cubic, (9 u_P + 9 u_N - u_PP - u_NN)/16), 2 fourthOrder
+        //  ((7 u_P + 7 u_N - u_PP - u_NN)/12: the fourth-order central
+        //  difference for a uniform carrier velocity)
+        unsigned char convection_;
+
+            //- cubic, fourthOrder: the undivided central differences
+            //  u(+d) - u(-d) of each component along each direction d
+            //  (ghosted: the coupled patches' neighbour cells, the cell
+            //  itself across a wall)
+            FixedList<FixedList<scalarField, 3>, 3> D_;
+
 
     // Private Member Functions
 
@@ -176,6 +197,9 @@ class cartesianStage
 
         //- Face fluxes of U_ (all faces of the box)
         void faceFluxes();
+
+        //- cubic, fourthOrder: D_ from U_, and its ghosts
+        void centralDifferences();
 
         //- div_ = div(flux_)/dtk (dtk = 0: div itself); returns max |div|
         scalar divergence(const scalar dtk);

@@ -4,6 +4,8 @@
 
 #include "cartesianStage.H"
 #include "lowStorageRK3.H"
+#include "emptyFvPatch.H"
+#include "calculatedFvPatchField.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
 
@@ -53,6 +55,90 @@ void Foam::cartesianStage::faceFluxes()
                 for (const label g : pm.ghost)
                 {
                     f[g] = a*(u[g - s] + u[g]);
+                }
+            }
+        }
+    }
+}
+
+
+void Foam::cartesianStage::centralDifferences()
+{
+    // The coupled patches' ghosts through a field of OpenFOAM's patch types
+    // (processor patches exchange); across a wall the ghost is the cell
+    // itself: no correction on a wall face, as Gauss cubic has none there
+    wordList types(mesh_.boundary().size());
+    forAll(mesh_.boundary(), patchi)
+    {
+        const fvPatch& pp = mesh_.boundary()[patchi];
+        types[patchi] =
+            pp.coupled() || isA<emptyFvPatch>(pp)
+          ? word(pp.type())
+          : word(calculatedFvPatchField<vector>::typeName);
+    }
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (grid_.empty(d))
+        {
+            continue;
+        }
+        const label s = stride_[d];
+        volVectorField Dd
+        (
+            IOobject
+            (
+                "cubicDifferences",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            mesh_,
+            dimensionedVector(dimVelocity, Zero),
+            types
+        );
+        vectorField& di = Dd.primitiveFieldRef();
+        for (direction m = 0; m < 3; ++m)
+        {
+            const scalarField& u = U_[m];
+            scalarField& D = D_[d][m];
+            forRuns(runs_, [&](const label celli, const label h)
+            {
+                D[h] = u[h + s] - u[h - s];
+                di[celli][m] = D[h];
+            });
+        }
+        Dd.correctBoundaryConditions();
+        for (const patchMap& pm : patches_)
+        {
+            if (pm.dir != d)
+            {
+                continue;
+            }
+            const label inward = pm.side ? -s : s;
+            if (pm.coupled)
+            {
+                const vectorField g
+                (
+                    Dd.boundaryField()[pm.patchi].patchNeighbourField()
+                );
+                forAll(g, i)
+                {
+                    for (direction m = 0; m < 3; ++m)
+                    {
+                        D_[d][m][pm.ghost[i]] = g[i][m];
+                    }
+                }
+            }
+            else
+            {
+                for (const label g : pm.ghost)
+                {
+                    for (direction m = 0; m < 3; ++m)
+                    {
+                        D_[d][m][g] = D_[d][m][g + inward];
+                    }
                 }
             }
         }
@@ -194,6 +280,54 @@ void Foam::cartesianStage::explicitTerms
     const scalar* u[3] = {U_[0].cdata(), U_[1].cdata(), U_[2].cdata()};
     scalar* Rold[3] = {Rold_[0].data(), Rold_[1].data(), Rold_[2].data()};
     scalar* rhs[3] = {rhs_[0].data(), rhs_[1].data(), rhs_[2].data()};
+    if (convection_)
+    {
+        centralDifferences();
+        // Twice the face value: u_P + u_N + c (D_P - D_N)
+        const scalar c = convection_ == 1 ? 0.125 : 1.0/6.0;
+        const scalar* D[3][3];
+        for (direction d = 0; d < 3; ++d)
+        {
+            for (direction m = 0; m < 3; ++m)
+            {
+                D[d][m] = D_[d][m].cdata();
+            }
+        }
+        forRuns(runs_, [&](const label celli, const label h)
+        {
+            const scalar fxp = fx[h + sx], fxm = fx[h];
+            const scalar fyp = fy[h + sy], fym = fy[h];
+            const scalar fzp = fz[h + sz], fzm = fz[h];
+            for (direction m = 0; m < 3; ++m)
+            {
+                const scalar* um = u[m];
+                const scalar uc = um[h];
+                const scalar* Dx = D[0][m];
+                const scalar* Dy = D[1][m];
+                const scalar* Dz = D[2][m];
+                const scalar conv =
+                (
+                    fxp*(uc + um[h + sx] + c*(Dx[h] - Dx[h + sx]))
+                  - fxm*(um[h - sx] + uc + c*(Dx[h - sx] - Dx[h]))
+                  + fyp*(uc + um[h + sy] + c*(Dy[h] - Dy[h + sy]))
+                  - fym*(um[h - sy] + uc + c*(Dy[h - sy] - Dy[h]))
+                  + fzp*(uc + um[h + sz] + c*(Dz[h] - Dz[h + sz]))
+                  - fzm*(um[h - sz] + uc + c*(Dz[h - sz] - Dz[h]))
+                )*rV;
+                const scalar lap =
+                    (um[h + sx] - 2*uc + um[h - sx])*rx2
+                  + (um[h + sy] - 2*uc + um[h - sy])*ry2
+                  + (um[h + sz] - 2*uc + um[h - sz])*rz2;
+
+                const scalar R = nuR*lap - conv;
+                const scalar explicitPart =
+                    gamma*R + zeta*Rold[m][celli] + source[m];
+                Rold[m][celli] = R;
+                rhs[m][celli] = cU*uc + cL*lap + cE*explicitPart;
+            }
+        });
+        return;
+    }
     forRuns(runs_, [&](const label celli, const label h)
     {
         const scalar fxp = fx[h + sx], fxm = fx[h];

@@ -12,15 +12,22 @@ mass, time step).
 
     python3 tests/validation/galileanSettling/run.py [--ux 0,1,4] [--resolution 5]
         [--virtual-mass 3] [--dtfactor 1] [--time 30] [--given] [--inner-fluid rigid]
+        [--kernel roma3] [--passes 2] [--retraction 0.3] [--operators cartesian]
+        [--convection "Gauss linear"] [--flux-interpolation linear]
 
 The time step is 0.35 dx / (U_x + 0.7 u_g) times --dtfactor.  --given
 separates the forcing and the fluid from the free sphere's equations: a
 sphere of given motion in a cube of 5.4 D, held in a stream of 0.64 u_g
 along x (its settling speed), against the same sphere moving at U_x along z
 with the fluid (the stream (0.64, 0, U_x)): the drags (driving gradient
-times volume, last quarter of 30 D/u_g) must agree.
+times volume, last quarter of 30 D/u_g) must agree.  --kernel, --passes,
+--retraction, --operators, --convection (div(phi,U), generic operators) and
+--flux-interpolation (interpolationSchemes flux(U), generic) set both runs of
+--given; each row records them, and the collocation signatures of both runs'
+last fields (checkerboard parts of p and u, the cell velocities' divergence).
 """
 import argparse
+import json
 import math
 import os
 import sys
@@ -71,33 +78,123 @@ def settle(Ux, res, vm, dtFactor, T, inner="integral"):
             "case": case}
 
 
-def given(W, res, T):
+# The settings of the spatial discretisation a row of --given records (and
+# the rows before them had)
+SETTINGS = {"kernel": "roma3", "nPasses": 2, "retraction": 0.3, "operators": "cartesian",
+            "convection": "Gauss linear", "flux interpolation": "linear"}
+PROJECT = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
+
+
+def relative(case):
+    """A case's path relative to the repository (tests/work/...)."""
+    i = case.find("tests/work/")
+    return case[i:] if i >= 0 else os.path.relpath(case, PROJECT)
+
+
+def nyquist(f, N):
+    """The checkerboard (odd-even in x, y and z) part of a cell field on the
+    N^3 periodic grid: d2x d2y d2z f / 64 with d2 = (1, -2, 1); a pure
+    (-1)^(i+j+k) mode passes whole, a smooth field as O(h^6)."""
+    def d2(g, s):
+        out = [0.0] * len(g)
+        for c in range(len(g)):
+            i = (c // s) % N
+            lo = c - s if i > 0 else c + (N - 1) * s
+            hi = c + s if i < N - 1 else c - (N - 1) * s
+            out[c] = g[lo] - 2 * g[c] + g[hi]
+        return out
+    return [v / 64 for v in d2(d2(d2(f, 1), N), N * N)]
+
+
+def signatures(case, N, L, Urel):
+    """Collocation signatures of the last written fields: the rms of the
+    checkerboard part of p [rho Urel^2] and of u - <u> [Urel], and the rms
+    and max of the cell velocities' central divergence [Urel/D] (the face
+    fluxes are divergence-free; on a staggered grid the velocity is)."""
+    t = fc.latest_time(case)
+    U = fc.read_internal(case, t, "U")
+    p = fc.read_internal(case, t, "p")
+    rms = lambda v: math.sqrt(sum(x * x for x in v) / len(v))  # noqa: E731
+    h = L / N
+    cp = rms(nyquist(p, N)) / Urel ** 2
+    cu = [rms(nyquist([u[m] for u in U], N)) / Urel for m in range(3)]
+    div = []
+    for c in range(N ** 3):
+        i, j, k = c % N, (c // N) % N, c // (N * N)
+        d = 0.0
+        for m, (s, q) in enumerate(((1, i), (N, j), (N * N, k))):
+            hi = c + s if q < N - 1 else c - (N - 1) * s
+            lo = c - s if q > 0 else c + (N - 1) * s
+            d += U[hi][m] - U[lo][m]
+        div.append(d / (2 * h) / Urel)
+    return {"checkerboard p, rms [rho U_rel^2]": cp,
+            "checkerboard u - <u>, rms (x, y, z) [U_rel]": cu,
+            "cell-velocity divergence, rms [U_rel/D]": rms(div),
+            "cell-velocity divergence, max [U_rel/D]": max(abs(x) for x in div)}
+
+
+def given(W, res, T, dtFactor=1.0, **settings):
     """The drag of a sphere of given motion at rest in the stream (0.64 0 0)
-    and moving at (0 0 W) in the stream (0.64 0 W)."""
+    and moving at (0 0 W) in the stream (0.64 0 W), with the settings of
+    SETTINGS (the forcing and the stage operators) changed by settings."""
+    st = dict(SETTINGS, **settings)
+    # the cartesian path has Gauss linear, Gauss cubic and fourthOrder (RK3
+    # convection cubic, fourthOrder); fourthOrder only the cartesian path
+    cartesian = {"Gauss linear": None, "Gauss cubic": "cubic", "fourthOrder": "fourthOrder"}
+    if st["operators"] == "cartesian" and (st["convection"] not in cartesian
+                                           or st["flux interpolation"] != "linear"):
+        sys.exit("--convection other than Gauss linear, Gauss cubic or fourthOrder, and "
+                 "--flux-interpolation, need --operators generic")
+    if st["operators"] == "generic" and st["convection"] == "fourthOrder":
+        sys.exit("--convection fourthOrder needs --operators cartesian")
     Ub, nu, L = 0.64, 1.0 / GA, 5.4
     N = int(round(L * res))
-    dt = 0.35 * (L / N) / (W + Ub + 0.1)
+    dt = 0.35 * (L / N) / (W + Ub + 0.1) * dtFactor
     steps = int(T / dt)
-    drag, wall = {}, 0.0
+    tag = "-".join(str(st[k]) for k in SETTINGS if st[k] != SETTINGS[k]).replace(" ", "")
+    tag = tag.replace("(", "").replace(")", "")
+    drag, wall, sig = {}, {}, {}
     for name, motion, w in (("fixed", "holdAll yes;", 0.0),
                             ("moving", "prescribedMotion { U (0 0 %r); omega (0 0 0); }" % W, W)):
-        case = ic.sphere_case("galileanGiven-%g-%d-%s" % (W, res, name), (N, N, N), (L, L, L),
+        case = ic.sphere_case("galileanGiven-%g-%d-dt%g%s-%s" % (W, res, dtFactor,
+                                                                 "-" + tag if tag else "", name),
+                              (N, N, N), (L, L, L),
                               [(L / 2, L / 2, L / 2, 1.0)], nu, Ub, steps * dt, dt,
-                              ibm=ic.ibm_dict(retraction=0.3), motion=motion,
+                              ibm=ic.ibm_dict(kernel=st["kernel"], nPasses=st["nPasses"],
+                                              retraction=st["retraction"]),
+                              motion=motion, operators=st["operators"],
                               writeInterval=steps * dt, U0="uniform (%r 0 %r)" % (Ub, w))
+        if st["operators"] == "cartesian" and cartesian[st["convection"]]:
+            fv = os.path.join(case, "system", "fvSolution")
+            text = open(fv).read()
+            open(fv, "w").write(text.replace(
+                "operators cartesian;",
+                "operators cartesian; convection %s;" % cartesian[st["convection"]]))
+        if st["operators"] == "generic":
+            fc.write(case, "system/fvSchemes", fc.FV_SCHEMES.replace(
+                "div(phi,U) Gauss linear;", "div(phi,U) %s;" % st["convection"]).replace(
+                "default linear;", "default linear; flux(U) %s;" % st["flux interpolation"]))
         start = time.time()
         fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
-        wall += time.time() - start
+        wall[name] = time.time() - start
         g = [float(l.split()[1]) for l in open(os.path.join(
             case, "postProcessing", "drivingForce", "0", "drivingForce.dat")) if l[0] != "#"]
         tail = g[-len(g) // 4:]
         drag[name] = sum(tail) / len(tail) * L ** 3
-    return {"given motion": True, "U_x [u_g]": W, "D/dx": res, "virtual mass": None,
-            "inner fluid": "integral", "inner-fluid volume": "-",
-            "time-step factor": 1.0, "deltaT [D/u_g]": dt, "cells": N ** 3, "steps": 2 * steps,
-            "wall time [s]": wall, "cores": 1, "drag, held [rho u_g^2 D^2]": drag["fixed"],
-            "drag, moving with the stream [rho u_g^2 D^2]": drag["moving"],
-            "error": drag["moving"] / drag["fixed"] - 1, "case": case}
+        sig[name] = signatures(case, N, L, Ub)
+    row = {"given motion": True, "U_x [u_g]": W, "D/dx": res, "virtual mass": None,
+           "inner fluid": "integral", "inner-fluid volume": "-"}
+    row.update(st)
+    row.update({
+        "time-step factor": dtFactor, "deltaT [D/u_g]": dt, "cells": N ** 3, "steps": 2 * steps,
+        "wall time [s]": wall["fixed"] + wall["moving"],
+        "wall time, held / moving [s]": [wall["fixed"], wall["moving"]], "cores": 1,
+        "drag, held [rho u_g^2 D^2]": drag["fixed"],
+        "drag, moving with the stream [rho u_g^2 D^2]": drag["moving"],
+        "error": drag["moving"] / drag["fixed"] - 1,
+        "signatures, held": sig["fixed"], "signatures, moving": sig["moving"],
+        "case": relative(case)})
+    return row
 
 
 def main():
@@ -110,21 +207,52 @@ def main():
     ap.add_argument("--given", action="store_true", help="a sphere of given motion (above)")
     ap.add_argument("--inner-fluid", default="integral", choices=("integral", "rigid"),
                     help="immersedBoundaryProperties innerFluid of the free sphere")
+    ap.add_argument("--kernel", default="roma3", choices=("roma3", "peskin4"),
+                    help="--given: immersedBoundaryProperties kernel")
+    ap.add_argument("--passes", type=int, default=2, help="--given: nPasses")
+    ap.add_argument("--retraction", type=float, default=0.3, help="--given: retraction")
+    ap.add_argument("--operators", default="cartesian", choices=("cartesian", "generic"),
+                    help="--given: fvSolution RK3 operators")
+    ap.add_argument("--convection", default="Gauss linear",
+                    help="--given: fvSchemes div(phi,U) (generic operators); with the "
+                         "cartesian ones Gauss linear, Gauss cubic or fourthOrder (RK3 "
+                         "convection cubic, fourthOrder)")
+    ap.add_argument("--flux-interpolation", default="linear",
+                    help="--given, generic operators: interpolationSchemes flux(U), the "
+                         "face flux of u* that the projection corrects")
     a = ap.parse_args()
     load = os.getloadavg()
     if a.given:
-        runs = [given(float(u), a.resolution, a.time) for u in a.ux.split(",") if float(u) != 0]
+        runs = [given(float(u), a.resolution, a.time, a.dtfactor, kernel=a.kernel,
+                      nPasses=a.passes, retraction=a.retraction, operators=a.operators,
+                      convection=a.convection, **{"flux interpolation": a.flux_interpolation})
+                for u in a.ux.split(",") if float(u) != 0]
     else:
         runs = [settle(float(u), a.resolution, a.virtual_mass, a.dtfactor, a.time, a.inner_fluid)
                 for u in a.ux.split(",")]
-    runs = cc.merged_runs(RESULT, runs, ("given motion", "U_x [u_g]", "D/dx", "virtual mass",
-                                         "time-step factor", "inner fluid",
-                                         "inner-fluid volume"))
+    for r in runs:
+        for k, v in SETTINGS.items():
+            r.setdefault(k, v)
+        r["case"] = relative(r["case"])
+    key = ("given motion", "U_x [u_g]", "D/dx", "virtual mass", "time-step factor",
+           "inner fluid", "inner-fluid volume") + tuple(SETTINGS)
+    old = json.load(open(RESULT))["runs"] if os.path.exists(RESULT) else []
+    for r in old:
+        # the rows before the settings were options had the defaults
+        for k, v in SETTINGS.items():
+            r.setdefault(k, v)
+        r["case"] = relative(r["case"])
+    runs = [r for r in old if not any(all(r.get(k) == n.get(k) for k in key)
+                                      for n in runs)] + runs
     for r in runs:
         if r["given motion"]:
-            print("given motion, U_x %g, D/dx %d: drag held %.4f, moving %.4f, error %+.1f%%"
-                  % (r["U_x [u_g]"], r["D/dx"], r["drag, held [rho u_g^2 D^2]"],
-                     r["drag, moving with the stream [rho u_g^2 D^2]"], 100 * r["error"]))
+            print("given motion, U_x %g, D/dx %d, dt x %g, %s: drag held %.4f, moving %.4f, "
+                  "error %+.2f%%, %.0f s" % (
+                      r["U_x [u_g]"], r["D/dx"], r["time-step factor"],
+                      ", ".join("%s %s" % (k, r[k]) for k in SETTINGS),
+                      r["drag, held [rho u_g^2 D^2]"],
+                      r["drag, moving with the stream [rho u_g^2 D^2]"], 100 * r["error"],
+                      r["wall time [s]"]))
             continue
         ref = [q for q in runs if q["U_x [u_g]"] == 0 and q["D/dx"] == r["D/dx"]
                and not q["given motion"] and q["inner fluid"] == r["inner fluid"]
@@ -147,9 +275,11 @@ def main():
         "name": "galilean-settling",
         "what": "free sphere (Ga 28.37, density ratio 2.5: TO1's) settling from rest in a "
                 "triply periodic 5.4 x 16 x 5.4 D box, zero net flux along gravity, the fluid "
-                "moving along x at U_x; mode coupled, roma3, nPasses 2, retraction 0.3; rows "
-                "with 'given motion': a sphere of given motion in a 5.4 D cube, held in a "
-                "stream of 0.64 u_g along x, against moving at U_x along z with the fluid",
+                "moving along x at U_x; mode coupled, roma3, nPasses 2, retraction 0.3, "
+                "cartesian operators; rows with 'given motion': a sphere of given motion in a "
+                "5.4 D cube, held in a stream of 0.64 u_g along x, against moving at U_x along "
+                "z with the fluid, each row with its kernel, nPasses, retraction, operators, "
+                "convection (fvSchemes div(phi,U)) and flux interpolation (flux(U))",
         "reference": "Galilean invariance: the settling velocity at U_x = 0 (same D/dx, "
                      "virtual mass), or the held sphere's drag (given motion), exact",
         "command (last invocation)": " ".join(["python3"] + sys.argv),
@@ -157,7 +287,8 @@ def main():
         "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
         "runs": sorted(runs, key=lambda r: (r["given motion"], r["D/dx"],
                                             r["virtual mass"] or 0, r["time-step factor"],
-                                            r["U_x [u_g]"]))})
+                                            r["U_x [u_g]"],
+                                            tuple(str(r[k]) for k in SETTINGS)))})
     print("wrote", os.path.normpath(RESULT))
 
 
