@@ -109,6 +109,11 @@ void Foam::functionObjects::particleFlux::analyse()
     {
         densityFile_->write(t, density(grid_, state.x(), state.d(), state.U()));
     }
+    if (fractionFile_->isNew(t))
+    {
+        const vectorField one(state.d().size(), vector(1, 0, 0));
+        fractionFile_->write(t, density(grid_, state.x(), state.d(), one));
+    }
     meanFile_->write(t, scalarList({average(q), min(q), max(q)}));
     Info<< type() << ' ' << name() << ": <q_p>_x " << average(q) << " ("
         << double(start.elapsed()) << " s)" << endl;
@@ -144,6 +149,8 @@ Foam::functionObjects::particleFlux::particleFlux
         "time q_p at x =" + centres(0)));
     densityFile_.reset(new seriesFile(runTime, name, "fluxDensity",
         "time <phi_p u_p>_xz at y =" + centres(1)));
+    fractionFile_.reset(new seriesFile(runTime, name, "solidFraction",
+        "time <phi_p>_xz at y =" + centres(1)));
     start();
 }
 

@@ -12,7 +12,9 @@ Description
     u_i is the streamwise (x) velocity.  Its wall-normal distribution is the
     flux density <phi_p u_p>_xz(y) = 1/(L_x L_z dy) sum_i u_i V_i(y), V_i(y)
     the sphere's volume in the grid's y-layer (exact), whose integral over y
-    is <q_p>_x: it shows how deep into the bed the motion reaches.
+    is <q_p>_x: it shows how deep into the bed the motion reaches.  The
+    solid fraction <phi_p>_xz(y) of the same layers (exact) gives the bed's
+    interface from the plane average at any threshold afterwards.
 
     Like bedInterface it reads the written particle state, so it runs at
     write times (executeControl writeTime) and over written times
@@ -23,6 +25,7 @@ Description
     flux.dat         time <q_p>_x min_x(q_p) max_x(q_p)
     fluxProfile.dat  time q_p at each x column (centres in the header)
     fluxDensity.dat  time <phi_p u_p>_xz at each y layer (centres in the header)
+    solidFraction.dat time <phi_p>_xz at each y layer (centres in the header)
     \endverbatim
 
 Usage
@@ -66,6 +69,7 @@ class particleFlux
         autoPtr<seriesFile> meanFile_;
         autoPtr<seriesFile> profileFile_;
         autoPtr<seriesFile> densityFile_;
+        autoPtr<seriesFile> fractionFile_;
 
 
     // Private Member Functions
