@@ -90,6 +90,19 @@ void Foam::particleCoupling::attach(const demCloud& cloud)
             << "Properties) is below " << minDensityRatio << ", the lowest"
             << " at which the coupling is stable" << exit(FatalError);
     }
+    // Measured (tests/validation/laminarBedload/README.md): over a bed at
+    // rhoP/rhoF 2.5 and D/h 8 the rigid inner fluid diverges with 2 passes
+    // (virtual mass 0 and 1, retraction 0 and 0.3), not with 1
+    if (rigidInner_ && ibm_.nPasses() > 1)
+    {
+        WarningInFunction
+            << "innerFluid rigid with nPasses " << ibm_.nPasses() << " ("
+            << dictName << "): with multi-direct forcing the rigid inner "
+            << "fluid can diverge in a bed (it did at density ratio 2.5 and "
+            << "8 cells per diameter); Uhlmann's (2005) forcing, nPasses 1 "
+            << "and retraction 0, which the approximation belongs to, ran "
+            << "stably there" << endl;
+    }
     // Measured (tutorials/ibmDemFoam/TO1/README.md): a released bed at
     // D/h 5 diverges with virtual mass 1, not with 2 or 3; at D/h 10 1 holds
     if (!rigidInner_ && dMin/h_ < 8 && virtualMass_ < 2)

@@ -53,7 +53,12 @@ Description
     inside moves with the sphere, int_V u = V u_c, which turns the mass on
     the left into m_p - rhoF V + C (no integrals: cheaper; without the
     virtual mass it diverged at rhoP/rhoF = 1.5 and D/dx = 8; ratios below
-    1.2 are refused).
+    1.2 are refused).  It belongs to Uhlmann's single-pass forcing: with
+    multi-direct forcing (nPasses > 1) the forcing's reaction to a sphere's
+    velocity change also carries the fluid inside, which the rigid model
+    has taken off the left side already, and a bed at rhoP/rhoF 2.5 and
+    D/dx 8 diverged (virtual mass 0 and 1); with nPasses 1 and retraction
+    0 it ran (a warning says so at the start).
 
     write() writes the step's hydrodynamic force and torque (hydroForce,
     hydroTorque): for free spheres the mean over the stages of the force the

@@ -291,6 +291,12 @@ public:
                 return perStage_;
             }
 
+            //- Forcing passes per stage
+            label nPasses() const
+            {
+                return nPasses_;
+            }
+
             //- Given motion: take the cloud's spheres for a step of dt
             void beginStep(demCloud& cloud, const scalar dt);
 
