@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Cost of the bed analysis against a fluid step (a benchmark, not a test).
 
 The LC1channel tutorial's grid (96 x 67 x 16, D/dx = 1.25) over a bed of

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Cost of a coupled step, by part: the bed of tests/validation/fixedBed
 (188 spheres at D/dx = 10 in 64 x 174 x 64 cells, LC1's ratio of markers to
 cells) released under the LC1 flow (mode coupled), 1 and 2 ranks (split in

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """DEM benchmark (not a test): demFoam against Debian's LIGGGHTS 3.8.
 
 Both codes run the same settling bed: the same box (periodic x and z, walls at

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /* The slab -> column exchange of poissonFFT (src/fftPoisson) against
    FFTW-MPI's distributed transpose (fftw_mpi_plan_many_transpose), on the
    same data: the spectrum of Ny x-z planes, Ny rows of C = Nz (Nx/2 + 1)

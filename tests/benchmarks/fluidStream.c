@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /* What two cores share (fluid_scaling.py runs it): the memory bandwidth of one core (stream
    triad, 3 x 128 MB), the latency of dependent loads scattered over 256 MiB
    (4 KiB pages: TLB misses and page walks, as in a stencil over a grid of

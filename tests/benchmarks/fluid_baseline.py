@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Baseline benchmark (not a test): ibmDemFoam against Debian's pimpleFoam.
 
 Both solvers run the same laminar periodic channel: the same uniform mesh,

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Cost model (not a test) of the communication of the cartesian fluid step:
 bytes and messages per step per rank of poissonFFT's transposes and of the
 halo exchanges, as functions of the grid, the rank count and the processor

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Benchmark (not a test): poissonFFT's slab -> column exchange against
 FFTW-MPI's distributed transpose (Debian's libfftw3-mpi-dev), on 1 and 2
 ranks, at the spectra of the 128x64x64 and 256x128x128 grids.

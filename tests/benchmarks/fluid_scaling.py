@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Benchmark (not a test): the cartesian fluid step of ibmDemFoam on 1 and 2
 ranks, both viscous schemes, at 128x64x64 and at a large grid, with the
 2-rank runs decomposed in x (simple (2 1 1)) and in y ((1 2 1)).

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Cost of the immersed boundaries: ns per marker-pass of the forcing
 (interpolation and spreading of three components, marker placement and the
 exchanges), and the forcing's share of a step, in the fixed-bed case of

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Benchmark (not a test): one Poisson solve of the projection, FFT against
 GAMG and GAMG-preconditioned CG, on a 128^3 channel grid (periodic x and z,
 walls in y), at 1 rank and at 2 split in x (the pencil path) and in y (the

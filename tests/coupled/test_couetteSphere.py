@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A neutrally buoyant free sphere on the centreline of plane Couette flow
 (walls moving at -U and +U: 0/U fixedValue, cartesian operators), D/dx 8,
 H = 5 D, Re_p = 0.025: it turns at G/2 (Stokes, validation-data.md) within

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Free spheres on 2 ranks equal the serial run: a closed channel (32 x 24 x
 16 cells, D/dx = 6) driven at U_b = 1 with five free spheres (density ratio
 2, settling under g while the flow carries them): one on the processor

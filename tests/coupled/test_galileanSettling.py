@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A free sphere (Ga 28.37, rho_p/rho_f 2.5, TO1's) settling in a stream of
 4 u_g along x, D/dx 5 (the short version of tests/validation/galileanSettling):
 its particle equation with the inner-fluid integral must give the settling

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Hard cases of the coupled solver, coarse (D/dx 6, 16 D periodic box with the
 inflow and fringe of tests/validation/settlingSphere, 20 D/u_g):
 - a light sphere (rho_p/rho_f 0.5) rises to a steady velocity without

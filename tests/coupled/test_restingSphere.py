@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A sphere at rest on the bottom wall in quiescent fluid (rho_p/rho_f 2.5,
 Ga 10, D/dx 8, mode coupled): static equilibrium, the reference.  Its contact
 with the wall must carry its whole buoyant weight W and the fluid nothing,

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A heavy sphere settling at Ga = 144, rho_p/rho_f = 1.5 (Uhlmann & Dusek
 2014: Re = 185.08), D/dx 8 in the 5.34 x 16 x 5.34 D periodic box with the
 inflow and fringe of tests/validation/settlingSphere, 20 D/u_g.  The

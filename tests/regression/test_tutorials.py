@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Regression: every tutorial (LC1channel, channel180, channel180open,
 bedSettle, LC1, LC2, TO1) in its test mode, through its own Allrun; its
 key numbers (flow rate, driving pressure gradient, particle count, bed

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The tutorials in test mode and their key numbers, for test_tutorials.py
 (compares) and update (rewrites references.json).
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The test suite's shared code: case builders and run helpers
 (testlib.foamcase, testlib.ibmcase, ...).  etc/bashrc puts tests/ on
 PYTHONPATH, so tests, validations and benchmarks import it as testlib.*

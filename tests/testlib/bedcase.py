@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Helpers of the bed-analysis tests: cases with a written particle state,
 the function objects in controlDict, and their column files."""
 import math

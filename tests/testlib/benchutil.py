@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Helpers shared by the benchmarks: figures with units, and what was run on."""
 import json
 import os

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Small turbulent-channel cases for the flowStatistics tests.
 
 Re_b = U_b 2h/nu = 5600 (closed, h = 1) or U_b h/nu = 2800 (open, depth 1),

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Cases of the coupled (free-particle) validation runs and tests: free spheres
 in a box of cubic cells under gravity, with ibmDemFoam in `mode coupled`."""
 import json

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Helpers of the DEM tests: demFoam cases, particle states, cloud fields.
 
 Units are SI throughout; most tests use D = 1 m spheres so that the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Helpers of the test suite: write small OpenFOAM cases, run tools, read fields.
 
 Pure standard-library Python, so that the suite runs wherever the build does.

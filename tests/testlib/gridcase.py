@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Helpers of the grid tests: single-block meshes with an arbitrary origin,
 decompositions (simple, hierarchical, manual) and the parsed output of
 checkCartesianGrid.  Not a test itself (tests/run only runs test_*.py).

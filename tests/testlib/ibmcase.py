@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Cases of the immersed-boundary tests and validation runs: spheres given by
 a particle file in a box of cubic cells, with ibmDemFoam."""
 import math

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Run the same tutorial cases with two builds of the project and compare
 every file they write, byte for byte: a change that must not move a result
 (a refactoring) shows here as 'identical'.

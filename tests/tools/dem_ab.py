@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A/B timing of demFoam builds on one case (a developer's tool: prints, writes nothing).
 
 Each variant is a folder holding a demFoam binary and its libdem.so (copy them from

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Print the README's results table (markdown) from tests/results/*.json."""
 import json
 import os

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The LC1 channel tutorial (no particles) runs serial and on 2 ranks, and its
 regression script passes: the decay rate of the mode set at the start against
 the exact rate nu k^2 (within the discrete Laplacian's error) and against the

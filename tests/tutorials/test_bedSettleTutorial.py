@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The bed generation tutorial runs serial and on 2 ranks, its regression
 script passes (settled, all particles at rest in time 0, contact-sphere
 solid fraction, penetration; the bounds live in the tutorial's validate),

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Read the flowStatistics output and compare it with Moser, Kim & Mansour (1999).
 
 Plain standard-library Python: used by the tests, by the channel180 case's

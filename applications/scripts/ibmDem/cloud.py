@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A case's particle cloud (lagrangian/<cloud>/ of a time folder): its
 fields, and the particles as a list of dicts.  Plain python."""
 import os

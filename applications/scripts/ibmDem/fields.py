@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Fields of a case's time folders: the internalField of a volField, the
 latest time, the relative L2 difference of two fields.  Plain python."""
 import math

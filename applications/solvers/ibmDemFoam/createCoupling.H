@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What is solved (constant/couplingProperties: fluid, dem, fixedBed,
 // coupled), the immersed boundaries and the particle equation of their
 // spheres (constant/immersedBoundaryProperties), the cloud of the spheres;

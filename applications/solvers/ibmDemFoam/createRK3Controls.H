@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Settings fixed for the run: the RK3 dictionary of fvSolution
 
 const scalar startDeltaT = runTime.deltaTValue();

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Wall-clock time of the parts of a step, reported at the end (the parts
 // the mode solves are listed); each part ends with timers.stop
 partTimers timers;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Explicit terms of the stage from u^(k-1): convection, with explicit
 // viscous terms also diffusion, with the Runge-Kutta weights gamma and zeta,
 // and the driving pressure gradient

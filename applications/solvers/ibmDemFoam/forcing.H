@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Forcing of the stage: from the explicit predictor u~, fIbm drives the
 // markers of the immersed boundaries to the spheres' velocity and the
 // fringe region's cells to its stream

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Momentum step of the stage: the explicit terms and the forcing, the
 // viscous terms (Crank-Nicolson: a Helmholtz solve per component) and the
 // old pressure gradient

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Projection of the stage: the flux interpolated from u*, a
 // constant-coefficient Poisson equation for the increment psi, the flux made
 // divergence-free with the face gradient of psi, and the cell velocity

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Run controls from controlDict, re-read every step (runTimeModifiable)
 
 const dictionary& controls = runTime.controlDict();

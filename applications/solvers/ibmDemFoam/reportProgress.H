@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Progress line: simulated time, steps per second and time remaining
 
 // (The last step found without Time::run(), which would execute the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Where the wall-clock time of the steps went: the parts of a step, then
 // the immersed boundaries', the particle equation's and the DEM's own parts
 timers.write

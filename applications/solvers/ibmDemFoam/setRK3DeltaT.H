@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Time step from the convective CFL number and the viscous stability limit
 {
     const scalar dt = runTime.deltaTValue();

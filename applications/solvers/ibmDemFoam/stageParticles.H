@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Free spheres move at every stage: their particle equation gives the
 // stage's hydrodynamic force and torque (the marker forces and the change
 // of the fluid momentum inside them), held constant over the DEM substeps

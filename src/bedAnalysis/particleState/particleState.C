@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     particleState: a written demCloud state, gathered on every processor
 \*---------------------------------------------------------------------------*/

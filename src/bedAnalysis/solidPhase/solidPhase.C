@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     solidPhase: phi_p, its spanwise average and the bed interface
 \*---------------------------------------------------------------------------*/

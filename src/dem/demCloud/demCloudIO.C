@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     demCloud: reading and writing the state; global diagnostics, the log
     line and the timing report

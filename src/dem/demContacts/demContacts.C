@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     demContacts: construction, the dispatch to the law, and the loop for a
     law through its virtual functions

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
 Description
     demContacts: the contacts of several pairs at once, four with AVX2 and

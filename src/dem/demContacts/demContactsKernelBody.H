@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
 Description
     demContacts: the contact kernel of demContactsKernel.H, written once for

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
 Description
     demIntegrator: the kicks and the drift of eight particles at once with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     demNeighbourLists: the key grid, the spatial sort, the lists, the
     candidates and the check of the lists

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     initialParticles: random placement or a text file, checked
 \*---------------------------------------------------------------------------*/

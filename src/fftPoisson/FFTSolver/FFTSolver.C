@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     FFTSolver: direct FFT solve of the uniform Poisson stencil
 \*---------------------------------------------------------------------------*/

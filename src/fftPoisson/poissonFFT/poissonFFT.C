@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     poissonFFT: FFT in x and z, tridiagonal in y, on a cartesianGrid
 \*---------------------------------------------------------------------------*/

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     poissonFFT: the layer solves, the tridiagonal systems in y split over
     the processors that hold the same lines in different planes: on the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     poissonFFT: the pencil path, for decompositions split in x only or in z
     only.  Each box holds all of y and all of the other periodic direction r:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     poissonFFT: the tridiagonal solves in y of each Fourier mode
 \*---------------------------------------------------------------------------*/

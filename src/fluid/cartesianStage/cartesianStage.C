@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     Construction, indexing, gathering and scattering of cartesianStage
 \*---------------------------------------------------------------------------*/

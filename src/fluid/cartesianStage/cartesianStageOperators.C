@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     The stage operations of cartesianStage: one pass over the cells each
 \*---------------------------------------------------------------------------*/

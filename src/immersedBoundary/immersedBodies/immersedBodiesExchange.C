@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "immersedBodies.H"
 #include "neighbourBuffers.H"
 #include "clockTime.H"

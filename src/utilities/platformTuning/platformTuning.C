@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     platformTuning: allocator settings (glibc), MPI transport (Open MPI)
 \*---------------------------------------------------------------------------*/

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     seriesFile: a restart-safe column file under postProcessing
 \*---------------------------------------------------------------------------*/

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Bad input stops ibmDemFoam with a FatalError that names the keyword and
 the allowed values or range, and leaves the case's files as they were.
 

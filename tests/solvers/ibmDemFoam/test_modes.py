@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """constant/couplingProperties chooses what ibmDemFoam solves.  In a closed
 channel with five spheres (those of test_parallel), free in the cloud's
 dictionary:

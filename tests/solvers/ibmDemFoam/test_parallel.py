@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Serial and 2-rank parallel runs give the same velocity field (1e-10 relative).
 
 A closed and an open channel start from a perturbed 3D field and run 20 steps

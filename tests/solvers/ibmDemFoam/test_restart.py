@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A run interrupted and restarted from its last written time continues the
 same physics: the fields at the end equal those of an uninterrupted run.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Bad input to the bed-analysis function objects stops the run with a
 FatalError that names the keyword and the allowed values or range (the
 words are searched in the FatalError's own text, fc.fatal_error; the

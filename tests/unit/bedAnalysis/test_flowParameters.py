@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """u_tau and the flow parameters of laminar channels, exact.
 
 A closed channel (L_y = 2h) holds the laminar profile (cell averages of

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """q_p of particles with prescribed velocities, in a demFoam run, restarted.
 
 Four spheres in separate wall-normal lanes (no contacts, no gravity) move

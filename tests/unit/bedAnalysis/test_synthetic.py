@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A synthetic bed of known wavelength, amplitude and celerity.
 
 Stacks of spheres (D = 1, D/dx = 4, 1.01 D apart) whose top spheres lie on

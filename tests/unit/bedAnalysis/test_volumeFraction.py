@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """phi_p: exact sphere-cell volume fractions.
 
 Spheres cut by cells in every way: their cells sum to the sphere volume to

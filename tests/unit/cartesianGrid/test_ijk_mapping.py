@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """cartesianGrid indexing of uniform meshes, serial and decomposed.
 
 A 12x6x4 mesh of non-cubic cells (0.25 x 1/6 x 0.5) on a 3x1x2 box whose

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """cartesianGrid rejects what it cannot index, and accepts what it can.
 
 On a 12x6x4 mesh (3x1x2 box at (-1.25, 0.5, 3), cyclic x and z, walls y):

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Bad DEM input stops demFoam with a FatalError that names the keyword (or
 file line) and the allowed range, and nothing already written is lost:
 the state at the start time is untouched and no time is written.  The

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Collisions in vacuum against the analytic linear spring-dashpot solution
 (validation-data.md, contact mechanics).
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Energy never rises without external work.
 
 A gas of spheres thrown about in a box (walls at y = 0 and 6, periodic in x

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The external force and torque (the hydrodynamic coupling's path), held
 constant over the substeps of each step.
 

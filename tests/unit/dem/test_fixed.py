@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Fixed particles stay put; particles can come from a plain text file.
 
 The initial particles are read from constant/particles.dat (x y z d

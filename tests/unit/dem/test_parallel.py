@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Serial and 2-rank runs of the same settle give the same particles, to the
 last bit, and no particle is lost.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Periodic directions: free flight wraps around exactly, and collisions
 act across the periodic boundaries (through the periodic images).
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A DEM run stopped at a write time and restarted continues identically.
 
 300 spheres settle (many contacts, events inside substeps, limited

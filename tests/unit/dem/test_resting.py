@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A sphere resting on the bottom wall under gravity: the penetration
 Delta_c - gap settles to weight / k_n.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Bed generation: 2000 spheres placed at random settle into a bed.
 
 With the paper's contact parameters (k_n = 17000 submerged weight / D,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The cartesian fluid step and the FFT solves do not depend on the order of
 the cells.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The FFT Poisson solver (solver FFT in fvSolution) against converged
 iterative solutions of the same matrix, serial and parallel.
 

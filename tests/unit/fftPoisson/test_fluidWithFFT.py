@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The solver verification cases with the FFT solver, for the projections
 and for the Crank-Nicolson momentum step: the bounds of test_poiseuille and
 test_taylorGreen against their analytic references (Poiseuille: L2 error

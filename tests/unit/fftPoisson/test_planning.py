@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The FFTW plan choice, system/fvSolution FFT { planning estimate | measure; }.
 
 A closed channel (32 x 16 x 16 cells, cartesian operators, FFT solves)

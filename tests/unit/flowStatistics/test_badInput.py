@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Bad flowStatistics input stops with a FatalError naming the dictionary,
 the keyword and the allowed values, before any step is taken.
 

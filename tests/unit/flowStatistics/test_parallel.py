@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """flowStatistics on 2 ranks equals serial to 1e-10.
 
 A closed and an open turbulent-like channel (32 x 16 x 16 and 32 x 8 x 16

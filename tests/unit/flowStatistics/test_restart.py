@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A restarted run continues the statistics without loss.
 
 A closed turbulent-like channel (32 x 16 x 16 cells) with statistics from

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A coarse, short turbulent channel: the turbulence sustains and the total
 shear stress follows its straight line.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The (i,j,k) fast path (fvSolution RK3 { operators cartesian; }) against
 the generic fvm/fvc path and the analytic references.
 

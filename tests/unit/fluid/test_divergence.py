@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Divergence of the face flux after every projection, at the solver tolerance.
 
 A closed channel starts from a smooth 3D field that is not divergence-free,

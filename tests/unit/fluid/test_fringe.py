@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The fringe region (src/fluid/fringeRegion) of a periodic box.
 
 A triply periodic box (32 x 16 x 8 cells) at constant flow rate U = 1 starts

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Laminar channel flow from rest to steady state at constant flow rate.
 
 Closed channel (walls at y = 0 and 2H) and open channel (wall at 0, free slip

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """2D Taylor-Green vortex decay in a periodic box [0, 2 pi]^2.
 
 Exact solution: u = sin x cos y F, v = -cos x sin y F, p = (cos 2x + cos 2y)/4 F^2,

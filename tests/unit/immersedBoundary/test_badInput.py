@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Bad immersed-boundary input stops with a FatalError that names the
 dictionary, the keyword and the allowed values or range (searched in the
 error's own text only, not in the banner), and the run writes nothing: the

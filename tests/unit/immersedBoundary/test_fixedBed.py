@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The hard case, short: a bed of 36 spheres settled by demFoam (the paper's
 contact parameters) at D/dx = 10, held fixed under the laminar channel flow of
 LC1 (Re_b = 700 over the fluid height above the bed), 32 x 100 x 32 cells,

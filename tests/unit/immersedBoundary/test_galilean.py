@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Galilean invariance of the forcing: a sphere translating at constant
 velocity -U through fluid whose mean (over the whole box, sphere included) is
 at rest feels the drag of the fixed sphere in the same box with mean flow U

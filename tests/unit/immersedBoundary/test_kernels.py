@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The delta kernels and the interpolation/spreading pair against exact values
 (tests/unit/immersedBoundary/ibmKernelTest prints them):
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The forcing in both operator paths, and switched off.
 
 - `operators generic` (fvm/fvc, FFT solves) and `cartesian` give the same

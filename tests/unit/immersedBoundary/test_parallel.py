@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Immersed boundaries on 2 ranks equal the serial run: a closed channel
 (32 x 24 x 16 cells, D/dx = 6) with five spheres, one on the processor
 boundary, one across the periodic seams in x and z, one a hundredth of D from

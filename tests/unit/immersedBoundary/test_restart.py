@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A run with immersed boundaries stopped and restarted from its last written
 time continues the same physics: five spheres in a closed channel, moving
 across the periodic boundaries (prescribedMotion), or free (mode coupled:

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Stokes flow through a simple-cubic array of fixed spheres against Zick &
 Homsy (1982), K = 7.442 at solid fraction 0.216 (the short version of
 tests/validation/stokesArray; tests/results/stokes-array.json holds the full

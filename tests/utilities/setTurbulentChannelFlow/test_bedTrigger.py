@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """setTurbulentChannelFlow -bed h: the turbulent-like initial field over a
 sediment bed (TO1's spin-up) is the bed-free field of a channel as high as
 the fluid above the bed, shifted up by h, and zero in the bed.

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A neutrally buoyant sphere (D = 1) free on the centreline of plane Couette
 flow: walls at y = 0 and H moving at -U and +U along x (0/U fixedValue),
 shear rate G = 2U/H, Re_p = G a^2/nu = 0.025; periodic in x and z.  Stokes:

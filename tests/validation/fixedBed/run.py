@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The hard case of issue 11, full: a bed settled by demFoam at D/dx = 10
 (the paper's contact parameters), held fixed under the laminar closed-channel
 flow of LC1 (Re_b = 2H u_b/nu = 700 over the fluid height 2H above the bed),

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Hard cases of the coupled solver (issue 12), each run to the end with every
 particle kept and no blow-up:
 - light spheres (rho_p/rho_f = 0.5 and 0.3) rising from rest at Ga = 144 in

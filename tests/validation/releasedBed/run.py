@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Hard case of issue 12: the bed of tests/validation/fixedBed (188 spheres
 settled by demFoam at D/dx = 10, density ratio 2.5, the paper's contact
 parameters) released under the laminar closed-channel flow of LC1 (Re_b =

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A sphere spinning at a fixed rate omega in fluid at rest (Stokes, Re =
 omega a^2/nu = 0.01): torque against 8 pi mu a^3 omega.  The box is periodic
 (one sphere per cube of side L), whose images add a correction of order

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A heavy sphere settling, Uhlmann & Dusek (2014): Ga = 144,
 rho_p/rho_f = 1.5, terminal Re = 185.08.  Triply periodic box of
 5.34 D x L x 5.34 D with gravity along -y; the flow rate along y is held

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A fixed sphere at Re = U D/nu = 100 against Johnson & Patel (1999), Cd =
 1.087.  The box is periodic in all directions (the flow through it held at the
 bulk velocity U, the volume average over the box, sphere included); its images

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Does an open channel as small and slow as TO1-reduced's stay turbulent
 from setTurbulentChannelFlow's initial field?  (issue 15: TO1's spin-up)
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Stokes flow through a simple-cubic array of spheres (one fixed sphere in a
 triply periodic cube) against Zick & Homsy (1982): the drag coefficient
 K = F/(6 pi mu a U) at solid fractions 0.064 and 0.216, at D/dx about 8, 12, 16

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """ten Cate et al. (2002), case E2: a sphere (D = 15 mm, rho_p = 1120 kg/m^3)
 released at rest with its centre 127.5 mm above the bottom wall settles onto
 it in silicone oil (rho_f = 965 kg/m^3, mu = 0.212 Pa s).  Reference

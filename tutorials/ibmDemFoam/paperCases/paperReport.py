@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The figures of a paper case's run (paperCase report): the bed, the
 particle flux against the laminar fit (Kidanemariam & Uhlmann 2014, IJMF)
 or Wong & Parker (2006) at the run's Shields number, the bed's change."""

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     particleFlux: volumetric particle flow rate per unit span
 \*---------------------------------------------------------------------------*/

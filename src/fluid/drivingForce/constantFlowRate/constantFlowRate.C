@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     constantFlowRate: driving force that holds the bulk velocity
 \*---------------------------------------------------------------------------*/
