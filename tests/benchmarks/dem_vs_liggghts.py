@@ -292,7 +292,7 @@ def liggghts_binary():
 
 def pinned(cmd, ranks, core=0):
     """1 rank: pinned to one core (both codes the same), as mpirun binds
-    rank r to core r: the cores of this VM are not equally fast."""
+    rank r to core r: the cores of a virtual machine need not be equally fast."""
     if ranks == 1 and shutil.which("taskset"):
         return ["taskset", "-c", str(core)] + cmd
     return cmd
@@ -585,8 +585,8 @@ def main():
         "machine": machine(load_before),
         "speed of each core": core_speed or "not measured (no taskset, or no 1-rank runs)",
         "project commit": git_commit(),
-        "binaries": {"demFoam": shutil.which("demFoam"),
-                     "LIGGGHTS": shutil.which(liggghts_binary()),
+        "binaries": {"demFoam": fc.project_path(shutil.which("demFoam")),
+                     "LIGGGHTS": fc.project_path(shutil.which(liggghts_binary())),
                      "LIGGGHTS Debian package version": liggghts_version()},
         "case": {
             "sizes": {str(n): {"particles": n, "box": fig(list(setups[n]["L"]), "m (Lx Ly Lz)"),

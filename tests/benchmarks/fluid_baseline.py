@@ -538,7 +538,7 @@ def main():
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "machine": machine(load_before),
         "project commit": git_commit(),
-        "solver binaries": {s: shutil.which(binary(s)) for s in SOLVERS},
+        "solver binaries": {s: fc.project_path(shutil.which(binary(s))) for s in SOLVERS},
         "OpenFOAM": "Debian's OpenFOAM v1912 packages (pimpleFoam, blockMesh, "
                     "decomposePar); ibmDemFoam built against them with wmake",
         "case": {

@@ -26,6 +26,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 from testlib.benchutil import PROJECT, fig, git_commit, machine, write_json  # noqa: E402
+from testlib.foamcase import project_path as project_relative  # noqa: E402
 
 GRIDS = ((128, 64, 64), (256, 128, 128))
 LINE = re.compile(r"method (\w+) median (\S+) best (\S+) s")
@@ -82,7 +83,7 @@ def main():
                   "%d runs" % (args.repeat, args.runs),
         "baseline": "ours (poissonFFT's exchange)",
         "results": results,
-        "mpicc": shutil.which("mpicc"),
+        "mpicc": project_relative(shutil.which("mpicc")),
     })
 
 

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """A neutrally buoyant free sphere on the centreline of plane Couette flow
 (walls moving at -U and +U: 0/U fixedValue, cartesian operators), D/dx 8,
-H = 5 D, Re_p = 0.025: it turns at G/2 (Stokes, validation-data.md) within
+H = 5 D, Re_p = 0.025: it turns at G/2 (Stokes flow) within
 2% (the issue's goal; the full runs of tests/validation/couetteSphere give
 -0.16% at D/dx 8 and -0.15% at 12, tests/results/couette-sphere.json) and
 stays on the centreline (symmetry): drift and speed below 1e-3 D and

@@ -102,7 +102,7 @@ def damping_ratio(eps):
 
 
 def contact_duration(kn, m_eff, eps):
-    """Analytic duration of a linear spring-dashpot contact (validation-data.md)."""
+    """Analytic duration of a linear spring-dashpot contact (exact)."""
     cn = 2 * damping_ratio(eps) * math.sqrt(m_eff * kn)
     return PI / math.sqrt(kn / m_eff - (cn / (2 * m_eff)) ** 2)
 

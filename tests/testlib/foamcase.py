@@ -16,6 +16,15 @@ from ibmDem.fields import l2_relative, latest_time, read_internal  # noqa: F401
 PROJECT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 WORK = os.path.join(PROJECT, "tests", "work")
 
+
+def project_path(path):
+    """A path as written to a result file: relative to the repository when it
+    lies inside it (results name no folder of the machine they ran on)."""
+    if path and os.path.isabs(path) and \
+            os.path.commonpath([PROJECT, os.path.abspath(path)]) == PROJECT:
+        return os.path.relpath(path, PROJECT)
+    return path
+
 HEADER = """FoamFile
 {{
     version 2.0;

@@ -9,7 +9,7 @@ repetitions of each part of the `DEM timing` report is printed, in ns per partic
 on a shared machine the minimum is the steadiest figure of a code's own cost.
 
     python3 tests/tools/dem_ab.py --case tests/work/benchmarks/dem-vs-liggghts-10000/demFoam-np1 \\
-        --reps 5 old=/tmp/ab/old new=/tmp/ab/new
+        --reps 5 old=../old-build new=../new-build
 """
 import argparse
 import os

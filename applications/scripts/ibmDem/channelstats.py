@@ -8,8 +8,8 @@ import glob
 import math
 import os
 
-# Moser, Kim & Mansour (1999), chan180.means, as downsampled in
-# /work/shared/reference/validation-data.md: (y+, U+)
+# Moser, Kim & Mansour (1999, Phys. Fluids 11), chan180.means, downsampled:
+# (y+, U+)
 MKM_UPLUS = [(5.338, 5.113), (8.990, 7.905), (19.02, 12.07), (30.02, 13.87),
              (46.14, 15.10), (65.12, 15.99), (98.04, 17.09), (134.8, 17.91),
              (173.8, 18.30)]

@@ -5,8 +5,8 @@ Namespace
 
 Description
     The bed interface and its statistics on the streamwise columns of the
-    grid (Kidanemariam & Uhlmann 2014, sections 2.4 and 3; method.md
-    section 6), for periodic profiles of nx equally spaced values:
+    grid (Kidanemariam & Uhlmann 2014, J. Fluid Mech. 750, R2, sections 2.4
+    and 3), for periodic profiles of nx equally spaced values:
 
     - interfaceHeight: h_b = the height where the spanwise-averaged solid
       fraction <phi_p>_z falls to the threshold, searched from the top

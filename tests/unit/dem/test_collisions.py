@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Collisions in vacuum against the analytic linear spring-dashpot solution
-(validation-data.md, contact mechanics).
+(the spring-dashpot's exact solution).
 
 Head-on binary collision and head-on wall collision: restitution = eps_d
 within 0.5%, contact duration T_c = pi / sqrt(k/m_eff - (c_n/2m_eff)^2)

@@ -2,8 +2,8 @@
 """Laminar channel flow from rest to steady state at constant flow rate.
 
 Closed channel (walls at y = 0 and 2H) and open channel (wall at 0, free slip
-at H), periodic in x and z.  Exact profile (validation-data.md, plane
-Poiseuille): u(y) = 3 Ub/(2 H^2) y (2H - y), driving gradient 3 nu Ub/H^2.
+at H), periodic in x and z.  Exact profile (plane
+Poiseuille flow): u(y) = 3 Ub/(2 H^2) y (2H - y), driving gradient 3 nu Ub/H^2.
 Checks: L2 error below 0.5% at 16 cells across H, observed order 1.8-2.2 over
 8/16/32 cells, the driving gradient within 0.5% at 16 cells, and the L2
 error with explicit viscous terms (closed channel, 16 cells).  Serial runs

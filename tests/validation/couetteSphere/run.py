@@ -53,7 +53,7 @@ def couette(resolution, box=5.0, operators="cartesian", T=1.0, writes=20, name="
            "largest |y - y0| / D": max(abs(r[3]) for r in rows),
            "largest |u_p| / (G D)": max(math.sqrt(sum(c * c for c in r[1])) for r in rows) / G,
            "largest |omega_x|, |omega_y| / G": max(max(abs(r[2][0]), abs(r[2][1])) for r in rows) / G,
-           "case": case}
+           "case": os.path.relpath(case, fc.PROJECT)}
     return rec, [(r[0], r[2][2] / (-G / 2), r[3]) for r in rows]
 
 
@@ -82,7 +82,7 @@ def main():
                    "(moving walls: 0/U fixedValue -U, +U), periodic in x and z, Re_p 0.025: "
                    "rotation rate and drift",
            "reference": "Stokes: a torque-free sphere in simple shear of rate G turns at G/2 "
-                        "(validation-data.md); by symmetry it stays on the centreline",
+                        "; by symmetry it stays on the centreline",
            "command": "python3 tests/validation/couetteSphere/run.py --resolution %s --box %s "
                       "--operators %s" % (a.resolution, a.box, a.operators),
            "settings": "mode coupled, kernel roma3, nPasses 2, retraction 0.3, explicit viscous "

@@ -60,7 +60,7 @@ def at_rest(resolution=8, steps=400, name="hardCases-atRest"):
                                             for _, x, _, _ in hist),
             "largest fluid |u| at the end [sqrt(g D)]": max(math.sqrt(sum(c * c for c in u))
                                                             for u in Uf),
-            "case": case}
+            "case": os.path.relpath(case, fc.PROJECT)}
 
 
 def heavy_run(resolution, T):

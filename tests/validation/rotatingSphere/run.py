@@ -62,7 +62,7 @@ def main():
     out = {"name": "rotating-sphere",
            "what": "sphere spinning at omega in fluid at rest, periodic cube, Stokes; torque "
                    "from the markers (hydroTorque), extrapolated in (D/L)^3 from two boxes",
-           "reference": "Stokes: T = 8 pi mu a^3 omega (validation-data.md)",
+           "reference": "Stokes: T = 8 pi mu a^3 omega",
            "command": "python3 tests/validation/rotatingSphere/run.py",
            "settings": "kernel roma3, nPasses 2, explicit viscous terms, Di 0.45, 0.5 L^2/nu",
            "machine": benchutil.machine(),

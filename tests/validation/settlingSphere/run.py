@@ -130,7 +130,7 @@ def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
               "largest lateral speed [u_g]": sideways[0],
               "lateral speed at the end [u_g]": sideways[1],
               "hydrodynamic force against the net weight at the end": F[1] / ((ratio - 1) * g * Vp),
-              "vertical travel [D]": travel(rows), "case": case}
+              "vertical travel [D]": travel(rows), "case": os.path.relpath(case, fc.PROJECT)}
     return record, [(r[0], r[1]) for r in rows]
 
 
@@ -138,7 +138,7 @@ def earlier_wall_time(case):
     """The wall time of the run of case recorded in the results file; for a
     run stopped before it was recorded, from its mesh to its last write
     (the file times)."""
-    rows = [r for r in json.load(open(RESULT))["runs"] if r["case"] == case]
+    rows = [r for r in json.load(open(RESULT))["runs"] if r["case"] == os.path.relpath(case, fc.PROJECT)]
     if rows:
         return max(rows, key=lambda r: r["simulated time [D/u_g]"])["wall time [s]"]
     last = cc.written_times(case)[-1][1]
@@ -244,7 +244,7 @@ def main():
                    "mean of the last quarter of the run. mode fixedBed: the sphere held in "
                    "the inflow, its drag against its net weight",
            "reference": "Uhlmann & Dusek (2014), Ga = 144, rho_p/rho_f = 1.5: Re = 185.08 "
-                        "(validation-data.md; their box 5.34 D x 5.34 D x 16 D with inflow)",
+                        "(Int. J. Multiphase Flow 59; their box 5.34 D x 5.34 D x 16 D with inflow)",
            "command (last invocation)": " ".join(["python3"] + sys.argv),
            "settings": "kernel roma3, nPasses and retraction as in each run (the first runs: "
                        "the defaults 2 and 0.3 dx), explicit viscous terms, cartesian "

@@ -79,7 +79,7 @@ def main():
                    "drag from the markers (hydroForce); two boxes, each without and with a "
                    "fringe region (the last quarter of the box drives the wake back to the "
                    "uniform stream, src/fluid/fringeRegion), show the confinement",
-           "reference": "Johnson & Patel (1999): Cd = 1.087 (validation-data.md)",
+           "reference": "Johnson & Patel (1999): Cd = 1.087 (J. Fluid Mech. 378)",
            "command": "python3 tests/validation/sphereRe100/run.py --resolution %d" % res,
            "settings": "kernel roma3, nPasses 2, retraction 0.3, explicit viscous terms, "
                        "CFL 0.4, 40 D/U",

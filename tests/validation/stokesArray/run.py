@@ -50,7 +50,7 @@ def main():
                 "sphere in a triply periodic cube driven at constant superficial velocity U; "
                 "K = F/(6 pi mu a U), F the hydrodynamic force on the sphere (it equals the "
                 "driving pressure gradient times the cell volume: 'momentum balance error')",
-        "reference": "Zick & Homsy (1982), table 2, as transcribed in validation-data.md",
+        "reference": "Zick & Homsy (1982), J. Fluid Mech. 115, table 2",
         "command": "python3 tests/validation/stokesArray/run.py" + (" --quick" if quick else ""),
         "settings": "kernel roma3, nPasses 2, explicit viscous terms at diffusion number 0.45, "
                     "cartesian operators, FFT solves, 0.6 L^2/nu simulated",

@@ -57,7 +57,7 @@ def e2(nx, width=0.100, T=3.5, writes=100):
             "time the gap reached one grid spacing (Delta_c) [s]": t_contact,
             "largest upward velocity after that [m/s]": rebound,
             "final gap / D": gaps[-1][1], "final velocity [m/s]": gaps[-1][2],
-            "gap / D and velocity [m/s] against time [s]": gaps, "case": case}
+            "gap / D and velocity [m/s] against time [s]": gaps, "case": os.path.relpath(case, fc.PROJECT)}
 
 
 def main():
@@ -84,7 +84,7 @@ def main():
                    "velocity against time, u_max/u_inf, the approach and the contact; walls at "
                    "the bottom and top, periodic in x and z (the paper's box is closed)",
            "reference": "ten Cate et al. (2002) E2: u_inf = 0.060 m/s, Re = 4.1, u_max/u_inf = "
-                        "0.953 (validation-data.md, as transcribed in FeatFloWer's tc-ref README)",
+                        "0.953 (Phys. Fluids 14, 2002, as transcribed in FeatFloWer's tc-ref README)",
            "command": "python3 tests/validation/tenCateE2/run.py --cells %s --width %s --time %g"
                       % (a.cells, a.width, a.time),
            "settings": "mode coupled, SI units, kernel roma3, nPasses 2, retraction 0.3, "

@@ -15,7 +15,7 @@ Description
     The normal force is not clipped when the dashpot pulls at the end of a
     contact, so that a binary collision has restitution eps_d exactly.
     With eps_d given, c_n follows for each pair from its effective mass
-    m_eff (validation-data.md):
+    m_eff:
 
         c_n = -2 ln(eps_d) sqrt(m_eff k_n) / sqrt(pi^2 + ln(eps_d)^2),
 
