@@ -27,7 +27,6 @@ SKIP = (
     "tests/results/laminar-bedload.json",   # written by laminarBedload/run.py
     "tests/results/galilean-settling.json",  # written by galileanSettling/run.py
     "LICENSE",
-    "README.md",                            # rewritten in the next commit
 )
 THIS = "tests/unit/docs/test_repositoryText.py"
 
