@@ -35,7 +35,8 @@ PATTERNS = [
     ("absolute path of a machine", r"(?<![\w./~$-])/(?:wo" r"rk|tm" r"p)/\S"),
     ("file outside the repository", r"validation-" r"data\.md"),
     ("file outside the repository",
-     r"(?<![\w/(])(?<!docs/)(?<!\]\()meth" r"od\.md|shared/refer" r"ence"),
+     r"(?<![\w/(])(?<!docs/)(?<!\]\()meth" r"od\.md"),
+    ("file outside the repository", r"shared/refer" r"ence"),
     ("diary", r"\b[Ss]ess" r"ion \d"),
     ("diary", r"\b[Rr]oun" r"d \d"),
     ("diary", r"\bthis " r"VM\b"),
@@ -64,7 +65,25 @@ def text_of(path):
     return raw.decode("utf-8", "replace")
 
 
+# lines each pattern must catch, and lines none may catch (the scan's own check)
+CAUGHT = ['"case": "/wo' 'rk/main/tests/work/x"', "see /tm" "p/ab/old", "`validation-" "data.md`",
+          "`../shared/refer" "ence/meth" "od.md`", "(sess" "ion 15)", "rou" "nd 2 of",
+          "this " "VM's cores", "before comm" "it 79c61f6"]
+PASSED = ["tests/work/benchmarks/", "`docs/meth" "od.md`", "[the method](meth" "od.md)",
+          "a session of the cluster", "round-off", "commit of the build"]
+
+
+def self_check():
+    bad = [s for s in CAUGHT if not any(rx.search(s) for _, rx in PATTERNS)]
+    bad += [s for s in PASSED if any(rx.search(s) for _, rx in PATTERNS)]
+    for s in bad:
+        print("the patterns misjudge: %r" % s)
+    return not bad
+
+
 def main():
+    if not self_check():
+        return 1
     hits, missing = [], []
     for f in tracked():
         text = text_of(f)
@@ -72,6 +91,8 @@ def main():
             continue
         for n, line in enumerate(text.splitlines(), 1):
             for what, rx in PATTERNS:
+                if f.startswith("docs/") and rx.pattern.startswith("(?<![\\w/(])"):
+                    continue    # in docs/, method.md is docs/method.md
                 m = rx.search(line)
                 if m:
                     hits.append("%s:%d: %s: %s" % (f, n, what, line.strip()[:120]))
