@@ -89,13 +89,15 @@ def main():
         text = text_of(f)
         if text is None:
             continue
-        for n, line in enumerate(text.splitlines(), 1):
-            for what, rx in PATTERNS:
-                if f.startswith("docs/") and rx.pattern.startswith("(?<![\\w/(])"):
-                    continue    # in docs/, method.md is docs/method.md
-                m = rx.search(line)
-                if m:
-                    hits.append("%s:%d: %s: %s" % (f, n, what, line.strip()[:120]))
+        # newlines as spaces, so that a phrase broken over two lines is caught too
+        flat = text.replace("\n", " ")
+        lines = text.split("\n")
+        for what, rx in PATTERNS:
+            if f.startswith("docs/") and rx.pattern.startswith("(?<![\\w/(])"):
+                continue    # in docs/, method.md is docs/method.md
+            for m in rx.finditer(flat):
+                n = text.count("\n", 0, m.start()) + 1
+                hits.append("%s:%d: %s: %s" % (f, n, what, lines[n - 1].strip()[:120]))
         first = text.splitlines()[:1]
         script = bool(first) and first[0].startswith("#!")
         if (SOURCE.search(f) or script) and SPDX not in "\n".join(text.splitlines()[:3]):
