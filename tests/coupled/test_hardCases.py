@@ -8,6 +8,8 @@ inflow and fringe of tests/validation/settlingSphere, 20 D/u_g):
   density ratio;
 - a neutrally buoyant sphere at rest near the bottom wall under gravity
   stays at rest (exact: speed, spin and displacement below 1e-10)."""
+import os
+
 from validation.settlingSphere import run as settling
 from testlib import coupledcase as cc
 from testlib import foamcase as fc
@@ -33,8 +35,8 @@ def main():
         Re[ratio] = rec["terminal Re (mean of the last quarter)"]
         print("  ratio %.1f: Re %.2f, change from the third to the last quarter %+.2e, "
               "travel %.2f D" % (ratio, Re[ratio], drift, rec["vertical travel [D]"]))
-        chk.that(not cc.blew_up(rec["case"]), "ratio %g: no nan or inf in the log" % ratio)
-        chk.that(len(cc.history(rec["case"])[-1][1]) == 1, "ratio %g: the sphere is kept" % ratio)
+        chk.that(not cc.blew_up(os.path.join(fc.PROJECT, rec["case"])), "ratio %g: no nan or inf in the log" % ratio)
+        chk.that(len(cc.history(os.path.join(fc.PROJECT, rec["case"]))[-1][1]) == 1, "ratio %g: the sphere is kept" % ratio)
         chk.that(abs(drift) < 0.01, "ratio %g: steady velocity (mean Re of the last quarter "
                  "within 1%% of the third's)" % ratio)
     diff = Re[RATIO_LIGHT] / Re[1.5] - 1

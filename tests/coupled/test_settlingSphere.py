@@ -30,8 +30,8 @@ def main():
     print("  Re %.2f (%+.2f%% from %.2f), change over the last quarters %+.1e, lateral drift "
           "%.1e D, %.0f s" % (Re, 100 * err, settling.RE_REF, drift,
              rec["largest lateral drift [D]"], rec["wall time [s]"]))
-    chk.that(not cc.blew_up(rec["case"]), "no nan or inf in the log")
-    chk.that(len(cc.history(rec["case"])[-1][1]) == 1, "the sphere is kept")
+    chk.that(not cc.blew_up(os.path.join(fc.PROJECT, rec["case"])), "no nan or inf in the log")
+    chk.that(len(cc.history(os.path.join(fc.PROJECT, rec["case"]))[-1][1]) == 1, "the sphere is kept")
     chk.that(abs(err) < TOL, "terminal Re within %g%% of 185.08" % (100 * TOL))
     chk.that(abs(drift) < 0.01, "steady (mean Re of the last quarter within 1% of the third's)")
     chk.that(rec["largest lateral drift [D]"] < 0.25, "no lateral run-away (drift < 0.25 D)")

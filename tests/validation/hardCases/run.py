@@ -90,7 +90,7 @@ def main():
             rec, series = settling.settle(a.resolution, 16, a.time, ratio=ratio,
                                           name="hardCases-rising", reuse=a.reuse)
             rec["Re against time"] = series
-            rec["blew up"] = cc.blew_up(rec["case"])
+            rec["blew up"] = cc.blew_up(os.path.join(fc.PROJECT, rec["case"]))
         except fc.RunError as e:
             rec = {"density ratio": ratio, "D/dx": a.resolution, "failed": str(e)[-1500:]}
         rising.append(rec)
