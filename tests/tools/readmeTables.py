@@ -28,7 +28,8 @@ def load(name):
 
 
 def pct(x):
-    return "%+.1f%%" % (100 * x)
+    """A relative error in percent: two decimals below 1%, one above."""
+    return ("%+.2f%%" if abs(x) < 0.01 else "%+.1f%%") % (100 * x)
 
 
 def secs(t):
