@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Baseline benchmark (not a test): ibmDemFoam against Debian's pimpleFoam.
 
 Both solvers run the same laminar periodic channel: the same uniform mesh,
@@ -537,7 +538,7 @@ def main():
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "machine": machine(load_before),
         "project commit": git_commit(),
-        "solver binaries": {s: shutil.which(binary(s)) for s in SOLVERS},
+        "solver binaries": {s: fc.project_path(shutil.which(binary(s))) for s in SOLVERS},
         "OpenFOAM": "Debian's OpenFOAM v1912 packages (pimpleFoam, blockMesh, "
                     "decomposePar); ibmDemFoam built against them with wmake",
         "case": {

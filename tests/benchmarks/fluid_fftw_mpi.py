@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Benchmark (not a test): poissonFFT's slab -> column exchange against
 FFTW-MPI's distributed transpose (Debian's libfftw3-mpi-dev), on 1 and 2
 ranks, at the spectra of the 128x64x64 and 256x128x128 grids.
@@ -25,6 +26,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 from testlib.benchutil import PROJECT, fig, git_commit, machine, write_json  # noqa: E402
+from testlib.foamcase import project_path as project_relative  # noqa: E402
 
 GRIDS = ((128, 64, 64), (256, 128, 128))
 LINE = re.compile(r"method (\w+) median (\S+) best (\S+) s")
@@ -81,7 +83,7 @@ def main():
                   "%d runs" % (args.repeat, args.runs),
         "baseline": "ours (poissonFFT's exchange)",
         "results": results,
-        "mpicc": shutil.which("mpicc"),
+        "mpicc": project_relative(shutil.which("mpicc")),
     })
 
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Hard cases of the coupled solver (issue 12), each run to the end with every
 particle kept and no blow-up:
 - light spheres (rho_p/rho_f = 0.5 and 0.3) rising from rest at Ga = 144 in
@@ -59,7 +60,7 @@ def at_rest(resolution=8, steps=400, name="hardCases-atRest"):
                                             for _, x, _, _ in hist),
             "largest fluid |u| at the end [sqrt(g D)]": max(math.sqrt(sum(c * c for c in u))
                                                             for u in Uf),
-            "case": case}
+            "case": os.path.relpath(case, fc.PROJECT)}
 
 
 def heavy_run(resolution, T):
@@ -89,7 +90,7 @@ def main():
             rec, series = settling.settle(a.resolution, 16, a.time, ratio=ratio,
                                           name="hardCases-rising", reuse=a.reuse)
             rec["Re against time"] = series
-            rec["blew up"] = cc.blew_up(rec["case"])
+            rec["blew up"] = cc.blew_up(os.path.join(fc.PROJECT, rec["case"]))
         except fc.RunError as e:
             rec = {"density ratio": ratio, "D/dx": a.resolution, "failed": str(e)[-1500:]}
         rising.append(rec)

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A fixed sphere at Re = U D/nu = 100 against Johnson & Patel (1999), Cd =
 1.087.  The box is periodic in all directions (the flow through it held at the
 bulk velocity U, the volume average over the box, sphere included); its images
@@ -78,7 +79,7 @@ def main():
                    "drag from the markers (hydroForce); two boxes, each without and with a "
                    "fringe region (the last quarter of the box drives the wake back to the "
                    "uniform stream, src/fluid/fringeRegion), show the confinement",
-           "reference": "Johnson & Patel (1999): Cd = 1.087 (validation-data.md)",
+           "reference": "Johnson & Patel (1999): Cd = 1.087 (J. Fluid Mech. 378)",
            "command": "python3 tests/validation/sphereRe100/run.py --resolution %d" % res,
            "settings": "kernel roma3, nPasses 2, retraction 0.3, explicit viscous terms, "
                        "CFL 0.4, 40 D/U",
