@@ -8,10 +8,6 @@ Scans every file of `git ls-files` (text files only) for
   - a diary: "session 3", "round 2", "this VM", "before commit 79c61f6",
 and checks that every source file and script carries the SPDX line of the
 licence (GPL-3.0-or-later) in its first lines.  Fails listing file:line.
-
-tests/validation/laminarBedload/, tests/validation/galileanSettling/ and
-their result files are skipped for now: another branch is rewriting them;
-remove them from SKIP when it is merged.
 """
 import os
 import re
@@ -22,10 +18,6 @@ PROJECT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(
     os.path.abspath(__file__)))))
 
 SKIP = (
-    "tests/validation/laminarBedload/",     # being rewritten on another branch
-    "tests/validation/galileanSettling/",   # being rewritten on another branch
-    "tests/results/laminar-bedload.json",   # written by laminarBedload/run.py
-    "tests/results/galilean-settling.json",  # written by galileanSettling/run.py
     "LICENSE",
 )
 THIS = "tests/unit/docs/test_repositoryText.py"

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A free sphere settling in a uniform stream: Galilean invariance.
 
 A sphere of TO1's Ga 28.37 and density ratio 2.5 settles from rest in a
@@ -42,7 +43,7 @@ from testlib import benchutil  # noqa: E402
 GA, RATIO = 28.37, 2.5
 RESULT = os.path.join(HERE, "..", "..", "results", "galilean-settling.json")
 # the inner-fluid integral's volume at a stage's end: moving with the sphere
-# (since commit 79c61f6; the earlier rows: "fixed", the start's cells)
+# (the earlier rows: "fixed", the start's cells)
 VOLUME = "moving"
 
 

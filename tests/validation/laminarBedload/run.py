@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Laminar bedload validation (issue 15): a featureless bed of mobile spheres
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Laminar bedload validation: a featureless bed of mobile spheres
 sheared by laminar closed-channel flow, the mean particle flow rate against
 the fit of Kidanemariam & Uhlmann (2014, IJMF): <q_p>/q_v = 1.66 Theta^3.08,
 q_v = Ga^2 nu.
@@ -63,7 +64,7 @@ from testlib import benchutil  # noqa: E402
 RESULT = os.path.join(HERE, "..", "..", "results", "laminar-bedload.json")
 # The coupling's fixes that change the flux, in each point ("coupling code"):
 # earlier points say which fix they ran before (their keys too)
-CODE = "current: the inner-fluid integral over the moving volume (commits 79c61f6, 445b3cd)"
+CODE = "current: the inner-fluid integral over the moving volume"
 BOX = (8.0, 12.0, 4.0)      # L_x, L_y, L_z in D: a bed of 5 D, 7 D of clear fluid
 PARTICLES = 130             # a settled bed of about 5 D
 BED, FLUID = 5.0, 7.0       # the defaults of --bed and --fluid (D)
@@ -456,7 +457,7 @@ def interface_factor(case, t0, qv, q, states=None):
 
 def flux_depth(case, t0, hb, qv):
     """Window mean of particleFlux's fluxDensity (written by builds from
-    ad751c9 on), and the share of <q_p> carried below h_b and h_b - 2 D."""
+    the current particleFlux), and the share of <q_p> carried below h_b and h_b - 2 D."""
     root = os.path.join(case, "postProcessing", "flux")
     if not any(os.path.exists(os.path.join(root, d, "fluxDensity.dat")) for d in os.listdir(root)):
         return None
@@ -488,8 +489,8 @@ def power_law(pts):
 def table():
     """The README's table from the JSON, and the power law through each
     series' points (a series: one Ga, box, D/dx, virtual mass and coupling
-    code: before the virtual-mass fix of commit baec9b6, before the moving
-    inner-fluid volume of 79c61f6, or current)."""
+    code: before the virtual-mass fix, before the moving inner-fluid
+    volume, or current)."""
     print("| Ga | bed, fluid / D | D/Δx, virtual mass, code | Θ_Pois set | Re_b | viscous, Δt/Δt_visc | window (t u_g/D)"
           " | Θ bed shear | Θ_Pois measured | ⟨q_p⟩/q_v ± s.e. | drift | 1.66 Θ^3.08 (bed shear)"
           " | error | at Θ_Pois: ref, error | share below h_b − 2 D | steps | wall time, 1 core |")
@@ -640,7 +641,7 @@ def meta(load):
                      "<q_p>/q_v = 1.66 Theta^3.08, q_v = Ga^2 nu (fit to 24 simulations, "
                      "Theta there is Theta_Pois, from the parabolic profile)",
         "commands": ["python3 tests/validation/laminarBedload/run.py --spinup 3 --theta 0.3 "
-                     "--ga 6 (with the box 8 x 14.5 x 4 D of commit 16f4f4c)",
+                     "--ga 6 (with a box of 8 x 14.5 x 4 D)",
                      "python3 tests/validation/laminarBedload/run.py --theta T --time 50 "
                      "--until 500 --chunk 50 --budget 5400 for T = 0.3, 0.45, 0.6, the three "
                      "side by side on the 2 cores (2026-12-17/18, 23:51-01:17 UTC); the "
