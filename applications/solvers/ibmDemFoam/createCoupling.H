@@ -25,6 +25,14 @@ if (coupling.particles())
 // A fringe region (constant/fringeProperties; none without it): the slab
 // where the flow is driven back to a uniform stream
 fringeRegion fringe(mesh);
+if (immersed && fringe.active())
+{
+    fringe.checkParticles
+    (
+        particles->x(), particles->d(), particles->id(),
+        ibm.kernel().halfWidth(), ibm.kernel().type()
+    );
+}
 
 // The explicit predictor u~ of a stage, which the forcing corrects
 vectorField uTilde;

@@ -65,3 +65,21 @@ for (direction d = 0; d < 3; ++d)
     rSpacing[d] = grid.empty(d) ? 0 : 1/grid.spacing()[d];
 }
 
+
+// The largest sum_d |u_d|/h_d over the cells (the Courant number per unit
+// time step), VGREAT if any velocity is not finite: one pass, reduced
+auto courantPerDt = [&rSpacing](const vectorField& u)
+{
+    scalar c = 0;
+    bool finite = true;
+    for (const vector& v : u)
+    {
+        const scalar cv = cmptMag(v) & rSpacing;
+        c = max(c, cv);
+        finite = finite && cv <= VGREAT;
+    }
+    return returnReduce(finite ? c : VGREAT, maxOp<scalar>());
+};
+
+// Set at the end of each step (checkStep.H), for the next step's deltaT
+scalar CoPerDt = -1;

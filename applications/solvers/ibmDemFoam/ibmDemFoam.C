@@ -19,7 +19,12 @@ Description
       - projection.H:     the pressure projection;
       - stageParticles.H: free spheres, their particle equation and the
                           DEM substeps of the stage (particleCoupling).
-    Spheres with given motion move once per step (stepParticles.H).  Each
+    Spheres with given motion move once per step (stepParticles.H).
+    Before anything of a step is written, checkStep.H stops the run with a
+    FatalError if the step went wrong: a velocity not finite, a Courant
+    number above twice maxCo (with a fixed or an adjusted step), a pressure
+    not finite (at write times), a sphere's kernel support in the fringe
+    region; the cloud checks its particles after every evolve (demCloud).  Each
     stage part runs OpenFOAM's generic fvm/fvc operators, or, with
     'operators cartesian', the same equations on the grid's (i,j,k)
     structure with direct FFT Helmholtz and Poisson solves
@@ -59,7 +64,9 @@ Usage
     maxDi            0.5;     // viscous number dt nu sum(1/h^2); explicit only
     maxDeltaT        1;
     minDeltaT        1e-9;    // optional: below it the run stops as diverged
-                              // (default 1e-6 of the first deltaT)
+                              // (default 1e-6 of the first deltaT); a step
+                              // whose Courant number exceeds 2 maxCo stops
+                              // it too
     progressInterval 10;      // steps between progress lines
     \endverbatim
 
@@ -82,6 +89,9 @@ Usage
 #include "particleCoupling.H"
 #include "couplingMode.H"
 #include "fringeRegion.H"
+#include "runGuard.H"
+#include "OStringStream.H"
+#include <functional>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -129,6 +139,7 @@ int main(int argc, char *argv[])
         }
 
         #include "stepParticles.H"
+        #include "checkStep.H"
         #include "write.H"
         #include "reportProgress.H"
     }

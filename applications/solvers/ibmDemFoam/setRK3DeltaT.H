@@ -1,12 +1,13 @@
 // Time step from the convective CFL number and the viscous stability limit
+// (CoPerDt: the largest sum_d |u_d|/h_d of the cells, VGREAT if any is not
+// finite)
 {
     const scalar dt = runTime.deltaTValue();
-    scalar CoPerDt = 0;     // one pass, no temporary fields
-    for (const vector& u : U.primitiveField())
+    // The pass of checkStep.H at the end of the last step gave CoPerDt
+    if (CoPerDt < 0)
     {
-        CoPerDt = max(CoPerDt, cmptMag(u) & rSpacing);
+        CoPerDt = courantPerDt(U.primitiveField());
     }
-    reduce(CoPerDt, maxOp<scalar>());
     const scalar DiPerDt = nu.value()*magSqr(rSpacing);
 
     Info<< "Courant number max: " << CoPerDt*dt
@@ -22,7 +23,7 @@
         runTime.setDeltaT(min(min(dtMax, 1.2*dt), maxDeltaT));
         Info<< "deltaT = " << runTime.deltaTValue() << endl;
     }
-    if (!std::isfinite(CoPerDt) || runTime.deltaTValue() < minDeltaT)
+    if (CoPerDt == VGREAT || runTime.deltaTValue() < minDeltaT)
     {
         FatalErrorInFunction
             << "The solution diverges at time " << runTime.timeName()

@@ -14,6 +14,8 @@ namespace Foam
     defineTypeNameAndDebug(demCloud, 0);
 }
 
+const Foam::scalar Foam::demCloud::maxOverlapFraction_ = 0.5;
+
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -204,6 +206,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     contactForcesRead_(false),
     dt_(0),
     nRebuilds_(0),
+    dMin_(0),
     wallTime_(Zero),
     particleSteps_(0)
 {
@@ -214,11 +217,24 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     {
         createParticles();
     }
+    const string source
+    (
+        restart
+      ? mesh.time().timeName()/"lagrangian"/name_
+      : dict_.name() + " initialParticles"
+    );
     particles_.completeState();
+    checkCentres(source);
+    const labelList fileId(particles_.id());
     particles_.setDerived(*contact_);
     prescribeMotion(0);
 
     rebuild();
+    checkPairs(source, fileId);
+    dMin_ = returnReduce
+    (
+        particles_.size() ? min(particles_.d()) : GREAT, minOp<scalar>()
+    );
     if (!restart || !contactForcesRead_)
     {
         contactForces();

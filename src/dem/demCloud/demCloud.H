@@ -47,6 +47,14 @@ Description
     rebuild, id, periodic image): serial and parallel runs agree to the
     last bit, and a restart continues exactly.
 
+    Where the state enters (read or created) it is checked: every centre
+    finite and between the walls, and no mobile sphere overlapping a wall
+    or another sphere (the pairs of the neighbour lists) by more than the
+    force range Delta_c; otherwise a FatalError names the particles and
+    the state's source.  After every evolve a non-finite position,
+    velocity or spin, or a contact overlapping by more than half the
+    smallest diameter, stops the run before anything is written.
+
     The state is read from and written to <time>/lagrangian/<cloudName>/
     as an OpenFOAM cloud (positions and coordinates for ParaView and
     foamToVTK) with the fields centre (exact centres; a restart reads
@@ -197,6 +205,11 @@ private:
         //- Rebuilds so far (diagnostics)
         label nRebuilds_;
 
+        //- The smallest diameter of the state, and the fraction of it a
+        //  contact may overlap before the run stops as gone wrong
+        scalar dMin_;
+        static const scalar maxOverlapFraction_;
+
         // Timing of evolve() on this processor [s]: contacts, sums/kicks/
         // drift, ghost refresh and list check, rebuilds; and the
         // particle-substeps done
@@ -241,6 +254,26 @@ private:
 
         //- Print the state summary line
         void report(const label nSub) const;
+
+        // Checks (demCloudCheck.C): a FatalError naming what is wrong,
+        // collective
+
+            //- Centres finite and within the walls, walls overlapped by at
+            //  most Delta_c (before the rebuild); source names the state
+            void checkCentres(const string& source) const;
+
+            //- No pair overlapping by more than Delta_c (after the
+            //  rebuild); fileId: the ids in the order read
+            void checkPairs(const string& source, const labelList& fileId) const;
+
+            //- After an evolve, from the reduced sums: finite energies,
+            //  the deepest contact within maxOverlapFraction_ dMin_
+            void checkEvolved
+            (
+                const scalar kinetic,
+                const scalar potential,
+                const scalar overlap
+            ) const;
 
 
 public:

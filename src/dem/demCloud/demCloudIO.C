@@ -161,6 +161,7 @@ void Foam::demCloud::report(const label nSub) const
     Pstream::listCombineScatter(sums);
     scalar overlap = -contacts_.maxOverlap();
     reduce(overlap, minOp<scalar>());
+    checkEvolved(sums[2], sums[3], -overlap);
 
     const scalar K = sums[2];
     const scalar WD = sums[4];

@@ -452,6 +452,47 @@ void Foam::demNeighbourLists::build
 
 
 
+Foam::scalar Foam::demNeighbourLists::deepestOverlap
+(
+    const demParticles& particles,
+    const demGhosts& ghosts,
+    label& i,
+    label& j,
+    label& g
+) const
+{
+    const vectorField& x = particles.x();
+    const scalarField& r = particles.radius();
+    scalar deepest = -GREAT;
+    i = j = g = -1;
+    forAll(pairI_, p)
+    {
+        const label a = pairI_[p], b = pairJ_[p];
+        const scalar o = r[a] + r[b] - mag(x[b] - x[a]);
+        if (o > deepest)
+        {
+            deepest = o;
+            i = a;
+            j = b;
+        }
+    }
+    forAll(ghostPairI_, p)
+    {
+        const label a = ghostPairI_[p], b = ghostPairG_[p];
+        const scalar o = r[a] + ghosts.radius()[b] - mag(ghosts.x()[b] - x[a]);
+        if (o > deepest)
+        {
+            deepest = o;
+            i = a;
+            j = -1;
+            g = b;
+        }
+    }
+    return deepest;
+}
+
+
+
 bool Foam::demNeighbourLists::valid
 (
     const demParticles& particles,

@@ -237,6 +237,19 @@ public:
             const scalar dt
         );
 
+        //- The deepest overlap r_i + r_j - |x_j - x_i| of the pairs of the
+        //  lists (at least one of them mobile) at the current positions:
+        //  its owned particle i and its partner, owned j >= 0 or ghost g
+        //  (j = -1); -GREAT without pairs
+        scalar deepestOverlap
+        (
+            const demParticles& particles,
+            const demGhosts& ghosts,
+            label& i,
+            label& j,
+            label& g
+        ) const;
+
         //- Add to the bound of the displacements since the build
         void moved(const scalar d)
         {

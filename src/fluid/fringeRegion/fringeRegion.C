@@ -2,6 +2,8 @@
 #include "volFields.H"
 #include "checkedInput.H"
 #include "cartesianGrid.H"
+#include "runGuard.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -19,7 +21,13 @@ Foam::fringeRegion::fringeRegion(const fvMesh& mesh)
         )
     ),
     active_(false),
-    U_(Zero)
+    U_(Zero),
+    dir_(0),
+    start_(0),
+    length_(0),
+    x0_(0),
+    L_(0),
+    h_(0)
 {
     if (!checkedInput::present(dict_))
     {
@@ -49,6 +57,12 @@ Foam::fringeRegion::fringeRegion(const fvMesh& mesh)
             << dict_.name() << exit(FatalIOError);
     }
     U_ = dict_.get<vector>("U");
+    dir_ = d;
+    start_ = start;
+    length_ = length;
+    x0_ = x0;
+    L_ = L;
+    h_ = grid.spacing()[d];
 
     // s(r) = 3 r^2 - 2 r^3 on the ramps, 1 between; periodic in x_d
     auto smooth = [](const scalar r)
@@ -101,6 +115,53 @@ void Foam::fringeRegion::addForcing
         const label c = cells_[i];
         f[c] += weight_[i]*(U_ - uTilde[c])/dt;
     }
+}
+
+
+void Foam::fringeRegion::checkParticles
+(
+    const vectorField& x,
+    const scalarField& d,
+    const labelUList& id,
+    const scalar halfWidth,
+    const word& kernel
+) const
+{
+    if (!active_)
+    {
+        return;
+    }
+    OStringStream found;
+    bool bad = false;
+    forAll(x, i)
+    {
+        // The centre from the slab's start, in [0, L); the support reaches
+        // the slab or its periodic image at L
+        const scalar reach = 0.5*d[i] + halfWidth*h_;
+        scalar s = x[i][dir_] - start_;
+        s -= L_*std::floor(s/L_);
+        if (!(s - reach >= length_ && s + reach <= L_))
+        {
+            bad = true;
+            found<< "    particle index " << i << " id " << id[i] << " at "
+                << x[i] << " d " << d[i] << ": its support reaches "
+                << x[i][dir_] - reach << " to " << x[i][dir_] + reach << nl;
+        }
+    }
+    OStringStream head;
+    head<< "At time " << dict_.time().timeName() << " the kernel support of a"
+        << " sphere (its radius + " << halfWidth << " h of the " << kernel
+        << " kernel, h = " << h_ << ") reaches the fringe region, the slab"
+        << " of axis " << dir_ << " from " << start_ << " to "
+        << start_ + length_ << " (periodic over " << x0_ << " to " << x0_ + L_
+        << ", constant/" << dict_.name() << "):";
+    runGuard::stop
+    (
+        bad, head.str(), found.str(),
+        "The fringe would force the fluid at the sphere's markers. Move the"
+        " fringe (start, length) away from the spheres' path, or enlarge the"
+        " box in the fringe's direction."
+    );
 }
 
 

@@ -13,6 +13,12 @@ Description
     rate holds (the flow through any cross-section of a periodic box is the
     same).  Without constant/fringeProperties nothing is done.
 
+    An immersed sphere must stay out of the slab: the forcing would drive
+    the fluid inside it too.  checkParticles() stops the run with a
+    FatalError naming every particle whose kernel support (its radius plus
+    the kernel's half-width, 1.5 h for roma3, 2 h for peskin4) reaches the
+    slab [start, start + length) (periodic in the direction).
+
 Usage
     constant/fringeProperties:
     \verbatim
@@ -28,6 +34,7 @@ Usage
     fringeRegion fringe(mesh);
     fringe.clear(fIbm);                 // then the other forcing
     fringe.addForcing(uTilde, fIbm, dt);
+    fringe.checkParticles(x, d, id, kernel.halfWidth(), kernel.type());
     \endverbatim
 
 SourceFiles
@@ -53,6 +60,15 @@ class fringeRegion
         IOdictionary dict_;
         bool active_;
         vector U_;
+
+        //- The slab: direction, start, length, the box's origin and length
+        //  in the direction, the spacing there
+        label dir_;
+        scalar start_;
+        scalar length_;
+        scalar x0_;
+        scalar L_;
+        scalar h_;
 
         //- The cells of the slab and their weights s
         labelList cells_;
@@ -84,6 +100,18 @@ public:
             const vectorField& uTilde,
             vectorField& f,
             const scalar dt
+        ) const;
+
+        //- Stop (collective) if the kernel support of a sphere, its radius
+        //  plus halfWidth grid spacings, reaches the slab; the spheres'
+        //  centres x, diameters d and ids, the kernel's name
+        void checkParticles
+        (
+            const vectorField& x,
+            const scalarField& d,
+            const labelUList& id,
+            const scalar halfWidth,
+            const word& kernel
         ) const;
 };
 

@@ -1,0 +1,92 @@
+// The checks of the step, before anything of it is written (write.H): a
+// run that went wrong stops with a FatalError, and the last write stays
+// as it was.  The pass over U gives the next step's Courant number too
+// (setRK3DeltaT.H); p, which enters U at the next stage, is checked at
+// write times only; the particles check themselves after every evolve.
+{
+    const scalar dt = runTime.deltaTValue();
+    CoPerDt = courantPerDt(U.primitiveField());
+    const scalar Co = CoPerDt*dt;
+    const bool badU = CoPerDt == VGREAT;
+    const scalar maxCoStop = 2*maxCo;
+
+    // The cells to name (the first few where isBad(c))
+    auto cellsWhere = [&](const std::function<bool(label)>& isBad)
+    {
+        OStringStream found;
+        label n = 0;
+        forAll(U, c)
+        {
+            if (isBad(c) && n++ < 5)
+            {
+                found<< "    cell " << c << " at " << mesh.C()[c] << ": U "
+                    << U[c] << ", p " << p[c] << nl;
+            }
+        }
+        if (n > 5)
+        {
+            found<< "    and " << n - 5 << " more cells" << nl;
+        }
+        return string(found.str());
+    };
+    const string advice
+    (
+        "The last write is kept. Lower deltaT (system/controlDict), or with"
+        " adjustTimeStep yes lower maxCo; with free spheres raise virtualMass"
+        " (constant/immersedBoundaryProperties), and for innerFluid rigid use"
+        " nPasses 1: with multi-direct forcing the rigid inner fluid is"
+        " unstable at low density ratios."
+    );
+    if (coupling.fluid() && badU)
+    {
+        OStringStream head;
+        head<< "The velocity is not finite after the step to time "
+            << runTime.timeName() << " (deltaT " << dt << "):";
+        runGuard::stop
+        (
+            true, head.str(),
+            cellsWhere([&](label c){ return !((cmptMag(U[c]) & rSpacing) <= VGREAT); }),
+            advice
+        );
+    }
+    if (coupling.fluid() && Co > maxCoStop)
+    {
+        OStringStream head;
+        head<< "The solution diverges: the Courant number of the step to time "
+            << runTime.timeName() << " is " << Co << " (deltaT " << dt
+            << "), above twice maxCo " << maxCo << " (system/controlDict, "
+            << (adjustTimeStep ? "adjustTimeStep yes" : "fixed deltaT")
+            << "); the cells above " << maxCoStop << ":";
+        runGuard::stop
+        (
+            true, head.str(),
+            cellsWhere([&](label c){ return (cmptMag(U[c]) & rSpacing)*dt > maxCoStop; }),
+            advice
+        );
+    }
+    if (coupling.fluid() && runTime.writeTime())
+    {
+        bool badP = false;
+        for (const scalar v : p.primitiveField())
+        {
+            badP = badP || !std::isfinite(v);
+        }
+        OStringStream head;
+        head<< "The pressure is not finite after the step to time "
+            << runTime.timeName() << ":";
+        runGuard::stop
+        (
+            badP, head.str(),
+            badP ? cellsWhere([&](label c){ return !std::isfinite(p[c]); }) : string(),
+            advice
+        );
+    }
+    if (immersed && fringe.active())
+    {
+        fringe.checkParticles
+        (
+            particles->x(), particles->d(), particles->id(),
+            ibm.kernel().halfWidth(), ibm.kernel().type()
+        );
+    }
+}
