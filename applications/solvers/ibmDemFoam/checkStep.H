@@ -64,6 +64,32 @@
             advice
         );
     }
+    // The flow's velocity scale: the largest |u_x| + |u_y| + |u_z| of the
+    // cells is at most CoPerDt times the largest spacing
+    scalar hMax = 0;
+    for (direction d = 0; d < 3; ++d)
+    {
+        hMax = rSpacing[d] > 0 ? max(hMax, 1/rSpacing[d]) : hMax;
+    }
+    const scalar uScale = CoPerDt*hMax;
+    if (immersed && coupling.fluid() && ibm.residualMax() > 2*uScale)
+    {
+        label id;
+        point x;
+        const bool here = ibm.residualWorst(id, x) == ibm.residualMax();
+        OStringStream found;
+        if (here && id >= 0)
+        {
+            found<< "    sphere id " << id << " at " << x << nl;
+        }
+        OStringStream head;
+        head<< "The immersed-boundary forcing fails at time "
+            << runTime.timeName() << ": its residual |U_d - U| max "
+            << ibm.residualMax() << " is above twice the flow's velocity"
+            << " scale " << uScale << " (the largest |u_x| + |u_y| + |u_z|"
+            << " of the cells bounds it):";
+        runGuard::stop(true, head.str(), found.str(), advice);
+    }
     if (coupling.fluid() && runTime.writeTime())
     {
         bool badP = false;

@@ -22,9 +22,9 @@ Description
     Spheres with given motion move once per step (stepParticles.H).
     Before anything of a step is written, checkStep.H stops the run with a
     FatalError if the step went wrong: a velocity not finite, a Courant
-    number above twice maxCo (with a fixed or an adjusted step), a pressure
-    not finite (at write times), a sphere's kernel support in the fringe
-    region; the cloud checks its particles after every evolve (demCloud).  Each
+    number above twice maxCo (with a fixed or an adjusted step), a forcing
+    residual above twice the flow's velocity scale, a pressure not finite
+    (at write times), a sphere's kernel support in the fringe region; the cloud checks its particles after every evolve (demCloud).  Each
     stage part runs OpenFOAM's generic fvm/fvc operators, or, with
     'operators cartesian', the same equations on the grid's (i,j,k)
     structure with direct FFT Helmholtz and Poisson solves

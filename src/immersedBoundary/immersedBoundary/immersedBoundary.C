@@ -63,6 +63,9 @@ Foam::immersedBoundary::immersedBoundary
     markers_(mesh),
     residualMax_(0),
     residualRms_(0),
+    residualLocalMax_(0),
+    residualId_(-1),
+    residualX_(Zero),
     nMarkersOwned_(0),
     wallTime_(Zero),
     markerPasses_(0)
@@ -136,6 +139,7 @@ void Foam::immersedBoundary::residual()
     const DynamicField<vector>& Ui = markers_.Ui();
     scalar maxErr = 0, sum2 = 0;
     label n = 0;
+    residualId_ = -1;
     for (const body& b : bodies_)
     {
         if (b.local < 0)
@@ -145,11 +149,17 @@ void Foam::immersedBoundary::residual()
         for (label l = b.start; l < b.start + b.nMarkers; ++l)
         {
             const scalar e = mag(Ud[l] - Ui[l]);
+            if (e > maxErr)
+            {
+                residualId_ = b.id;
+                residualX_ = b.x;
+            }
             maxErr = max(maxErr, e);
             sum2 += e*e;
         }
         n += b.nMarkers;
     }
+    residualLocalMax_ = maxErr;
     reduce(maxErr, maxOp<scalar>());
     reduce(sum2, sumOp<scalar>());
     reduce(n, sumOp<label>());

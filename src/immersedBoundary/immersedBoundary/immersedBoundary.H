@@ -160,6 +160,11 @@ private:
 
             scalar residualMax_;
             scalar residualRms_;
+            //- The owned sphere of this processor's largest residual: its
+            //  residual, id and centre (-1 without one)
+            scalar residualLocalMax_;
+            label residualId_;
+            point residualX_;
             label nMarkersOwned_;
             //- Wall time of: placement and exchange of spheres,
             //  interpolation and the exchange of partial sums, spreading;
@@ -333,6 +338,22 @@ public:
 
             //- The forcing residual and marker count of the step
             void report(Ostream& os) const;
+
+            //- The largest forcing residual |U_d - U| of the step (all
+            //  processors)
+            scalar residualMax() const
+            {
+                return residualMax_;
+            }
+
+            //- This processor's sphere of the largest residual: its
+            //  residual, id (-1 without one) and centre
+            scalar residualWorst(label& id, point& x) const
+            {
+                id = residualId_;
+                x = residualX_;
+                return residualLocalMax_;
+            }
 
             //- Marker-passes so far (on this processor)
             scalar markerPasses() const

@@ -86,14 +86,14 @@ def restart_state():
 
 
 def continued(source, name, time, t_end):
-    """A copy of the finished case that would run 2 steps more."""
+    """A copy of the finished case that would run 4 steps more and write."""
     case = os.path.join(fc.WORK, name)
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(source, case)
     path = os.path.join(case, "system", "controlDict")
     with open(path) as f:
         text = f.read()
-    text = re.sub(r"endTime [^;]*;", "endTime %r;" % (t_end + 0.04), text)
+    text = re.sub(r"endTime [^;]*;", "endTime %r;" % (2 * t_end), text)
     with open(path, "w") as f:
         f.write(text)
     for f in os.listdir(case):
