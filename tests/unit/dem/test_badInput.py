@@ -46,7 +46,21 @@ CASES = [
      ["overlap by", "more than the force range 0.1"]),
     ("wallOverlap", (CONTACT, FILE, ""), "1 0.35 1 1\n", ["overlaps a wall"]),
     ("fileLine", (CONTACT, FILE, ""), "1 1 1 1\n3 1 x 1\n", ["line 2", "x y z d [fixed]"]),
+    # a state at the start time (a restart, or demFoam's bed read again)
+    ("stateBelowWall", (CONTACT, "", ""), None,
+     ["0/lagrangian/particles", "index 1 id 1", "(3 -0.5 1)", "outside the walls y = 0"]),
+    ("stateOneCentre", (CONTACT, "", ""), None,
+     ["0/lagrangian/particles", "id 0", "id 1", "overlap by 1 (10 Delta_c, 1 D)"]),
+    ("stateWallOverlap", (CONTACT, "", ""), None,
+     ["0/lagrangian/particles", "index 1 id 1", "overlaps the wall at y = 0 by 0.2", "(2 Delta_c"]),
 ]
+
+# The states of the cases named state... (the others: two spheres apart)
+STATES = {
+    "stateBelowWall": [dict(x=(1, 1, 1), d=1.0), dict(x=(3, -0.5, 1), d=1.0)],
+    "stateOneCentre": [dict(x=(1, 1, 1), d=1.0), dict(x=(1, 1, 1), d=1.0)],
+    "stateWallOverlap": [dict(x=(1, 1, 1), d=1.0), dict(x=(3, 0.3, 1), d=1.0)],
+}
 
 
 def main():
@@ -66,7 +80,8 @@ def main():
                     extra_files=files)
         assert not [w for w in words if w in c], (c, words)
         if not initial:
-            dc.write_state(c, [dict(x=(1, 1, 1), d=1.0), dict(x=(3, 1, 1), d=1.0)])
+            dc.write_state(c, STATES.get(name, [dict(x=(1, 1, 1), d=1.0),
+                                                dict(x=(3, 1, 1), d=1.0)]))
         before = fc.tree(c)
         proc = fc.run(c, ["demFoam"], "demFoam", check=False)
         fatal = fc.fatal_error(proc.stdout)
