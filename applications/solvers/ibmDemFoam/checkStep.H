@@ -8,7 +8,9 @@
     CoPerDt = courantPerDt(U.primitiveField());
     const scalar Co = CoPerDt*dt;
     const bool badU = CoPerDt == VGREAT;
-    const scalar maxCoStop = 2*maxCo;
+    // Twice maxCo, and no less than the stability limit of the scheme's
+    // central convection (sqrt(3)): a fixed step may run above maxCo
+    const scalar maxCoStop = max(2*maxCo, std::sqrt(3.0));
 
     // The cells to name (the first few where isBad(c))
     auto cellsWhere = [&](const std::function<bool(label)>& isBad)
@@ -54,9 +56,10 @@
         OStringStream head;
         head<< "The solution diverges: the Courant number of the step to time "
             << runTime.timeName() << " is " << Co << " (deltaT " << dt
-            << "), above twice maxCo " << maxCo << " (system/controlDict, "
+            << "), above " << maxCoStop << ", twice maxCo " << maxCo
+            << " (system/controlDict, "
             << (adjustTimeStep ? "adjustTimeStep yes" : "fixed deltaT")
-            << "); the cells above " << maxCoStop << ":";
+            << ") and at least sqrt(3), the scheme's limit; the cells above it:";
         runGuard::stop
         (
             true, head.str(),

@@ -22,7 +22,8 @@ Description
     Spheres with given motion move once per step (stepParticles.H).
     Before anything of a step is written, checkStep.H stops the run with a
     FatalError if the step went wrong: a velocity not finite, a Courant
-    number above twice maxCo (with a fixed or an adjusted step), a forcing
+    number above twice maxCo and sqrt(3) (with a fixed or an adjusted
+    step), a forcing
     residual above twice the flow's velocity scale, a pressure not finite
     (at write times), a sphere's kernel support in the fringe region; the cloud checks its particles after every evolve (demCloud).  Each
     stage part runs OpenFOAM's generic fvm/fvc operators, or, with
@@ -65,8 +66,8 @@ Usage
     maxDeltaT        1;
     minDeltaT        1e-9;    // optional: below it the run stops as diverged
                               // (default 1e-6 of the first deltaT); a step
-                              // whose Courant number exceeds 2 maxCo stops
-                              // it too
+                              // whose Courant number exceeds max(2 maxCo,
+                              // sqrt(3)) stops it too
     progressInterval 10;      // steps between progress lines
     \endverbatim
 

@@ -16,6 +16,19 @@ namespace
     //- Findings listed per processor (the rest counted)
     const label maxListed = 10;
 
+    //- The start of a finding's line: in parallel its processor, whose
+    //  part of the state the index counts in
+    string where()
+    {
+        OStringStream os;
+        os<< "    ";
+        if (Pstream::parRun())
+        {
+            os<< "processor " << Pstream::myProcNo() << ": ";
+        }
+        return os.str();
+    }
+
     bool finite(const vector& v)
     {
         return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
@@ -89,7 +102,7 @@ void Foam::demCloud::checkCentres(const string& source) const
         }
         if (!what.str().empty() && nBad++ < maxListed)
         {
-            found<< "    particle index " << i << " id " << p.id()[i]
+            found<< where().c_str() << "particle index " << i << " id " << p.id()[i]
                 << " at " << x << " d " << p.d()[i] << what.str().c_str()
                 << nl;
         }
@@ -130,7 +143,7 @@ void Foam::demCloud::checkPairs(const string& source, const labelList& fileId) c
         };
         const label idJ = j >= 0 ? p.id()[j] : label((ghosts_.key()[g] & 0xffffffff)/27);
         const point xJ = j >= 0 ? p.x()[j] : ghosts_.x()[g];
-        found<< "    particle index " << index(p.id()[i]) << " id " << p.id()[i]
+        found<< where().c_str() << "particle index " << index(p.id()[i]) << " id " << p.id()[i]
             << " at " << p.x()[i] << " and particle ";
         if (j >= 0)
         {
@@ -173,7 +186,7 @@ void Foam::demCloud::checkEvolved(const scalar kinetic, const scalar potential, 
         {
             if (nBad++ < maxListed)
             {
-                found<< "    particle index " << i << " id " << p.id()[i]
+                found<< where().c_str() << "particle index " << i << " id " << p.id()[i]
                     << " at " << p.x()[i] << ": U " << p.U()[i] << " omega "
                     << p.omega()[i] << " external force " << p.fExt()[i]
                     << nl;
@@ -186,7 +199,7 @@ void Foam::demCloud::checkEvolved(const scalar kinetic, const scalar potential, 
         const scalar o = lists_.deepestOverlap(particles_, ghosts_, i, j, g);
         if (o > maxOverlapFraction_*dMin_)
         {
-            found<< "    particle id " << p.id()[i] << " at " << p.x()[i]
+            found<< where().c_str() << "particle id " << p.id()[i] << " at " << p.x()[i]
                 << " and particle id "
                 << (j >= 0 ? p.id()[j] : label((ghosts_.key()[g] & 0xffffffff)/27))
                 << " at " << (j >= 0 ? p.x()[j] : ghosts_.x()[g])
@@ -201,7 +214,7 @@ void Foam::demCloud::checkEvolved(const scalar kinetic, const scalar potential, 
                     p.radius()[k] - min(p.x()[k][d] - lo_[d], hi_[d] - p.x()[k][d]);
                 if (!p.fixed()[k] && ow > maxOverlapFraction_*dMin_ && nBad++ < maxListed)
                 {
-                    found<< "    particle index " << k << " id " << p.id()[k]
+                    found<< where().c_str() << "particle index " << k << " id " << p.id()[k]
                         << " at " << p.x()[k] << " overlaps the wall normal to "
                         << axis(d) << " by " << ow << " ("
                         << ow/contact_->range() << " Delta_c)" << nl;
@@ -230,7 +243,7 @@ void Foam::demCloud::checkEvolved(const scalar kinetic, const scalar potential, 
         << " for innerFluid rigid use nPasses 1 (multi-direct forcing with the"
         << " rigid inner fluid is unstable at low density ratios); a stiffer"
         << " contact (knByWeight) or more substeps (substepsPerContact) in "
-        << dict_.name() << ".";
+        << "constant/" << dict_.name() << ".";
     runGuard::stop(true, head.str(), found.str(), advice.str());
 }
 
