@@ -8,7 +8,6 @@ exception would kill them by a signal (a negative return code).
 
 The words are searched in the FatalError's own text (fc.fatal_error); the
 cases are numbered, so that their paths hold none of them."""
-import math
 import os
 import random
 import re
