@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The checks of the step, before anything of it is written (write.H): a
 // run that went wrong stops with a FatalError, and the last write stays
 // as it was.  The pass over U gives the next step's Courant number too

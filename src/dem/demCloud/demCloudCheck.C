@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
     demCloud: the checks of the state where it enters (read or created) and
     after every evolve (non-finite values, overlaps far beyond contact)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A coupled run never goes on from a broken state nor dies by a signal: a
 restart state with a particle below the wall or two particles at one
 centre, a fixed time step that runs away, and a sphere whose kernel support

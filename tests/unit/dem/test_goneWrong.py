@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A DEM run that goes wrong stops before the step's write: two spheres
 closing at 200 D per unit time on a soft contact overlap by more than half
 a diameter within the first step, and demFoam stops (under FOAM_SIGFPE,
