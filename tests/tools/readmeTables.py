@@ -111,8 +111,9 @@ def galilean_settling():
 
 def laminar_bedload():
     points = load("laminar-bedload.json")["points"]
+    # the series of the current code; the error budget's factor runs aside
     cur = {k: p for k, p in points.items() if "before" not in k and
-           "error at Theta_Pois" in p}
+           "error at Theta_Pois" in p and "factors" not in p}
     errs = sorted(p["error at Theta_Pois"] for p in cur.values())
     t = max(p["cost"]["coupled wall time [s]"] for p in cur.values())
     thetas = sorted(p["Theta_Pois target"] for p in cur.values())

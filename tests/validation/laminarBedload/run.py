@@ -378,6 +378,8 @@ def plane_fraction_rows(case, states=None):
     (Lx, Ly, Lz), ny = info["box / D"], info["grid"][1]
     rows = []
     for t in sorted(os.listdir(states), key=float):
+        if not all(os.path.exists(os.path.join(states, t, f)) for f in ("centre", "d")):
+            continue
         x = read_state_field(os.path.join(states, t, "centre"), 3)
         d = read_state_field(os.path.join(states, t, "d"), 1)
         rows.append((float(t), layer_fractions(x, d, Ly, ny, Lx, Lz)))
