@@ -71,12 +71,13 @@ class RunError(Exception):
     pass
 
 
-def run(case, cmd, log, np=1, check=True):
-    """Run an OpenFOAM command in case (in parallel when np > 1); return its output."""
+def run(case, cmd, log, np=1, check=True, env=None):
+    """Run an OpenFOAM command in case (in parallel when np > 1), with the
+    variables env added to the environment; return its output."""
     if np > 1:
         cmd = ["mpirun", "-np", str(np)] + cmd + ["-parallel"]
     start = time.time()
-    env = dict(os.environ, PWD=os.path.abspath(case))
+    env = dict(os.environ, PWD=os.path.abspath(case), **(env or {}))
     proc = subprocess.run(cmd, cwd=case, env=env, stdout=subprocess.PIPE,
                           stderr=subprocess.STDOUT, text=True)
     with open(os.path.join(case, "log." + log), "w") as f:
@@ -294,6 +295,30 @@ def fatal_error(output):
     text = output[m.start():m.start() + end.end()] if end else output[m.start():]
     return "\n".join(l for l in text.split("\n")
                      if not re.match(r"\s+(From |in file )", l))
+
+
+def run_refused(check, name, case, cmd, words, times_only=False):
+    """Run cmd in case (with floating-point traps on, FOAM_SIGFPE): it must
+    stop with a FatalError, by an exit code and not a signal, whose text
+    names every word, and leave every file as it was (its log aside; with
+    times_only, write no time folder).  Returns the FatalError's text."""
+    assert not [w for w in words if w in case], (case, words)
+    before = tree(case)
+    proc = run(case, cmd, cmd[0], check=False, env={"FOAM_SIGFPE": "1"})
+    fatal = fatal_error(proc.stdout)
+    missing = [w for w in words if w not in fatal]
+    check.that(proc.returncode > 0 and fatal and not missing,
+               "%s: FatalError (exit %d) naming %s%s" % (
+                   name, proc.returncode, words, " (missing %s)" % missing if missing else ""))
+    after = tree(case, skip=("log." + cmd[0],))
+    changed = sorted(set(before) ^ set(after)
+                     | {f for f in before if f in after and before[f] != after[f]})
+    if times_only:
+        changed = [f for f in changed if re.match(r"[0-9.e+-]+/", f)]
+    check.that(not changed, "%s: %s%s" % (
+        name, "no time folder written" if times_only else "nothing written or removed",
+        " (changed: %s)" % changed[:6] if changed else ""))
+    return fatal
 
 
 def tree(case, skip=()):

@@ -65,19 +65,7 @@ def main():
             edit(case, "system/controlDict", "runTimeModifiable false;",
                  "runTimeModifiable false; maxDi 0.9;")
             words = ["maxDi", "allowed range", "(0, 0.6]"]
-        assert not [w for w in words if w in case], (case, words)
-        before = fc.tree(case)
-        proc = fc.run(case, ["ibmDemFoam"], "ibmDemFoam", check=False)
-        fatal = fc.fatal_error(proc.stdout)
-        missing = [w for w in words if w not in fatal]
-        check.that(proc.returncode != 0 and fatal and not missing,
-                   "%s: FatalError naming %s%s" % (name, words,
-                                                   " (missing %s)" % missing if missing else ""))
-        after = fc.tree(case, skip=("log.ibmDemFoam",))
-        changed = sorted(set(before) ^ set(after)
-                         | {f for f in before if f in after and before[f] != after[f]})
-        check.that(not changed, "%s: nothing written or removed%s"
-                   % (name, " (changed: %s)" % changed if changed else ""))
+        fc.run_refused(check, name, case, ["ibmDemFoam"], words)
     check.done()
 
 

@@ -42,31 +42,10 @@ def get_vectors(case, time, field):
     return ic.read_cloud_field(case, time, field)
 
 
-def run_bad(chk, name, case, words, sigfpe=True):
-    """Run ibmDemFoam in case, which must stop with a FatalError naming words
-    and leave every file as it was (its log aside)."""
-    assert not [w for w in words if w in case], (case, words)
-    before = fc.tree(case)
-    env_before = os.environ.get("FOAM_SIGFPE")
-    os.environ["FOAM_SIGFPE"] = "1"
-    try:
-        proc = fc.run(case, ["ibmDemFoam"], "ibmDemFoam", check=False)
-    finally:
-        if env_before is None:
-            del os.environ["FOAM_SIGFPE"]
-        else:
-            os.environ["FOAM_SIGFPE"] = env_before
-    fatal = fc.fatal_error(proc.stdout)
-    missing = [w for w in words if w not in fatal]
-    chk.that(proc.returncode > 0 and fatal and not missing,
-             "%s: FatalError (exit %d, not a signal) naming %s%s"
-             % (name, proc.returncode, words, " (missing %s)" % missing if missing else ""))
-    after = fc.tree(case, skip=("log.ibmDemFoam",))
-    changed = sorted(set(before) ^ set(after)
-                     | {f for f in before if f in after and before[f] != after[f]})
-    new_times = [t for t in changed if re.match(r"[0-9.e+-]+/", t)]
-    chk.that(not new_times, "%s: no time folder written%s"
-             % (name, " (%s)" % new_times[:3] if new_times else ""))
+def run_bad(chk, name, case, words):
+    """Run ibmDemFoam in case: it must stop with a FatalError naming words
+    and write no time folder; prints the message."""
+    fatal = fc.run_refused(chk, name, case, ["ibmDemFoam"], words, times_only=True)
     print("  %s:\n    %s" % (name, "\n    ".join(fatal.strip().split("\n")[1:8])))
     return fatal
 

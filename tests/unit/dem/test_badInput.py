@@ -79,22 +79,10 @@ def main():
         # holds none of the words
         c = dc.case("badInput-%02d" % index, (4, 4, 4), (4.0, 4.0, 4.0), props, 0.01, 0.01,
                     extra_files=files)
-        assert not [w for w in words if w in c], (c, words)
         if not initial:
             dc.write_state(c, STATES.get(name, [dict(x=(1, 1, 1), d=1.0),
                                                 dict(x=(3, 1, 1), d=1.0)]))
-        before = fc.tree(c)
-        proc = fc.run(c, ["demFoam"], "demFoam", check=False)
-        fatal = fc.fatal_error(proc.stdout)
-        missing = [w for w in words if w not in fatal]
-        check.that(proc.returncode != 0 and fatal and not missing,
-                   "%s: FatalError naming %s%s" % (name, words,
-                                                   " (missing %s)" % missing if missing else ""))
-        after = fc.tree(c, skip=("log.demFoam",))
-        changed = sorted(set(before) ^ set(after)
-                         | {f for f in before if f in after and before[f] != after[f]})
-        check.that(not changed, "%s: nothing written or removed%s"
-                   % (name, " (changed: %s)" % changed if changed else ""))
+        fc.run_refused(check, name, c, ["demFoam"], words)
     check.done()
 
 
