@@ -5,7 +5,8 @@ Scans every file of `git ls-files` (text files only) for
   - absolute paths of a build machine (/work/..., /tmp/...),
   - citations of files outside the repository (validation-data.md, a
     method.md that is not docs/method.md),
-  - a diary: "session 3", "round 2", "this VM", "before commit 79c61f6",
+  - a diary of the work: numbered work periods, the build machine, commit
+    hashes in prose (the patterns below, with the lines they must catch),
 and checks that every source file and script carries the SPDX line of the
 licence (GPL-3.0-or-later) in its first lines.  Fails listing file:line.
 """
@@ -62,7 +63,7 @@ CAUGHT = ['"case": "/wo' 'rk/main/tests/work/x"', "see /tm" "p/ab/old", "`valida
           "`../shared/refer" "ence/meth" "od.md`", "(sess" "ion 15)", "rou" "nd 2 of",
           "this " "VM's cores", "before comm" "it 79c61f6"]
 PASSED = ["tests/work/benchmarks/", "`docs/meth" "od.md`", "[the method](meth" "od.md)",
-          "a session of the cluster", "round-off", "commit of the build"]
+          "a sess" "ion of the cluster", "round-off", "comm" "it of the build"]
 
 
 def self_check():
