@@ -119,12 +119,14 @@ def steady_value(series, fraction=0.25):
     return mean, (max(tail) - min(tail)) / abs(mean) if mean else float("inf")
 
 
-def merged_runs(path, runs, key):
+def merged_runs(path, runs, key, defaults=None):
     """The runs of the results file at path (read now: another invocation
     may have written meanwhile) that no new run replaces (same values of
-    the keys), and the new runs."""
+    the keys; defaults: the value of a key that older rows do not have),
+    and the new runs."""
     old = json.load(open(path))["runs"] if os.path.exists(path) else []
-    same = lambda a, b: all(a.get(k) == b[k] for k in key)  # noqa: E731
+    defaults = defaults or {}
+    same = lambda a, b: all(a.get(k, defaults.get(k)) == b[k] for k in key)  # noqa: E731
     return [r for r in old if not any(same(r, n) for n in runs)] + runs
 
 

@@ -42,7 +42,7 @@ RESULT = os.path.join(HERE, "..", "..", "results", "settling-sphere.json")
 def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
            name="settlingSphere", writes=40, mode="coupled", reuse=False,
            retraction=0.3, passes=2, release=None, extend=False, dtFactor=1.0,
-           virtualMass=None):
+           virtualMass=None, convection="linear"):
     """Units D = 1, u_g = 1, rho_f = 1.  With the fringe: the fluid flows up
     at U_IN, driven back to that uniform stream in the last quarter of the
     box (src/fluid/fringeRegion; Uhlmann & Dusek's inflow at the estimated
@@ -68,6 +68,7 @@ def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
     forcing += "" if dtFactor == 1.0 else "-dt%g" % dtFactor
     forcing += "" if Ga == GA else "-Ga%g" % Ga
     forcing += "" if virtualMass is None else "-vm%g" % virtualMass
+    forcing += "" if convection == "linear" else "-" + convection
     case_name = "%s-%d-%g-%g%s-%s%s" % (name, resolution, length, ratio,
                                         "-fringe" if fringe else "", mode, forcing)
     case = os.path.join(fc.WORK, case_name)
@@ -89,6 +90,8 @@ def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
         fc.write(case, "constant/immersedBoundaryProperties",
                  ic.ibm_dict(nPasses=passes, retraction=retraction)
                  + ("" if virtualMass is None else "virtualMass %g;\n" % virtualMass))
+        if convection != "linear":
+            set_convection(case, convection)
         if fringe:
             start = 0.75 * L[1] if Uin > 0 else 0.0
             fc.write(case, "constant/fringeProperties",
@@ -123,6 +126,7 @@ def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
               "steps": steps, "deltaT [D/u_g]": dt, "simulated time [D/u_g]": steps * dt,
               "wall time [s]": wall, "cores": 1, "density ratio": ratio, "Ga": Ga, "mode": mode,
               "virtual mass": 1 if virtualMass is None else virtualMass,
+              "convection": convection,
               "terminal Re (mean of the last quarter)": Re,
               "spread of Re over the last quarter": spread,
               "settling velocity [u_g]": Re * nu,
@@ -156,6 +160,15 @@ def start_label(mode, release):
     if mode == "fixedBed":
         return "held"
     return "held until %g D/u_g" % release if release else "rest"
+
+
+def set_convection(case, convection):
+    """RK3 convection of the cartesian path (fvSolution RK3 { operators cartesian; })."""
+    path = os.path.join(case, "system", "fvSolution")
+    text, n = re.subn(r"operators cartesian;", "operators cartesian; convection %s;" % convection,
+                      open(path).read(), count=1)
+    assert n == 1, path
+    open(path, "w").write(text)
 
 
 def set_end_time(case, end):
@@ -193,6 +206,8 @@ def main():
                     help="density ratio (the reference's 1.5)")
     ap.add_argument("--virtual-mass", type=float, default=None,
                     help="immersedBoundaryProperties virtualMass (the library's default 1)")
+    ap.add_argument("--convection", choices=("linear", "cubic", "fourthOrder"), default="linear",
+                    help="fvSolution RK3 convection (the default linear)")
     ap.add_argument("--held", action="store_true",
                     help="mode fixedBed: the sphere held in the inflow at the reference velocity")
     a = ap.parse_args()
@@ -210,7 +225,8 @@ def main():
                                  mode="fixedBed" if a.held else "coupled", reuse=a.reuse,
                                  retraction=a.retraction, passes=a.passes,
                                  release=a.release, extend=a.extend, dtFactor=a.dtfactor,
-                                 ratio=a.ratio, Ga=a.ga, virtualMass=a.virtual_mass)
+                                 ratio=a.ratio, Ga=a.ga, virtualMass=a.virtual_mass,
+                                 convection=a.convection)
             rec["command"] = " ".join(["python3"] + sys.argv)
             rec["date"] = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
             rec["commit"] = benchutil.git_commit()
@@ -232,7 +248,8 @@ def main():
     runs = cc.merged_runs(RESULT, runs, ("D/dx", "box / D", "fringe", "mode",
                                              "retraction [dx]", "nPasses", "start",
                                              "simulated time [D/u_g]", "deltaT [D/u_g]", "Ga",
-                                             "density ratio", "virtual mass"))
+                                             "density ratio", "virtual mass", "convection"),
+                          defaults={"convection": "linear"})
     # an extended case replaces its shorter rows
     runs = [r for r in runs if r in new or r["case"] not in [n["case"] for n in new]]
     out = {"name": "settling-sphere",
