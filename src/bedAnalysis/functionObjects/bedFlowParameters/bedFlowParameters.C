@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
-    bedFlowParameters: u_b, Re_b, u_tau, Re_tau, Theta, Ga, H/D
+    bedFlowParameters: u_b, Re_b, u_tau, Re_tau, Theta, Ga, H/D; the bed
+    shear stress from the momentum balance and from the stress profile
 \*---------------------------------------------------------------------------*/
 
 #include "bedFlowParameters.H"
@@ -8,7 +9,9 @@
 #include "functionObjectKeywords.H"
 #include "IOdictionary.H"
 #include "clockValue.H"
+#include "emptyFvPatch.H"
 #include "addToRunTimeSelectionTable.H"
+#include <limits>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -85,6 +88,81 @@ void Foam::functionObjects::bedFlowParameters::planeAverages
 }
 
 
+bool Foam::functionObjects::bedFlowParameters::drivingGradient
+(
+    scalar& gradP
+) const
+{
+    const IOdictionary state
+    (
+        IOobject
+        (
+            "drivingForceProperties",
+            time_.timeName(),
+            "uniform",
+            mesh_,
+            IOobject::READ_IF_PRESENT,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    if (!state.found("gradPStepAverage"))
+    {
+        WarningInFunction
+            << "Function object " << name() << ": no keyword"
+            << " 'gradPStepAverage' in " << state.objectPath()
+            << " (ibmDemFoam writes it at each write time); the columns that"
+            << " need the driving gradient (gradP, tau_b, u_tau, Re_tau,"
+            << " Theta) are nan at time " << time_.timeName() << endl;
+        return false;
+    }
+    gradP = state.get<vector>("gradPStepAverage").x();
+    return true;
+}
+
+
+Foam::scalar Foam::functionObjects::bedFlowParameters::topStress
+(
+    const volVectorField& U
+) const
+{
+    // The faces of the non-coupled patches whose outward normal is +y; the
+    // wall-normal gradient as the solver's viscous flux takes it (zero in
+    // the tangential components of a slip patch)
+    scalar force = 0, area = 0;
+    forAll(U.boundaryField(), patchi)
+    {
+        const fvPatchVectorField& pf = U.boundaryField()[patchi];
+        if (pf.coupled() || isA<emptyFvPatch>(pf.patch()))
+        {
+            continue;
+        }
+        const vectorField& Sf = pf.patch().Sf();
+        const scalarField& magSf = pf.patch().magSf();
+        const vectorField snGrad(pf.snGrad());
+        forAll(Sf, facei)
+        {
+            if (Sf[facei].y() > 0.5*magSf[facei])
+            {
+                force += nu_*snGrad[facei].x()*magSf[facei];
+                area += magSf[facei];
+            }
+        }
+    }
+    reduce(force, sumOp<scalar>());
+    reduce(area, sumOp<scalar>());
+    if (area <= 0)
+    {
+        FatalErrorInFunction
+            << "Function object " << name() << ": the mesh has no boundary"
+            << " patch with outward normal +y (the channel's top wall or"
+            << " free-slip surface) for the top stress of the momentum"
+            << " balance" << exit(FatalError);
+    }
+    return -force/area;
+}
+
+
 void Foam::functionObjects::bedFlowParameters::analyse()
 {
     const scalar t = time_.value();
@@ -136,7 +214,8 @@ void Foam::functionObjects::bedFlowParameters::analyse()
     scalarField u, v, uv;
     planeAverages(tU(), u, v, uv);
 
-    // Total shear stress at the faces between layers, fitted by a line
+    // The instantaneous total shear stress at the faces between layers,
+    // fitted by a line and extrapolated to h_b (not clipped)
     const scalar lo = hb + fitLo_*hf;
     const scalar hi = hb + fitHi_*hf;
     scalar n = 0, sy = 0, st = 0, syy = 0, syt = 0;
@@ -164,18 +243,39 @@ void Foam::functionObjects::bedFlowParameters::analyse()
             << time_.timeName() << "; it needs two or more" << exit(FatalError);
     }
     const scalar slope = (n*syt - sy*st)/(n*syy - sy*sy);
-    const scalar tauB = (st - slope*sy)/n + slope*hb;
-    const scalar uTau = std::sqrt(max(tauB, scalar(0)));
+    const scalar tauFit = (st - slope*sy)/n + slope*hb;
+
+    // The streamwise momentum balance of the fluid above h_b, stationary:
+    // the driving force on the column less the stress at the top
+    const scalar tauTop = topStress(tU());
+    const scalar ug = std::sqrt((rhoP_/rhoF_ - 1)*mag(g_)*D);
+    const scalar nan = std::numeric_limits<scalar>::quiet_NaN();
+    scalar gradP = nan, tauB = nan, uTau = nan;
+    if (drivingGradient(gradP))
+    {
+        tauB = gradP*hf - tauTop;
+        uTau = (tauB < 0 ? -1 : 1)*std::sqrt(mag(tauB));
+        if (!(tauB > 0))
+        {
+            WarningInFunction
+                << "Function object " << name() << ": bed shear stress"
+                << " tau_b = gradP h_f - tau_top = " << gradP << " * " << hf
+                << " - " << tauTop << " = " << tauB << " at time "
+                << time_.timeName() << " is not positive: the driving"
+                << " gradient does not push the fluid above the bed"
+                << " downstream; u_tau, Re_tau and Theta are written with"
+                << " its sign" << endl;
+        }
+    }
 
     const scalar ub = sum(u)*dy/hf;
     const scalar H = channel_ == channelType::closed ? 0.5*hf : hf;
-    const scalar ug = std::sqrt((rhoP_/rhoF_ - 1)*mag(g_)*D);
 
     file_->write(t, scalarList({hb, hf, ub, 2*H*ub/nu_, uTau, uTau*hf/nu_,
-        sqr(uTau/ug), ug*D/nu_, H/D}));
+        tauB/sqr(ug), ug*D/nu_, H/D, gradP, tauTop, tauB, tauFit}));
     Info<< type() << ' ' << name() << ": u_b " << ub << " u_tau " << uTau
-        << " Theta " << sqr(uTau/ug) << " (" << double(start.elapsed())
-        << " s)" << endl;
+        << " Theta " << tauB/sqr(ug) << " (tau_b " << tauB << ", fitted "
+        << tauFit << "; " << double(start.elapsed()) << " s)" << endl;
 }
 
 
@@ -202,7 +302,8 @@ Foam::functionObjects::bedFlowParameters::bedFlowParameters
 {
     read(dict);
     file_.reset(new seriesFile(runTime, name, "flowParameters",
-        "time h_b h_f u_b Re_b u_tau Re_tau Theta Ga H/D"));
+        "time h_b h_f u_b Re_b u_tau Re_tau Theta Ga H/D gradP tau_top tau_b"
+        " tau_fit"));
     start();
 }
 

@@ -118,7 +118,10 @@ void Foam::drivingForce::write(const volVectorField& U)
                 false
             )
         );
+        // gradP continues a restart; the step average is what the step
+        // applied (the row above), for a momentum balance at this time
         state.add("gradP", gradP_);
+        state.add("gradPStepAverage", mean);
         state.regIOobject::write();
     }
 }

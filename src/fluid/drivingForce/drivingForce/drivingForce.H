@@ -12,9 +12,10 @@ Description
     the bulk velocity).  Each step the step-averaged force and the bulk
     velocity are written to postProcessing/drivingForce/<startTime>/
     drivingForce.dat (a restarted run continues it without duplicate
-    times); at write times the current force goes to
-    <time>/uniform/drivingForceProperties, so that a restart continues the
-    same physics.
+    times); at write times the current force (gradP) and the step's
+    average (gradPStepAverage, as in the series) go to
+    <time>/uniform/drivingForceProperties: a restart continues with gradP,
+    and bedFlowParameters takes the bed shear stress from the step average.
 
 Usage
     constant/drivingForceProperties:
