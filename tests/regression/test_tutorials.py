@@ -1,15 +1,22 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Regression: every tutorial (LC1channel, channel180, channel180open,
-bedSettle, LC1, LC2, TO1) in its test mode, through its own Allrun; its
-key numbers (flow rate, driving pressure gradient, particle count, bed
-height, particle flux, forcing residual, settle time, as each has them)
-against tests/regression/references.json at the tolerances of
-tutorials.TOLERANCES; LC1 rerun after its last write is removed restarts
-only the coupled stage and ends where the uninterrupted run did; its Allclean
-leaves the tutorial's own files.  The references are rewritten only by
-tests/regression/update, never here.  Fails when a tutorial's Allrun
-fails, a number is missing or off, or a paper case writes no plots."""
+bedSettle, LC1, LC2, TO1) in its test mode, through its own Allrun, or
+those named (a name that is no tutorial's fails before anything runs).
+Two kinds of check: exact reproduction, its key numbers (flow rate,
+driving pressure gradient, particle count, bed height, particle flux,
+forcing residual, settle time, as each has them) against
+tests/regression/references.json at the tolerances of tutorials.TOLERANCES
+("the numbers changed"); and for the paper cases physics
+(tutorials.physics: the bedload law of the report, the Shields number, the
+bed height and its change, the particles against caseParameters, Theta and
+u_tau against the driving gradient's momentum balance) within the bounds of
+tutorials.PHYSICS and PHYSICS_MARGINS.  LC1 rerun after its last write is
+removed restarts only the coupled stage and ends where the uninterrupted run
+did; its Allclean leaves the tutorial's own files.  The references are
+rewritten only by tests/regression/update, never here.  Fails when a
+tutorial's Allrun fails, a number is missing or off, a physics figure is
+outside its bounds, or a paper case writes no plots."""
 import json
 import os
 import subprocess
@@ -29,12 +36,18 @@ def main():
         if numbers is None:
             continue
         ref = refs.get(name, {})
-        check.that(set(ref) == set(numbers), "%s: the key numbers %s are those stored (%s)"
-                   % (name, sorted(numbers), sorted(ref)))
-        for key in sorted(set(ref) & set(numbers)):
-            msg = tu.compare(name, key, numbers[key], ref[key])
+        mine = tu.reproduced(numbers)
+        check.that(set(ref) == set(mine), "%s: the key numbers %s are those stored (%s)"
+                   % (name, sorted(mine), sorted(ref)))
+        # Exact reproduction: a difference says the numbers changed
+        for key in sorted(set(ref) & set(mine)):
+            msg = tu.compare(name, key, mine[key], ref[key])
             check.that(msg is None, msg or "%s %s = %.10g (reference %.10g)"
-                       % (name, key, numbers[key], ref[key]))
+                       % (name, key, mine[key], ref[key]))
+        # Physics: the published laws, the bed, the particles, the momentum
+        # balance, within bounds that a change of the physics crosses
+        for ok, msg in tu.check_physics(name, numbers):
+            check.that(ok, msg)
     if "LC1" in results and results["LC1"][0] is not None:
         # An interrupted coupled stage (its last write removed) restarts from
         # the write before; the earlier stages are not redone

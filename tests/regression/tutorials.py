@@ -10,6 +10,7 @@ validate replaced by a no-op, since their validations need the full runs
 (tests/tutorials/test_LC1channel.py runs LC1channel in full)."""
 import glob
 import json
+import math
 import os
 import re
 import shutil
@@ -38,7 +39,36 @@ TOLERANCES = {
                          "or less, or another kernel, changes it by 30% or more"),
     "settle time": (0.05, "the time the settle criterion stops at: chaotic like the bed"),
 }
+PHYSICS_KEY = "physics"   # the paper cases' physics checks among their numbers
 FLUX_FLOOR = 1e-6   # fluxes below this (in D u_b) are compared as zero
+
+# Physics checks of the paper cases' test modes: each figure within bounds
+# around its value of the committed code, set from that value and a margin
+# that no round-off crosses and a change of the physics does.  They are
+# edited here by hand, with the reason, never by update.
+PHYSICS_MARGINS = {
+    "bedload over the law": (0.25, "relative: <q_p> over 1.66 Theta^3.08 (LC) or Wong & "
+                             "Parker's 4.93 (Theta - 0.047)^1.6 (TO1); the flux's 5% and "
+                             "Theta's 1e-6 of reproduction move it by less than 10%, a "
+                             "Shields number clipped, a gradient misread or a changed drag "
+                             "by factors"),
+    "Shields number": (0.1, "relative: Theta over the report's window; a driving gradient "
+                       "moved by 2% (one forcing pass less) moves it 3-6%, the fitted stress "
+                       "line instead of the momentum balance by a factor 2 or more"),
+    "bed height": (0.1, "absolute, in D: h_b at the end; a twentieth of the 0.2-0.3 D that "
+                   "another random bed of the same particles gives, and of a layer of D"),
+    "bed height change": (0.05, "absolute, in D: h_b at the end minus at the start; the "
+                          "test modes' beds move by 0.02 D or less (seeds 1-3), a bed that "
+                          "erodes, compacts or floats by more"),
+    "momentum balance": (1e-12, "relative: Theta and u_tau against G h_f - tau_top from "
+                         "drivingForce.dat, bedHeight.dat and the written U (the top wall's "
+                         "stress); they agree to 3e-14 (the files' 15 digits)"),
+}
+PHYSICS = {
+    "LC1": {"bedload over the law": 11.02, "Shields number": 0.08733, "bed height": 2.3936},
+    "LC2": {"bedload over the law": 7.34, "Shields number": 0.1166, "bed height": 2.3951},
+    "TO1": {"bedload over the law": 0.1087, "Shields number": 0.1779, "bed height": 2.4586},
+}
 
 
 def copy(name, group):
@@ -123,6 +153,89 @@ def flat(field):
     return [c for v in field for c in (v if isinstance(v, tuple) else (v,))]
 
 
+def case_parameters(case, scale="test"):
+    """nParticles and Ga of the case's caseParameters (its scale block)."""
+    text = open(os.path.join(case, "caseParameters")).read()
+    block = re.search(r"(?ms)^%s\s*\{(.*?)\}" % scale, text).group(1)
+    return (int(re.search(r"nParticles\s+(\d+)", block).group(1)),
+            float(re.search(r"(?m)^Ga\s+(\S+);", text).group(1)))
+
+
+def rows_of(case, name, file):
+    """{time: row} of postProcessing/<name>/*/<file>.dat."""
+    out = {}
+    for f in glob.glob(os.path.join(case, "postProcessing", name, "*", file + ".dat")):
+        for l in open(f):
+            if l[0] != "#" and l.strip():
+                r = [float(v) for v in l.split()]
+                out[r[0]] = r
+    return out
+
+
+def at(rows, t):
+    """The row of time t (to 1e-9 of it)."""
+    return next(r for tr, r in rows.items() if abs(tr - t) <= 1e-9 * max(1.0, abs(t)))
+
+
+def balance(case, t0, Ga):
+    """The bed shear stress of the streamwise momentum balance above the bed,
+    from files that bedFlowParameters does not write: G of drivingForce.dat
+    (the step average at the write time), h_b of bedHeight.dat, the top
+    wall's stress nu <u>_N/(dy/2) from the written U (0 at a free-slip top).
+    Returns ({time: tau_b} for the writes from t0, u_g)."""
+    geo = dict(re.findall(r"(?m)^(\w+)\s+(\S+);", open(os.path.join(case, "system",
+                                                                       "geometry")).read()))
+    nx, ny, nz = (int(geo[k]) for k in ("nx", "ny", "nz"))
+    Ly = float(geo["Ly"])
+    nu = float(re.search(r"(?m)^nu\s.*\]\s*(\S+);",
+                         open(os.path.join(case, "constant", "transportProperties")).read()).group(1))
+    drive, bed = rows_of(case, "drivingForce", "drivingForce"), rows_of(case, "bed", "bedHeight")
+    dirs = {float(d): d for d in os.listdir(case) if re.match(r"^[0-9.eE+-]+$", d)}
+    out = {}
+    for t in sorted(bed):
+        if t < t0 - 1e-9:
+            continue
+        top = 0.0
+        if geo["topType"] == "wall":
+            U = fc.read_internal(case, dirs[next(d for d in dirs if abs(d - t) <= 1e-9)], "U")
+            uN = sum(U[c][0] for c in range(len(U)) if (c // nx) % ny == ny - 1) / (nx * nz)
+            top = nu * uN / (0.5 * Ly / ny)
+        out[t] = at(drive, t)[1] * (Ly - at(bed, t)[1]) - top
+    return out, Ga * nu    # D = 1
+
+
+def physics(name, case, report):
+    """[(figure, value, low, high)] of the paper case's physics checks."""
+    nParticles, Ga = case_parameters(case)
+    checks = []
+    for key, value in (("bedload over the law", report["ratio to the reference"]),
+                       ("Shields number", report["Shields number Theta (bedFlowParameters)"])):
+        c, m = PHYSICS[name][key], PHYSICS_MARGINS[key][0]
+        checks.append((key, value, c * (1 - m), c * (1 + m)))
+    hb = report["bed height h_b [D]"]
+    c, m = PHYSICS[name]["bed height"], PHYSICS_MARGINS["bed height"][0]
+    checks.append(("bed height h_b [D]", hb["end"], c - m, c + m))
+    m = PHYSICS_MARGINS["bed height change"][0]
+    checks.append(("bed height change [D]", hb["end"] - hb["start"], -m, m))
+    p = report["particles"]
+    checks.append(("particles at the start (caseParameters: %d)" % nParticles,
+                   p["at the start"], nParticles, nParticles))
+    checks.append(("particles at the end", p["at the end"], nParticles, nParticles))
+    # Theta over the report's window and u_tau at the last write against the
+    # momentum balance of the driving gradient
+    tau, ug = balance(case, report["averages from t [D/u_b]"], Ga)
+    m = PHYSICS_MARGINS["momentum balance"][0]
+    theta = sum(tau.values()) / len(tau) / ug ** 2
+    checks.append(("Shields number / (G h_f - tau_top)/u_g^2 (%d writes)" % len(tau),
+                   report["Shields number Theta (bedFlowParameters)"] / theta, 1 - m, 1 + m))
+    flow = rows_of(case, "flow", "flowParameters")
+    last = max(tau)
+    checks.append(("u_tau / sqrt(G h_f - tau_top) at t = %g" % last,
+                   at(flow, last)[5] / math.sqrt(tau[last]) if tau[last] > 0 else None,
+                   1 - m, 1 + m))
+    return checks
+
+
 def paper(name):
     def run():
         case = copy(name, "ibmDemFoam")
@@ -136,7 +249,8 @@ def paper(name):
                 "bed height": r["bed height h_b [D]"]["end"],
                 "particle flux": r["particle flux <q_p> [D u_b]"],
                 "forcing residual": r["forcing residual max |U_d - U| / u_b (largest, last)"][0],
-                "plots": len(glob.glob(os.path.join(case, "plots", "*.png")))}, out, wall
+                "plots": len(glob.glob(os.path.join(case, "plots", "*.png"))),
+                PHYSICS_KEY: physics(name, case, r)}, out, wall
     return run
 
 
@@ -182,11 +296,41 @@ RUNS = [
 ]
 
 
-def run_all(names=None):
-    """{name: (numbers or None, output, wall time)} of every tutorial."""
+def selection(names):
+    """The tutorials named (all when none is): a name that is not a
+    tutorial's, or a selection of none, is an error (SystemExit naming the
+    tutorials)."""
+    known = [n for n, _ in RUNS]
+    unknown = [n for n in names if n not in known]
+    chosen = [n for n in known if not names or n in names]
+    if unknown or not chosen:
+        raise SystemExit("no tutorial %s: the tutorials are %s" % (
+            " ".join(unknown) or "selected", " ".join(known)))
+    return chosen
+
+
+def run_all(names=()):
+    """{name: (numbers or None, output, wall time)} of the tutorials
+    selected (selection())."""
+    chosen = selection(names)
     shutil.rmtree(WORK, ignore_errors=True)
     os.makedirs(WORK)
-    return {name: run() for name, run in RUNS if not names or name in names}
+    return {name: run() for name, run in RUNS if name in chosen}
+
+
+def reproduced(numbers):
+    """The numbers compared exactly with references.json (not the physics)."""
+    return {k: v for k, v in numbers.items() if k != PHYSICS_KEY}
+
+
+def check_physics(name, numbers):
+    """[(ok, message)] of the paper case's physics checks."""
+    out = []
+    for figure, value, lo, hi in numbers.get(PHYSICS_KEY, []):
+        ok = value is not None and lo <= value <= hi
+        out.append((ok, "physics: %s %s = %s in [%.15g, %.15g]" % (
+            name, figure, "%.15g" % value if value is not None else "-", lo, hi)))
+    return out
 
 
 def compare(name, key, ours, ref):
@@ -199,5 +343,6 @@ def compare(name, key, ours, ref):
     err = abs(ours - ref) / abs(ref) if ref else abs(ours)
     if err <= tol:
         return None
-    return "%s %s = %.10g, reference %.10g (relative difference %.3g > %g)" % (
-        name, key, ours, ref, err, tol)
+    return ("the numbers changed: %s %s = %.10g, reference %.10g (relative difference %.3g > %g);"
+            " look at what moved it, and record a deliberate change with tests/regression/update"
+            " --reason" % (name, key, ours, ref, err, tol))
