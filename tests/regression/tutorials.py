@@ -49,25 +49,31 @@ FLUX_FLOOR = 1e-6   # fluxes below this (in D u_b) are compared as zero
 PHYSICS_MARGINS = {
     "bedload over the law": (0.25, "relative: <q_p> over 1.66 Theta^3.08 (LC) or Wong & "
                              "Parker's 4.93 (Theta - 0.047)^1.6 (TO1); the flux's 5% and "
-                             "Theta's 1e-6 of reproduction move it by less than 10%, a "
-                             "Shields number clipped, a gradient misread or a changed drag "
-                             "by factors"),
-    "Shields number": (0.1, "relative: Theta over the report's window; a driving gradient "
-                       "moved by 2% (one forcing pass less) moves it 3-6%, the fitted stress "
-                       "line instead of the momentum balance by a factor 2 or more"),
-    "bed height": (0.1, "absolute, in D: h_b at the end; a twentieth of the 0.2-0.3 D that "
-                   "another random bed of the same particles gives, and of a layer of D"),
-    "bed height change": (0.05, "absolute, in D: h_b at the end minus at the start; the "
-                          "test modes' beds move by 0.02 D or less (seeds 1-3), a bed that "
-                          "erodes, compacts or floats by more"),
+                             "Theta's 1e-6 of reproduction move it by less than 10%, one "
+                             "forcing pass less by up to 23%, the forcing without retraction "
+                             "by -58% (LC2) and -31% (TO1), frictionless contacts or the "
+                             "clipped fitted stress by factors"),
+    "Shields number": (0.1, "relative: Theta over the report's window; one forcing pass less "
+                       "moves it by 1-6%, the forcing without retraction by 30% or more, the "
+                       "fitted stress line instead of the momentum balance by factors"),
+    "bed height": (0.1, "absolute, in D: h_b at the end; frictionless contacts lower it by "
+                   "0.15-0.4 D, one particle fewer by 0.27 D; another random bed of the same "
+                   "particles (seeds 2, 3) moves it by 0.05-0.2 D"),
+    "bed height change": (0.01, "absolute, in D: h_b at the end minus at the start, "
+                          "0.005-0.007 D here; the beds of seeds 2 and 3 move by -0.002 to "
+                          "0.022 D, LC2's bed of nearly neutral particles (rhoP 1.05 in the "
+                          "coupled stage) by 0.020 D"),
     "momentum balance": (1e-12, "relative: Theta and u_tau against G h_f - tau_top from "
                          "drivingForce.dat, bedHeight.dat and the written U (the top wall's "
                          "stress); they agree to 3e-14 (the files' 15 digits)"),
 }
 PHYSICS = {
-    "LC1": {"bedload over the law": 11.02, "Shields number": 0.08733, "bed height": 2.3936},
-    "LC2": {"bedload over the law": 7.34, "Shields number": 0.1166, "bed height": 2.3951},
-    "TO1": {"bedload over the law": 0.1087, "Shields number": 0.1779, "bed height": 2.4586},
+    "LC1": {"bedload over the law": 11.02, "Shields number": 0.08733, "bed height": 2.3936,
+            "bed height change": 0.0050},
+    "LC2": {"bedload over the law": 7.34, "Shields number": 0.1166, "bed height": 2.3951,
+            "bed height change": 0.0064},
+    "TO1": {"bedload over the law": 0.1087, "Shields number": 0.1779, "bed height": 2.4586,
+            "bed height change": 0.0074},
 }
 
 
@@ -215,8 +221,8 @@ def physics(name, case, report):
     hb = report["bed height h_b [D]"]
     c, m = PHYSICS[name]["bed height"], PHYSICS_MARGINS["bed height"][0]
     checks.append(("bed height h_b [D]", hb["end"], c - m, c + m))
-    m = PHYSICS_MARGINS["bed height change"][0]
-    checks.append(("bed height change [D]", hb["end"] - hb["start"], -m, m))
+    c, m = PHYSICS[name]["bed height change"], PHYSICS_MARGINS["bed height change"][0]
+    checks.append(("bed height change [D]", hb["end"] - hb["start"], c - m, c + m))
     p = report["particles"]
     checks.append(("particles at the start (caseParameters: %d)" % nParticles,
                    p["at the start"], nParticles, nParticles))

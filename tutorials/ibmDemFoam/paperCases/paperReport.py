@@ -78,12 +78,15 @@ def report(c, results):
     Ga = mean([r[8] for r in late(flow)])
     qv = Ga ** 2 * c.nu
     ug = Ga * c.nu
+    # No transport at Theta <= 0 (a bed shear stress against the flow); nan
+    # stays nan
     if c.closed:
-        ref, refName = 1.66 * Theta ** 3.08, "1.66 Theta^3.08 (laminar fit, Kidanemariam & Uhlmann 2014, IJMF)"
+        ref = 1.66 * Theta ** 3.08 if not Theta <= 0 else 0.0
+        refName = "1.66 Theta^3.08 (laminar fit, Kidanemariam & Uhlmann 2014, IJMF)"
         ours = qp / qv
         unit = "q_v = Ga^2 nu"
     else:
-        ref = 4.93 * max(0.0, Theta - 0.047) ** 1.6
+        ref = 4.93 * (Theta - 0.047) ** 1.6 if not Theta <= 0.047 else 0.0
         refName = "4.93 (Theta - 0.047)^1.6 (Wong & Parker 2006)"
         ours = qp / ug
         unit = "q_i = u_g D"
