@@ -299,7 +299,9 @@ def analyse(case, t0_average, states=None):
     q, q_se, q_blocks = window_stats([r[1] for r in flux])
     # flowParameters: time h_b h_f u_b Re_b u_tau Re_tau Theta Ga H/D gradP tau_top tau_b
     # tau_fit; Theta "bed shear" from tau_fit: u_g = Ga nu/D, D = (h_f/2)/(H/D)
-    th, th_se, _ = window_stats([r[13] / (r[8] * nu * r[9] / (0.5 * r[2])) ** 2 for r in flow])
+    # (rows of 10 columns, from builds before gradP: their Theta is tau_fit's)
+    th, th_se, _ = window_stats([r[13] / (r[8] * nu * r[9] / (0.5 * r[2])) ** 2
+                                 if len(r) > 13 else r[7] for r in flow])
     thp, _, _ = window_stats([6 * nu * r[3] / r[2] for r in flow])
     hb = sum(r[1] for r in flow) / len(flow)
     logs = coupled_logs(case)
