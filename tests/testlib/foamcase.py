@@ -38,19 +38,45 @@ HEADER = """FoamFile
 def copy_tutorial(source, case):
     """Copy a tutorial's own files (those git tracks; all of them outside a
     checkout) to case, leaving out the results of a run in the source (the
-    README's demo runs there); return their top-level names, sorted: what
-    Allclean must leave."""
+    README's demo runs there); return the copy's whole tree (case_tree):
+    what Allclean must leave."""
     shutil.rmtree(case, ignore_errors=True)
     r = subprocess.run(["git", "ls-files", "."], cwd=source, stdout=subprocess.PIPE,
                        stderr=subprocess.DEVNULL, text=True)
     files = r.stdout.split() if r.returncode == 0 and r.stdout.strip() else None
     if files is None:
         shutil.copytree(source, case)
-        return sorted(os.listdir(source))
+        return case_tree(case)
     for f in files:
         os.makedirs(os.path.join(case, os.path.dirname(f)), exist_ok=True)
         shutil.copy2(os.path.join(source, f), os.path.join(case, f))
-    return sorted({f.split("/")[0] for f in files})
+    return case_tree(case)
+
+
+def case_tree(case):
+    """The relative paths of every file and every empty folder under case,
+    sorted (folders end in '/'): a leftover anywhere, in constant/ or
+    system/ as well as at the top, changes it."""
+    out = []
+    for root, dirs, files in os.walk(case):
+        rel = os.path.relpath(root, case)
+        out += [os.path.normpath(os.path.join(rel, f)) for f in files]
+        if not dirs and not files and rel != ".":
+            out.append(rel + "/")
+    return sorted(out)
+
+
+def allclean_restores(check, case, own, what="Allclean restores the case"):
+    """Run the case's Allclean; the check holds when it leaves exactly the
+    tree own (copy_tutorial's), naming what is left over or missing."""
+    subprocess.run(["./Allclean"], cwd=case, stdout=subprocess.DEVNULL,
+                   stderr=subprocess.STDOUT)
+    left = case_tree(case)
+    extra = sorted(set(left) - set(own))
+    missing = sorted(set(own) - set(left))
+    check.that(not extra and not missing, "%s: %d files as copied%s%s" % (
+        what, len(own), "; left over %s" % extra[:8] if extra else "",
+        "; missing %s" % missing[:8] if missing else ""))
 
 
 def write(case, rel, body, cls="dictionary"):
@@ -297,20 +323,42 @@ def fatal_error(output):
                      if not re.match(r"\s+(From |in file )", l))
 
 
-def run_refused(check, name, case, cmd, words, times_only=False):
+def missing_words(text, words):
+    """The words that text does not hold as whole words: where a word
+    begins or ends with a letter, digit or '_', the character beside it
+    in text must not be one ('nPass' is not in 'nPasses', 'coupled' not
+    in 'coupledd').  A word ending in a number matches the same number
+    written to more digits ('by 0.2' is in 'by 0.20000000000000001', the
+    17 digits of writePrecision, but not in 'by 0.25')."""
+    def found(w):
+        lead = r"(?<!\w)" if re.match(r"\w", w[:1]) else ""
+        num = re.search(r"\d+(\.\d+)?$", w)
+        if not num:
+            tail = r"(?!\w)" if re.match(r"\w", w[-1:]) else ""
+            return re.search(lead + re.escape(w) + tail, text) is not None
+        pattern = (lead + re.escape(w[:num.start()])
+                   + r"(\d+(?:\.\d+)?(?:[eE][-+]?\d+)?)(?!\w)")
+        return any(float(m.group(1)) == float(num.group())
+                   for m in re.finditer(pattern, text))
+    return [w for w in words if not found(w)]
+
+
+def run_refused(check, name, case, cmd, words, times_only=False, log=None):
     """Run cmd in case (with floating-point traps on, FOAM_SIGFPE): it must
     stop with a FatalError, by an exit code and not a signal, whose text
-    names every word, and leave every file as it was (its log aside; with
-    times_only, write no time folder).  Returns the FatalError's text."""
+    names every word as a whole word (missing_words), and leave every file
+    as it was (its log, log.<log> or log.<cmd[0]>, aside; with times_only,
+    write no time folder).  Returns the FatalError's text."""
     assert not [w for w in words if w in case], (case, words)
-    before = tree(case)
-    proc = run(case, cmd, cmd[0], check=False, env={"FOAM_SIGFPE": "1"})
+    log = log or cmd[0]
+    before = tree(case, skip=("log." + log,))
+    proc = run(case, cmd, log, check=False, env={"FOAM_SIGFPE": "1"})
     fatal = fatal_error(proc.stdout)
-    missing = [w for w in words if w not in fatal]
+    missing = missing_words(fatal, words)
     check.that(proc.returncode > 0 and fatal and not missing,
                "%s: FatalError (exit %d) naming %s%s" % (
                    name, proc.returncode, words, " (missing %s)" % missing if missing else ""))
-    after = tree(case, skip=("log." + cmd[0],))
+    after = tree(case, skip=("log." + log,))
     changed = sorted(set(before) ^ set(after)
                      | {f for f in before if f in after and before[f] != after[f]})
     if times_only:

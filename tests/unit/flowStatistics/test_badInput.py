@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Bad flowStatistics input stops with a FatalError naming the dictionary,
-the keyword and the allowed values, before any step is taken.
+the keyword and the allowed values (in the error's own text), before any
+step is taken, and writes nothing (fc.run_refused).
 
 Each case is a small channel (16 x 8 x 8 cells) whose function-object entry
 (or boundary, or restart state) is wrong: an unknown keyword, a missing or
@@ -11,6 +12,7 @@ averagingStart differs from the one the saved sums were taken from.
 Deliberately wrong input (the test must fail): --wrong valid puts a valid
 entry in place of the unknown keyword's case.
 """
+import os
 import re
 
 from testlib import channelcase as cc
@@ -40,13 +42,12 @@ CASES = [
 
 
 def fails_clearly(check, name, case, expect):
-    proc = fc.run(case, ["ibmDemFoam"], "ibmDemFoam", check=False)
-    missing = [e for e in expect if e not in proc.stdout]
-    stepped = re.search(r"^Time = ", proc.stdout, re.M) is not None
-    check.that(proc.returncode != 0 and not missing and not stepped,
-               "%s: exit %d before the first step, message has %s%s"
-               % (name, proc.returncode, expect,
-                  "" if not missing else " (missing: %s)" % missing))
+    """A FatalError naming expect (in its own text), nothing written
+    (fc.run_refused), and no step taken."""
+    fc.run_refused(check, name, case, ["ibmDemFoam"], expect)
+    with open(os.path.join(case, "log.ibmDemFoam")) as f:
+        stepped = re.search(r"^Time = ", f.read(), re.M) is not None
+    check.that(not stepped, "%s: stops before the first step" % name)
 
 
 def main():
@@ -69,9 +70,9 @@ def main():
                    averagingStart=0.0)
     fc.run(case, ["ibmDemFoam"], "ibmDemFoam.1")
     cc.edit(case, "system/controlDict", lambda t: t.replace("endTime 0.5;", "endTime 1.0;")
-            .replace("averagingStart 0.0;", "averagingStart 0.2;"))
+            .replace("averagingStart 0.0;", "averagingStart 0.25;"))
     fails_clearly(check, "restart", case,
-                  ["were averaged from time 0", "averagingStart of channelStatistics is 0.2",
+                  ["were averaged from time 0", "averagingStart of channelStatistics is 0.25",
                    "uniform/channelStatistics"])
     check.done()
 

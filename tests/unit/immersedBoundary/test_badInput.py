@@ -1,9 +1,19 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Bad immersed-boundary input stops with a FatalError that names the
-dictionary, the keyword and the allowed values or range (searched in the
-error's own text only, not in the banner), and the run writes nothing: the
-case tree is the same before and after."""
+dictionary, the keyword and the allowed values or range (searched as whole
+words in the error's own text only, not in the banner: the unknown keyword
+nPass is not found in the allowed nPasses, nor the allowed mode coupled in
+the bad coupledd), and the run writes nothing: the case tree is the same
+before and after (fc.run_refused).
+
+Deliberately wrong input (the test must fail):
+  --wrong keyword  the unknown keyword is kernal, not nPass: the message
+                   holds nPass only inside the allowed nPasses;
+  --wrong value    the unknown mode's message is cut before its allowed
+                   values: it holds coupled only inside coupledd.
+"""
+import argparse
 import os
 
 from testlib import ibmcase as ic  # noqa: E402
@@ -29,7 +39,8 @@ CASES = {
     "retractionLarge": ({"retraction": "0.7"}, None, None,
                         ["immersedBoundaryProperties", "retraction", "[0, 0.5]"]),
     "unknownKeyword": ({"nPass": "2"}, None, None,
-                       ["immersedBoundaryProperties", "nPass"]),
+                       ["Unknown keyword 'nPass'", "immersedBoundaryProperties",
+                        "allowed keywords", "nPasses"]),
     "activeMissing": ({"active": None}, None, None,
                       ["immersedBoundaryProperties", "active"]),
     "densityRatioLow": ({}, "", None,
@@ -45,8 +56,8 @@ CASES = {
     "volumeSamplesZero": ({"volumeSamples": "0"}, "", None,
                           ["immersedBoundaryProperties", "volumeSamples", "[1, 16]"]),
     "modeUnknown": ({}, "", None,
-                    ["couplingProperties", "mode", "coupledd", "fluid", "dem", "fixedBed",
-                     "coupled"],
+                    ["couplingProperties", "Keyword 'mode'", "is 'coupledd'",
+                     "allowed values are", "fluid", "dem", "fixedBed", "coupled"],
                     {"constant/couplingProperties": "mode coupledd;\n"}),
     "modeNeedsForcing": ({"active": "no"}, "", None,
                          ["couplingProperties", "fixedBed", "immersedBoundaryProperties",
@@ -55,7 +66,8 @@ CASES = {
     # a file without the FoamFile header, which OpenFOAM would skip as absent
     "modeFileHeaderless": ({}, "", None, ["couplingProperties", "FoamFile", "header"],
                            {"constant/couplingProperties": RAW + "mode fixedBed;\n"}),
-    "modeKeywordUnknown": ({}, "", None, ["couplingProperties", "modes"],
+    "modeKeywordUnknown": ({}, "", None, ["Unknown keyword 'modes'", "couplingProperties",
+                                          "allowed keywords", "mode"],
                            {"constant/couplingProperties": "mode coupled; modes dem;\n"}),
     "spheresOverlap": ({}, "", None, ["overlap", "force range"],
                        {"constant/couplingProperties": "mode coupled;\n"},
@@ -70,9 +82,14 @@ CASES = {
 
 
 def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--wrong", choices=("keyword", "value"))
+    wrong = parser.parse_args().wrong
     chk = fc.Check("ibm bad input")
     for name, spec in CASES.items():
         change, motion, cells, words = spec[:4]
+        if wrong == "keyword" and name == "unknownKeyword":
+            change = {"kernal": "2"}
         files, spheres, rhoF = (tuple(spec[4:]) + ({}, SPHERE, 1.0)[len(spec) - 4:])
         entries = dict(GOOD)
         entries.update(change)
@@ -89,15 +106,12 @@ def main():
                     f.write(text[len(RAW):])
             else:
                 fc.write(case, path, text)
-        before = fc.tree(case, skip=("log.ibmDemFoam",))
-        proc = fc.run(case, ["ibmDemFoam"], "ibmDemFoam", check=False)
-        err = fc.fatal_error(proc.stdout)
-        missing = [w for w in words if w not in err]
-        after = fc.tree(case, skip=("log.ibmDemFoam",))
-        chk.that(proc.returncode != 0 and err and not missing,
-                 "%s: FatalError naming %s%s" % (name, words,
-                                                 "; missing %s" % missing if missing else ""))
-        chk.that(before == after, "%s: nothing written" % name)
+        err = fc.run_refused(chk, name, case, ["ibmDemFoam"], words)
+        if wrong == "value" and name == "modeUnknown":
+            cut = err[:err.find("allowed values")]
+            missing = fc.missing_words(cut, words)
+            chk.that(not missing, "%s, cut before its allowed values: names %s (missing %s)"
+                     % (name, words, missing))
     chk.done()
 
 
