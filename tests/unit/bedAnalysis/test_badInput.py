@@ -1,8 +1,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Bad input to the bed-analysis function objects stops the run with a
 FatalError that names the keyword and the allowed values or range (the
-words are searched in the FatalError's own text, fc.fatal_error; the
-cases are numbered so that their paths hold none of them)."""
+words are searched as whole words in the FatalError's own text; the cases
+are numbered so that their paths hold none of them) and writes nothing
+(fc.run_refused).
+
+Deliberately wrong input (the test must fail): --wrong valid gives the
+first case a valid threshold (0.5): postProcess runs and writes its
+results."""
+import argparse
 import os
 
 from testlib import bedcase as bc  # noqa: E402
@@ -28,20 +34,20 @@ CASES = [
 
 
 def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--wrong", choices=("valid",))
+    wrong = parser.parse_args().wrong
     check = fc.Check("badInput")
     for k, case in enumerate(CASES):
         typ, lines, words = case[:3]
+        if wrong and k == 0:
+            lines = ["threshold 0.5;"]
         cloud = bc.CLOUD.replace("rhoF 1.0", case[3]) if len(case) > 3 else bc.CLOUD
         c = bc.case("bad-%02d" % k, N, L, {"f": (typ, lines)}, cloud=cloud)
         cls, body = fc.field_file("[0 1 -1 0 0 0 0]", "uniform (1 0 0)", bc.dc.patches())
         fc.write(c, "0/U", body, cls)
         bc.write_state(c, SPHERE, N, L)
-        out = fc.run(c, ["postProcess"], "postProcess", check=False)
-        err = fc.fatal_error(out.stdout)
-        ok = out.returncode != 0 and all(w in err for w in words)
-        check.that(ok, "%s %s: stops, naming %s" % (typ, " ".join(lines), words))
-        if not ok:
-            print(out.stdout[-1500:])
+        fc.run_refused(check, "%s %s" % (typ, " ".join(lines)), c, ["postProcess"], words)
 
     # At a time without a written state (executed every step in a run)
     c = bc.case("bad-run", N, L, {"f": ("particleFlux", [])}, endTime=0.3, deltaT=0.1)
@@ -51,12 +57,9 @@ def main():
     with open(ctrl, "w") as f:
         f.write(text)
     bc.write_state(c, SPHERE, N, L)
-    out = fc.run(c, ["demFoam"], "demFoam", check=False)
-    err = fc.fatal_error(out.stdout)
-    check.that(out.returncode != 0 and "No particle state" in err
-               and "executeControl writeTime" in err,
-               "executed at a step without a written state: stops, naming executeControl"
-               " writeTime")
+    # time 0's analysis (of its written state) is kept: no time folder
+    fc.run_refused(check, "executed at a step without a written state", c, ["demFoam"],
+                   ["No particle state", "executeControl writeTime"], times_only=True)
     check.done()
 
 

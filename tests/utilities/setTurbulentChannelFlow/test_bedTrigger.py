@@ -15,12 +15,16 @@ whole height).  Checks:
     velocity above the bed);
   * B's mean U_x over the whole box is its Ubar (to 1e-12);
   * a bed below 0 or above 0.9 of the height stops with a FatalError that
-    names the option and the range.
+    names the option, its value and the range, and writes nothing
+    (fc.run_refused).
 
 Deliberately wrong input (must make the test fail):
   --wrong amplitude  B run with -vortices 0.12: the field above the bed
                      differs from A's.
+  --wrong bed        the second bad bed is 1.2, within the range: the run
+                     writes 0/U and exits 0.
 """
+import re
 
 from testlib import channelcase as cc
 from testlib import foamcase as fc
@@ -36,11 +40,11 @@ def case(name, top, bed):
 
 
 def main():
-    args, check = cc.start("bedTrigger", ["amplitude"])
+    args, check = cc.start("bedTrigger", ["amplitude", "bed"])
     for top in ("slip", "wall"):
         a, nA = case("bedTrigger-%s-free" % top, top, 0.0)
         fc.run(a, ["setTurbulentChannelFlow"], "setTurbulentChannelFlow")
-        b, nB = case("bedTrigger-%s-bed" % top, top, BED)
+        b, nB = case("bedTrigger-%s-onBed" % top, top, BED)
         extra = ["-vortices", "0.12"] if args.wrong == "amplitude" else []
         proc = fc.run(b, ["setTurbulentChannelFlow", "-bed", "%g" % BED] + extra,
                       "setTurbulentChannelFlow")
@@ -62,13 +66,14 @@ def main():
         ubar = L[1] / (L[1] + BED)
         check.that(abs(mean - ubar) < 1e-12, "%s top: mean U_x %.15f = Ubar %.15f"
                    % (top, mean, ubar))
-    for bad in ("-0.1", "1.4"):
-        proc = fc.run(b, ["setTurbulentChannelFlow", "-bed", bad], "setTurbulentChannelFlow-bad",
-                      check=False)
-        msg = fc.fatal_error(proc.stdout)
-        check.that(proc.returncode != 0 and msg and "-bed" in msg and "[0, " in msg,
-                   "-bed %s stops with a FatalError naming the option and its range: %s"
-                   % (bad, (msg or proc.stdout[-200:]).strip()[:160]))
+    for bad in ("-0.1", "1.2" if args.wrong == "bed" else "1.4"):
+        msg = fc.run_refused(check, "-bed %s" % bad, b, ["setTurbulentChannelFlow", "-bed", bad],
+                             ["option -bed", bad, "must lie in [0, ", "0.9 of the height"],
+                             log="setTurbulentChannelFlow-bad")
+        top = re.search(r"\[0, ([0-9.eE+-]+)\]", msg)
+        check.that(top and abs(float(top.group(1)) - 0.9 * (L[1] + BED)) < 1e-12,
+                   "-bed %s: the range's top is 0.9 of the height, %g (%s)"
+                   % (bad, 0.9 * (L[1] + BED), top.group(1) if top else "-"))
     check.done()
 
 
