@@ -54,10 +54,11 @@ def copy(name, group):
 
 
 def tracked(name, group="ibmDemFoam"):
-    """The top-level names of the tutorial's tracked files."""
+    """The relative paths of the tutorial's tracked files, sorted (as
+    fc.case_tree gives them)."""
     r = subprocess.run(["git", "ls-files", "."], cwd=os.path.join(TUTORIALS, group, name),
                        stdout=subprocess.PIPE, text=True)
-    return sorted({f.split("/")[0] for f in r.stdout.split()})
+    return sorted(r.stdout.split())
 
 
 def set_entry(case, rel, keyword, value):

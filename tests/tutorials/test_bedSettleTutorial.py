@@ -3,9 +3,14 @@
 script passes (settled, all particles at rest in time 0, contact-sphere
 solid fraction, penetration; the bounds live in the tutorial's validate),
 both runs give the same 5000-particle bed to the last bit, and Allclean
-restores the case."""
+restores the case.
+
+Deliberately wrong input (the test must fail): --wrong leftover writes
+constant/leftover before Allclean, which leaves it: Allclean must restore
+the whole tree, every file under constant/ and system/ as well."""
 import os
 import subprocess
+import sys
 
 from testlib import demcase as dc  # noqa: E402
 fc = dc.fc
@@ -16,6 +21,7 @@ SOURCE = os.path.join(fc.PROJECT, "tutorials", "demFoam", "bedSettle")
 def main():
     check = fc.Check("bedSettleTutorial")
     beds = []
+    wrong = sys.argv[1:] == ["--wrong", "leftover"]
     for mode in ([], ["-parallel"]):
         case = os.path.join(fc.WORK, "tutorial-bedSettle" + "".join(mode))
         own = fc.copy_tutorial(SOURCE, case)
@@ -28,9 +34,10 @@ def main():
         check.that(os.path.isfile(os.path.join(case, "validation.json")),
                    "Allrun %s: validation.json written" % " ".join(mode))
         beds.append(dc.state(case, "0") if proc.returncode == 0 else None)
-        subprocess.run(["./Allclean"], cwd=case)
-        left = sorted(os.listdir(case))
-        check.that(left == own, "Allclean restores the case (%s)" % left)
+        if wrong:
+            # what Allclean does not remove (it cleans by name)
+            fc.write(case, "constant/leftover", "a 1;\n")
+        fc.allclean_restores(check, case, own)
     check.that(beds[0] is not None and beds[0] == beds[1],
                "serial and 2-rank beds identical (%d particles)" % len(beds[0] or []))
     check.done()
