@@ -7,16 +7,25 @@ at the library's virtual mass 1 and at 3.  (The virtual-mass balance once
 held the weight alone, without the contacts: the fluid then carried
 C/(m_p + C) of W, 29% at 1 and 55% at 3, and every bed was that much
 lighter.)  Also for three spheres stacked in a column, the middle one
-carrying the top one: contacts between spheres, not only with the wall."""
+carrying the top one: contacts between spheres, not only with the wall.
+At rest the balance holds to round-off (measured: 1.7e-13 W, |u| 3.8e-14
+u_g): TOL and U_REST.
+
+Deliberately wrong input (the test must fail): --wrong overlap places
+the spheres at the contact distance without the overlap that carries
+their weight: they sink by D/17000 per weight and ring on their
+contacts."""
 import math
 import os
+import sys
 
 from testlib import coupledcase as cc  # noqa: E402
 from testlib import foamcase as fc  # noqa: E402
 from testlib import ibmcase as ic  # noqa: E402
 
 RATIO, GA, RES = 2.5, 10.0, 8
-TOL = 0.01          # of W; the old balance was off by 0.29 W and 0.55 W
+TOL = 1e-11         # of W (with the weight alone in the balance: 0.29 W and 0.55 W)
+U_REST = 1e-12      # u_g
 
 
 def resting(vm, spheres):
@@ -46,16 +55,17 @@ def main():
     # at their equilibrium: contacts act at gaps below Delta_c = dx, with an
     # overlap of (weight carried)/k_n = D/17000 per weight
     x, z, dc = 2.0, 2.0, 1.0 / RES
+    overlap = 0.0 if sys.argv[1:] == ["--wrong", "overlap"] else 1 / 17000.0
     for vm in (1, 3):
         for N in (1, 3):
             y, spheres = 0.0, []
             for k in range(N):
-                y += (0.5 if k == 0 else 1.0) + dc - (N - k) / 17000.0
+                y += (0.5 if k == 0 else 1.0) + dc - (N - k) * overlap
                 spheres.append((x, y, z, 1.0))
             case, F, C, U = resting(vm, spheres)
-            print("  virtual mass %g, %d sphere(s): fluid force %s W, contact force %s W, "
-                  "|u| max %.1e u_g" % (vm, len(spheres), " ".join("%+.4f" % f for f in F),
-                                       " ".join("%+.4f" % c for c in C), U))
+            print("  virtual mass %g, %d sphere(s): fluid force %s W, contact force - W %s W, "
+                  "|u| max %.1e u_g" % (vm, len(spheres), " ".join("%+.1e" % f for f in F),
+                                       " ".join("%+.1e" % (c - 1) for c in C), U))
             chk.that(not cc.blew_up(case), "no nan or inf in the log")
             chk.that(all(abs(f) < TOL for f in F),
                      "virtual mass %g, %d sphere(s): the fluid carries less than %g W"
@@ -64,7 +74,7 @@ def main():
             chk.that(all(abs(c - 1.0) < TOL for c in C),
                      "virtual mass %g, %d sphere(s): the net contact force on each is its "
                      "weight within %g W" % (vm, len(spheres), TOL))
-            chk.that(U < 1e-3, "at rest (|u| < 1e-3 u_g)")
+            chk.that(U < U_REST, "at rest (|u| < %g u_g)" % U_REST)
     chk.done()
 
 
