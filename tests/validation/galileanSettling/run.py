@@ -47,13 +47,14 @@ RESULT = os.path.join(HERE, "..", "..", "results", "galilean-settling.json")
 VOLUME = "moving"
 
 
-def settle(Ux, res, vm, dtFactor, T, inner="integral"):
+def settle(Ux, res, vm, dtFactor, T, inner="integral", name="galileanSettling"):
+    """The free sphere's run; its case is tests/work/<name>-<its settings>."""
     nu, g = 1.0 / GA, 1.0 / (RATIO - 1)
     n, L = cc.grid((5.4, 16.0, 5.4), res)
     h = L[0] / n[0]
     dt = 0.35 * h / max(1.0, abs(Ux) + 0.7) * dtFactor
     steps = 60 * int(math.ceil(T / dt / 60))
-    case = cc.sphere_box("galileanSettling-%g-%d-vm%g-dt%g-%s" % (Ux, res, vm, dtFactor, inner),
+    case = cc.sphere_box("%s-%g-%d-vm%g-dt%g-%s" % (name, Ux, res, vm, dtFactor, inner),
                          n, L,
                          [(L[0] / 2, 0.75 * L[1], L[2] / 2, 1.0)], nu, RATIO, 1.0, (0, -g, 0),
                          steps, dt, steps // 60, driving=("flowRate", ((0, 1, 0), 0.0)),
@@ -132,10 +133,13 @@ def signatures(case, N, L, Urel):
             "cell-velocity divergence, max [U_rel/D]": max(abs(x) for x in div)}
 
 
-def given(W, res, T, dtFactor=1.0, **settings):
+def given(W, res, T, dtFactor=1.0, name="galileanGiven", moving=None, **settings):
     """The drag of a sphere of given motion at rest in the stream (0.64 0 0)
     and moving at (0 0 W) in the stream (0.64 0 W), with the settings of
-    SETTINGS (the forcing and the stage operators) changed by settings."""
+    SETTINGS (the forcing and the stage operators) changed by settings, and
+    of the moving run by moving as well (a pair that differs on purpose:
+    the tests' deliberately wrong input); the cases are
+    tests/work/<name>-<the settings>-fixed and -moving."""
     st = dict(SETTINGS, **settings)
     # the cartesian path has Gauss linear, Gauss cubic and fourthOrder (RK3
     # convection cubic, fourthOrder); fourthOrder only the cartesian path
@@ -153,14 +157,16 @@ def given(W, res, T, dtFactor=1.0, **settings):
     tag = "-".join(str(st[k]) for k in SETTINGS if st[k] != SETTINGS[k]).replace(" ", "")
     tag = tag.replace("(", "").replace(")", "")
     drag, wall, sig = {}, {}, {}
-    for name, motion, w in (("fixed", "holdAll yes;", 0.0),
-                            ("moving", "prescribedMotion { U (0 0 %r); omega (0 0 0); }" % W, W)):
-        case = ic.sphere_case("galileanGiven-%g-%d-dt%g%s-%s" % (W, res, dtFactor,
-                                                                 "-" + tag if tag else "", name),
+    for run, motion, w in (("fixed", "holdAll yes;", 0.0),
+                           ("moving", "prescribedMotion { U (0 0 %r); omega (0 0 0); }" % W, W)):
+        forcing = dict(st, **(moving or {})) if run == "moving" else st
+        case = ic.sphere_case("%s-%g-%d-dt%g%s-%s" % (name, W, res, dtFactor,
+                                                      "-" + tag if tag else "", run),
                               (N, N, N), (L, L, L),
                               [(L / 2, L / 2, L / 2, 1.0)], nu, Ub, steps * dt, dt,
-                              ibm=ic.ibm_dict(kernel=st["kernel"], nPasses=st["nPasses"],
-                                              retraction=st["retraction"]),
+                              ibm=ic.ibm_dict(kernel=forcing["kernel"],
+                                              nPasses=forcing["nPasses"],
+                                              retraction=forcing["retraction"]),
                               motion=motion, operators=st["operators"],
                               writeInterval=steps * dt, U0="uniform (%r 0 %r)" % (Ub, w))
         if st["operators"] == "cartesian" and cartesian[st["convection"]]:
@@ -175,12 +181,12 @@ def given(W, res, T, dtFactor=1.0, **settings):
                 "default linear;", "default linear; flux(U) %s;" % st["flux interpolation"]))
         start = time.time()
         fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
-        wall[name] = time.time() - start
+        wall[run] = time.time() - start
         g = [float(l.split()[1]) for l in open(os.path.join(
             case, "postProcessing", "drivingForce", "0", "drivingForce.dat")) if l[0] != "#"]
         tail = g[-len(g) // 4:]
-        drag[name] = sum(tail) / len(tail) * L ** 3
-        sig[name] = signatures(case, N, L, Ub)
+        drag[run] = sum(tail) / len(tail) * L ** 3
+        sig[run] = signatures(case, N, L, Ub)
     row = {"given motion": True, "U_x [u_g]": W, "D/dx": res, "virtual mass": None,
            "inner fluid": "integral", "inner-fluid volume": "-"}
     row.update(st)
