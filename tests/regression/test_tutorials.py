@@ -6,13 +6,13 @@ key numbers (flow rate, driving pressure gradient, particle count, bed
 height, particle flux, forcing residual, settle time, as each has them)
 against tests/regression/references.json at the tolerances of
 tutorials.TOLERANCES; LC1 rerun after its last write is removed restarts
-only the coupled stage and ends where the uninterrupted run did; its Allclean
-leaves the tutorial's own files.  The references are rewritten only by
-tests/regression/update, never here.  Fails when a tutorial's Allrun
-fails, a number is missing or off, or a paper case writes no plots."""
+only the coupled stage and ends where the uninterrupted run did (within
+tutorials.RESTART_TOL); its Allclean leaves the tutorial's own files (the
+whole tree).  The references are rewritten only by tests/regression/update,
+never here.  Fails when a tutorial's Allrun fails, a number is missing or
+off, or a paper case writes no plots."""
 import json
 import os
-import subprocess
 import sys
 
 import tutorials as tu  # noqa: E402
@@ -43,13 +43,13 @@ def main():
                    % stages)
         check.that(0 < rerun < 0.75 * first, "LC1 rerun: %d steps from the write before the "
                    "last (the whole stage: %d)" % (rerun, first))
-        check.that(dU is not None and dU <= 1e-10,
+        # not bit-exact: 5.3e-14 relative, the same in every run (RESTART_TOL)
+        check.that(dU is not None and dU <= tu.RESTART_TOL,
                    "LC1 restarted from the write before the last: U at the last write as in "
-                   "the uninterrupted run (%s relative)" % ("%.2e" % dU if dU is not None else "-"))
-        case = os.path.join(tu.WORK, "LC1")
-        subprocess.run(["./Allclean"], cwd=case)
-        left = sorted(os.listdir(case))
-        check.that(left == tu.tracked("LC1"), "LC1: Allclean leaves the tutorial's files %s" % left)
+                   "the uninterrupted run (%s relative, bound %g)"
+                   % ("%.2e" % dU if dU is not None else "-", tu.RESTART_TOL))
+        fc.allclean_restores(check, os.path.join(tu.WORK, "LC1"), tu.tracked("LC1"),
+                             "LC1: Allclean leaves the tutorial's files")
     check.done()
 
 

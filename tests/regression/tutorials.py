@@ -39,6 +39,10 @@ TOLERANCES = {
     "settle time": (0.05, "the time the settle criterion stops at: chaotic like the bed"),
 }
 FLUX_FLOOR = 1e-6   # fluxes below this (in D u_b) are compared as zero
+# LC1 restarted from the write before the last against the uninterrupted
+# run, U relative to its largest value: 5.3e-14 in every run (serial, 17
+# digits written, adjustable time step with times of 8 digits), not 0
+RESTART_TOL = 1e-12
 
 
 def copy(name, group):

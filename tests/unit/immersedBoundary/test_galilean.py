@@ -9,8 +9,9 @@ sphere crosses the box eight times).  The drags, from the markers' forces, agree
 1% (the issue's bound; the full runs at D/dx 8.9 and 13.4 give 0.05% and
 0.14%); each equals the driving pressure gradient times the box volume
 (averaged over the last fifth of the run for the moving sphere, whose drag
-ripples as it crosses the cells) within 1%, and the fixed sphere's exactly
-(1e-8: steady)."""
+ripples as it crosses the cells) within 1%, and the fixed sphere's to
+round-off (1e-12; measured 1.7e-15: the momentum balance of the flow-rate
+controlled step)."""
 import math
 import os
 
@@ -50,7 +51,7 @@ def main():
     ratio = Fm / max(abs(Ff), 1e-300)
     chk.that(abs(ratio - 1) < 0.01, "moving / fixed drag = %.5f (within 1%%)" % ratio)
     rel = abs(gf - Ff) / max(abs(Ff), 1e-300)
-    chk.that(rel < 1e-8, "fixed: drag = driving gradient x volume (%.2g)" % rel)
+    chk.that(rel < 1e-12, "fixed: drag = driving gradient x volume (%.2g, bound 1e-12)" % rel)
     rel = abs(gm - Fm) / max(abs(Fm), 1e-300)
     chk.that(rel < 0.01, "moving: drag = mean driving gradient x volume (%.2g)" % rel)
     chk.done()
