@@ -5,9 +5,10 @@
 boundary, one across the periodic seams in x and z, one a hundredth of D from
 the bottom wall, and two a tenth of D apart.  After 100 steps the velocity
 field and every sphere's hydrodynamic force agree with the serial run to
-1e-10 relative (of their largest values), split in x, y and z, with the
-spheres held fixed and with them moving across the processor and periodic
-boundaries (prescribedMotion)."""
+TOL_U and TOL_F relative (of their largest values; measured: 1.2e-14 and
+1.5e-12, the sums over the markers in another order), split in x, y and
+z, with the spheres held fixed and with them moving across the processor
+and periodic boundaries (prescribedMotion)."""
 
 from testlib import ibmcase as ic  # noqa: E402
 from testlib import foamcase as fc  # noqa: E402
@@ -18,6 +19,7 @@ L = tuple(x * h for x in n)
 D = 0.75
 SPHERES = [(2.0, 1.2, 1.0, D), (0.1, 1.5, 0.3, D), (3.0, D / 2 + 0.01, 1.0, D),
            (1.0, 2.0, 1.0, D), (1.0 + 1.1 * D, 2.0, 1.0, D)]
+TOL_U, TOL_F = 1e-12, 2e-11
 MOTIONS = {"fixed": "holdAll yes;",
            "moving": "prescribedMotion { U (0.5 0 0.3); omega (0 0 2); }"}
 
@@ -61,7 +63,7 @@ def main():
             du = max(abs(a - b) for u, v in zip(U, U0) for a, b in zip(u, v)) / um
             df = max(abs(a - b) for i in F0 for a, b in zip(F.get(i, (1e9,) * 3), F0[i])) / fm
             chk.that(t == t0 and len(U) == len(U0) and set(F) == set(F0)
-                     and du < 1e-10 and df < 1e-10,
+                     and du < TOL_U and df < TOL_F,
                      "%s, split %s: |dU|/max|U| = %.2g, |dF|/max|F| = %.2g"
                      % (motion, split, du, df))
     chk.done()
