@@ -7,7 +7,8 @@ boundary of the x split, one across the periodic seams in x and z, one a
 hundredth of D above the bottom wall (it lands), two a tenth of D apart (they
 collide).  After 100 coupled steps the velocity field, and every sphere's
 position, velocity, spin and hydrodynamic force, agree with the serial run
-to 1e-10 relative (of their largest values), split in x, y and z, and in
+to TOL relative (of their largest values; measured: up to 4.1e-13, the
+hydrodynamic force on the y split), split in x, y and z, and in
 four along x (boxes 1.33 D wide: each processor exchanges with its two
 neighbours only, not with the one across); no sphere is lost and sphere 0
 has crossed the processor boundary."""
@@ -19,6 +20,7 @@ from unit.immersedBoundary.test_parallel import n, L, D, SPHERES as HELD  # noqa
 # Those of test_parallel, sphere 0 just before the processor boundary of the
 # x split (x = 2), which it crosses
 SPHERES = [(1.95,) + HELD[0][1:]] + HELD[1:]
+TOL = 1e-11
 
 
 def run(split):
@@ -54,10 +56,10 @@ def main():
             d = max(abs(a - b) for i in S0 for a, b in zip(S.get(i, ((1e9,) * 3,) * 4)[k],
                                                           S0[i][k])) / m
             worst.append("%s %.2g" % (what, d))
-            ok = d < 1e-10
+            ok = d < TOL
             chk.that(t == t0 and set(S) == set(S0) and ok,
                      "split %s: |d%s|/max = %.2g" % (split, what, d))
-        chk.that(t == t0 and len(U) == len(U0) and du < 1e-10,
+        chk.that(t == t0 and len(U) == len(U0) and du < TOL,
                  "split %s: |dU|/max|U| = %.2g" % (split, du))
     chk.done()
 
