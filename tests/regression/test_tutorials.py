@@ -13,13 +13,13 @@ bed height and its change, the particles against caseParameters, Theta and
 u_tau against the driving gradient's momentum balance) within the bounds of
 tutorials.PHYSICS and PHYSICS_MARGINS.  LC1 rerun after its last write is
 removed restarts only the coupled stage and ends where the uninterrupted run
-did; its Allclean leaves the tutorial's own files.  The references are
+did (within tutorials.RESTART_TOL); its Allclean leaves the tutorial's own
+files (the whole tree).  The references are
 rewritten only by tests/regression/update, never here.  Fails when a
 tutorial's Allrun fails, a number is missing or off, a physics figure is
 outside its bounds, or a paper case writes no plots."""
 import json
 import os
-import subprocess
 import sys
 
 import tutorials as tu  # noqa: E402
@@ -56,13 +56,13 @@ def main():
                    % stages)
         check.that(0 < rerun < 0.75 * first, "LC1 rerun: %d steps from the write before the "
                    "last (the whole stage: %d)" % (rerun, first))
-        check.that(dU is not None and dU <= 1e-10,
+        # not bit-exact: 5.3e-14 relative, the same in every run (RESTART_TOL)
+        check.that(dU is not None and dU <= tu.RESTART_TOL,
                    "LC1 restarted from the write before the last: U at the last write as in "
-                   "the uninterrupted run (%s relative)" % ("%.2e" % dU if dU is not None else "-"))
-        case = os.path.join(tu.WORK, "LC1")
-        subprocess.run(["./Allclean"], cwd=case)
-        left = sorted(os.listdir(case))
-        check.that(left == tu.tracked("LC1"), "LC1: Allclean leaves the tutorial's files %s" % left)
+                   "the uninterrupted run (%s relative, bound %g)"
+                   % ("%.2e" % dU if dU is not None else "-", tu.RESTART_TOL))
+        fc.allclean_restores(check, os.path.join(tu.WORK, "LC1"), tu.tracked("LC1"),
+                             "LC1: Allclean leaves the tutorial's files")
     check.done()
 
 

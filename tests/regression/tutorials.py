@@ -41,6 +41,10 @@ TOLERANCES = {
 }
 PHYSICS_KEY = "physics"   # the paper cases' physics checks among their numbers
 FLUX_FLOOR = 1e-6   # fluxes below this (in D u_b) are compared as zero
+# LC1 restarted from the write before the last against the uninterrupted
+# run, U relative to its largest value: 5.3e-14 in every run (serial, 17
+# digits written, adjustable time step with times of 8 digits), not 0
+RESTART_TOL = 1e-12
 
 # Physics checks of the paper cases' test modes: each figure within bounds
 # around its value of the committed code, set from that value and a margin
@@ -90,10 +94,11 @@ def copy(name, group):
 
 
 def tracked(name, group="ibmDemFoam"):
-    """The top-level names of the tutorial's tracked files."""
+    """The relative paths of the tutorial's tracked files, sorted (as
+    fc.case_tree gives them)."""
     r = subprocess.run(["git", "ls-files", "."], cwd=os.path.join(TUTORIALS, group, name),
                        stdout=subprocess.PIPE, text=True)
-    return sorted({f.split("/")[0] for f in r.stdout.split()})
+    return sorted(r.stdout.split())
 
 
 def set_entry(case, rel, keyword, value):
