@@ -14,7 +14,9 @@ import time
 from ibmDem.fields import l2_relative, latest_time, read_internal  # noqa: F401
 
 PROJECT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-WORK = os.path.join(PROJECT, "tests", "work")
+# tests/run gives each test a folder of its own (tests side by side never
+# share a case); run by hand, the cases go to tests/work
+WORK = os.path.abspath(os.environ.get("IBMDEM_TEST_WORK") or os.path.join(PROJECT, "tests", "work"))
 
 
 def project_path(path):
