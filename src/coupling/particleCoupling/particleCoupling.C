@@ -32,16 +32,21 @@ Foam::particleCoupling::particleCoupling
 :
     mesh_(mesh),
     ibm_(ibm),
-    volumeSamples_(4),
     virtualMass_(1),
     rigidInner_(false),
     h_(ibm.grid().spacing().x()),
+    inner_
+    (
+        ibm,
+        checkedInput::getOrDefault<label>
+        (
+            ibm.dict(), "volumeSamples", 4, 1, 16
+        )
+    ),
     wallTime_(0)
 {
     // Empty without the file (the forcing checked it): the defaults
     const IOdictionary& dict = ibm.dict();
-    volumeSamples_ =
-        checkedInput::getOrDefault<label>(dict, "volumeSamples", 4, 1, 16);
     virtualMass_ =
         checkedInput::getOrDefault<scalar>(dict, "virtualMass", 1, 0, 4);
     rigidInner_ =
@@ -123,7 +128,7 @@ void Foam::particleCoupling::attach(const demCloud& cloud)
     }
     else
     {
-        Info<< "sampled at " << volumeSamples_ << "^2 chords per cell,"
+        Info<< "sampled at " << inner_.volumeSamples() << "^2 chords per cell,"
             << " virtual mass " << virtualMass_ << nl << endl;
     }
 }
@@ -153,38 +158,11 @@ void Foam::particleCoupling::beginStage
     wallTime_ += clock.timeIncrement();
     ibm_.beginStage(cloud, dt);
     clock.timeIncrement();
-    if (!rigidInner_ && !innerFromLastStage(stage))
+    if (!rigidInner_)
     {
-        findInnerCells(0);
-        innerMoments(u, innerP0_, innerL0_);
+        inner_.beginStage(u, stage);
     }
-    innerEnd_.clear();
     wallTime_ += clock.timeIncrement();
-}
-
-
-bool Foam::particleCoupling::innerFromLastStage(const label stage)
-{
-    // Within a step the last stage's end, over the volume the sphere was
-    // predicted to take, is this stage's start: the stages' integrals then
-    // add up to the step's.  A body new here had none of that volume in
-    // this processor's cells (it lies within the kernels' reach of the
-    // last stage): zero, as the sum over the processors needs.  Each step
-    // starts afresh, as a restart does
-    if (stage == 0)
-    {
-        return false;
-    }
-    const DynamicList<immersedBoundary::body>& bodies = ibm_.bodies();
-    innerP0_.setSize(bodies.size());
-    innerL0_.setSize(bodies.size());
-    forAll(bodies, bi)
-    {
-        const auto iter = innerEnd_.cfind(bodies[bi].id);
-        innerP0_[bi] = iter.found() ? iter().first() : Zero;
-        innerL0_[bi] = iter.found() ? iter().second() : Zero;
-    }
-    return true;
 }
 
 
@@ -202,19 +180,7 @@ void Foam::particleCoupling::endStage
     const scalar dtk = 2*lowStorageRK3::alpha[stage]*dt;
     if (!rigidInner_)
     {
-        // d/dt of the integral over the moving volume: at the stage's end
-        // over the body advanced by U dt_k.  Over the cells of its start
-        // (a fixed volume) the surface's flux u (U.n) is lost: a sphere
-        // carried at 4 u_g by a stream then settled 50% too slowly
-        findInnerCells(dtk);
-        innerMoments(u, P, L);
-        forAll(P, bi)
-        {
-            innerEnd_.set(bodies[bi].id, Pair<vector>(P[bi], L[bi]));
-            P[bi] -= innerP0_[bi];
-            L[bi] -= innerL0_[bi];
-        }
-        sumShared(P, L);
+        inner_.change(u, dtk, P, L);
     }
     // The stage's impulse J = rhoF (-dt sum F dV + d(int u)) with the
     // virtual mass C: (M) Du = J + C Du_old + (W + contacts) with

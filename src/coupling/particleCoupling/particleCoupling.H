@@ -19,16 +19,9 @@ Description
     the rate of change of the fluid momentum inside each sphere,
         J = rhoF [-dt sum_l F_l dV_l + (int_V(k) u^k - int_V(k-1) u^(k-1)) dV]
     (and the same for the angular momentum about the centre), with the
-    integrals over the moving volume: V(k) is the sphere advanced by
-    u_c dt_k (over the start's cells at both ends the flux of the diffuse
-    surface's fluid through the moving volume is lost: a sphere carried at
-    4 u_g across a grid of D/dx 5 settled 50% slower); within a step a
-    stage starts from the last one's end.  Each covers the cells of the
-    sphere there, each weighted by its solid volume (the sphere's exact
-    chords along x through volumeSamples^2 rows per cell in y and z; at the
-    default 4 the fractions of a sphere of D = 8 h sum to its volume within
-    0.2%, at 8 within 0.02%).  Partial integrals of spheres shared by
-    processors are summed in the order of the processors.
+    integrals over the moving volume (innerFluidIntegral): V(k) is the
+    sphere advanced by u_c dt_k; within a step a stage starts from the
+    last one's end.
 
     The fluid the forcing drags along outside the sphere (its kernels
     reach ~1.2 h beyond the surface) acts like an added mass m_a that the
@@ -96,7 +89,6 @@ Usage
 
 SourceFiles
     particleCoupling.C
-    particleCouplingInner.C
     particleCouplingIO.C
 
 \*---------------------------------------------------------------------------*/
@@ -104,9 +96,7 @@ SourceFiles
 #ifndef particleCoupling_H
 #define particleCoupling_H
 
-#include "immersedBoundary.H"
-#include "Map.H"
-#include "Pair.H"
+#include "innerFluidIntegral.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -122,9 +112,6 @@ class particleCoupling
         //- The forcing of the spheres
         immersedBoundary& ibm_;
 
-        //- Rows per direction of a cell for the fluid inside free spheres
-        label volumeSamples_;
-
         //- Virtual mass of free spheres, in units of the fluid they
         //  displace (Schwarz, Kempe & Froehlich 2015)
         scalar virtualMass_;
@@ -136,49 +123,11 @@ class particleCoupling
         //- Grid spacing (cubic cells)
         scalar h_;
 
-        // Fluid inside the free spheres
-
-            //- Per body: its first inner cell (and one past the last)
-            labelList innerStart_;
-            //- The cells a body covers here, their solid volume and its
-            //  centroid relative to the body's centre
-            DynamicList<label> innerCell_;
-            DynamicField<scalar> innerVol_;
-            DynamicField<vector> innerR_;
-            //- Per body, its partial integrals of u and (x - x_c) x u over
-            //  its cells here at the stage's start
-            List<vector> innerP0_;
-            List<vector> innerL0_;
-            //- By body id: those integrals at the last stage's end (over
-            //  the volume advanced by U dt_k), the next stage's start
-            //  within a step
-            Map<Pair<vector>> innerEnd_;
+        //- The fluid inside the free spheres
+        innerFluidIntegral inner_;
 
         //- Wall time of the inner integrals and particle forces
         scalar wallTime_;
-
-
-    // Private Member Functions
-
-        //- The cells each body covers here, with solid volumes, the
-        //  bodies advanced by their velocity over the time 'advance'
-        void findInnerCells(const scalar advance);
-
-        //- Take the stage's start integrals from the last stage's end
-        //  (within a step); false at a step's start: compute them
-        bool innerFromLastStage(const label stage);
-
-        //- Each body's partial integrals of u and (x - x_c) x u here
-        void innerMoments
-        (
-            const vectorField& u,
-            List<vector>& P,
-            List<vector>& L
-        ) const;
-
-        //- Complete the shared bodies' P and L with the other processors'
-        //  partial sums (in the order of the processors)
-        void sumShared(List<vector>& P, List<vector>& L) const;
 
 
 public:

@@ -1,9 +1,28 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "particleCoupling.H"
+/*---------------------------------------------------------------------------*\
+    innerFluidIntegral: the cells of the spheres with their solid volumes,
+    the integrals over them and the sums of the shared spheres
+\*---------------------------------------------------------------------------*/
+
+#include "innerFluidIntegral.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::innerFluidIntegral::innerFluidIntegral
+(
+    const immersedBoundary& ibm,
+    const label volumeSamples
+)
+:
+    ibm_(ibm),
+    volumeSamples_(volumeSamples),
+    h_(ibm.grid().spacing().x())
+{}
+
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::particleCoupling::findInnerCells(const scalar advance)
+void Foam::innerFluidIntegral::findCells(const scalar advance)
 {
     const DynamicList<immersedBoundary::body>& bodies = ibm_.bodies();
     const labelList& cellOfBox = ibm_.cellOfBox();
@@ -16,10 +35,10 @@ void Foam::particleCoupling::findInnerCells(const scalar advance)
     // A row's chord of length l (in units of h) in a cell: volume l h hs^2
     const scalar rowVolume = h*hs*hs;
 
-    innerStart_.setSize(bodies.size() + 1);
-    innerCell_.clear();
-    innerVol_.clear();
-    innerR_.clear();
+    start_.setSize(bodies.size() + 1);
+    cell_.clear();
+    vol_.clear();
+    r_.clear();
 
     // Per cell of a grid line along x: the rows' chord lengths in it [h]
     // and their moments about the centre; whole rows as difference lists
@@ -31,7 +50,7 @@ void Foam::particleCoupling::findInnerCells(const scalar advance)
     forAll(bodies, bi)
     {
         const immersedBoundary::body& b = bodies[bi];
-        innerStart_[bi] = innerCell_.size();
+        start_[bi] = cell_.size();
         if (!b.free)
         {
             continue;
@@ -126,21 +145,21 @@ void Foam::particleCoupling::findInnerCells(const scalar advance)
                         moment[i - lo.x()]
                       + vector(rows*(i + 0.5 - sx)*h, yz.y(), yz.z())
                     );
-                    innerCell_.append
+                    cell_.append
                     (
                         cellOfBox[li*stride[0] + lj*stride[1] + lk*stride[2]]
                     );
-                    innerVol_.append(l*rowVolume);
-                    innerR_.append(m/l);
+                    vol_.append(l*rowVolume);
+                    r_.append(m/l);
                 }
             }
         }
     }
-    innerStart_.last() = innerCell_.size();
+    start_.last() = cell_.size();
 }
 
 
-void Foam::particleCoupling::innerMoments
+void Foam::innerFluidIntegral::moments
 (
     const vectorField& u,
     List<vector>& P,
@@ -153,11 +172,11 @@ void Foam::particleCoupling::innerMoments
     forAll(bodies, bi)
     {
         vector p(Zero), l(Zero);
-        for (label c = innerStart_[bi]; c < innerStart_[bi + 1]; ++c)
+        for (label c = start_[bi]; c < start_[bi + 1]; ++c)
         {
-            const vector& uc = u[innerCell_[c]];
-            p += innerVol_[c]*uc;
-            l += innerVol_[c]*(innerR_[c] ^ uc);
+            const vector& uc = u[cell_[c]];
+            p += vol_[c]*uc;
+            l += vol_[c]*(r_[c] ^ uc);
         }
         P[bi] = p;
         L[bi] = l;
@@ -165,7 +184,7 @@ void Foam::particleCoupling::innerMoments
 }
 
 
-void Foam::particleCoupling::sumShared(List<vector>& P, List<vector>& L) const
+void Foam::innerFluidIntegral::sumShared(List<vector>& P, List<vector>& L) const
 {
     if (!Pstream::parRun())
     {
@@ -249,6 +268,73 @@ void Foam::particleCoupling::sumShared(List<vector>& P, List<vector>& L) const
             }
         }
     }
+}
+
+
+bool Foam::innerFluidIntegral::fromLastStage(const label stage)
+{
+    // Within a step the last stage's end, over the volume the sphere was
+    // predicted to take, is this stage's start: the stages' integrals then
+    // add up to the step's.  A body new here had none of that volume in
+    // this processor's cells (it lies within the kernels' reach of the
+    // last stage): zero, as the sum over the processors needs.  Each step
+    // starts afresh, as a restart does
+    if (stage == 0)
+    {
+        return false;
+    }
+    const DynamicList<immersedBoundary::body>& bodies = ibm_.bodies();
+    P0_.setSize(bodies.size());
+    L0_.setSize(bodies.size());
+    forAll(bodies, bi)
+    {
+        const auto iter = end_.cfind(bodies[bi].id);
+        P0_[bi] = iter.found() ? iter().first() : Zero;
+        L0_[bi] = iter.found() ? iter().second() : Zero;
+    }
+    return true;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::innerFluidIntegral::beginStage
+(
+    const vectorField& u,
+    const label stage
+)
+{
+    if (!fromLastStage(stage))
+    {
+        findCells(0);
+        moments(u, P0_, L0_);
+    }
+    end_.clear();
+}
+
+
+void Foam::innerFluidIntegral::change
+(
+    const vectorField& u,
+    const scalar dtk,
+    List<vector>& P,
+    List<vector>& L
+)
+{
+    // d/dt of the integral over the moving volume: at the stage's end
+    // over the body advanced by U dt_k.  Over the cells of its start
+    // (a fixed volume) the surface's flux u (U.n) is lost: a sphere
+    // carried at 4 u_g by a stream then settled 50% too slowly
+    const DynamicList<immersedBoundary::body>& bodies = ibm_.bodies();
+    findCells(dtk);
+    moments(u, P, L);
+    forAll(P, bi)
+    {
+        end_.set(bodies[bi].id, Pair<vector>(P[bi], L[bi]));
+        P[bi] -= P0_[bi];
+        L[bi] -= L0_[bi];
+    }
+    sumShared(P, L);
 }
 
 
