@@ -18,7 +18,7 @@ Description
     evaluate() hands the substep to the law (contactModel::evaluate), which
     runs the loop instantiated for its own class (contactLaw): the law
     inlines into it, and a law with a vector kernel (laneForce) takes the
-    pairs eight or four at a time (demContactsKernel.H, the same bits).  A
+    pairs eight or four at a time (demContactsKernel, the same bits).  A
     law not derived from contactLaw runs the loop through its virtual
     functions.  The substep that reports diagnostics (contact count,
     largest penetration, elastic energy, limited dashpots) uses the scalar
@@ -40,8 +40,6 @@ Usage
 SourceFiles
     demContacts.C
     demContactsTemplates.C
-    demContactsKernel.H
-    demContactsKernelBody.H
 
 \*---------------------------------------------------------------------------*/
 
