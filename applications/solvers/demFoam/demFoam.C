@@ -67,7 +67,7 @@ int main(int argc, char *argv[])
         runTime.printExecutionTime(Info);
     }
 
-    dem.writeTiming(Pout);
+    dem.diagnostics().writeTiming(Pout);
 
     Info<< "End\n" << endl;
 

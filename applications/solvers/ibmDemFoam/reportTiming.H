@@ -12,5 +12,5 @@ if (immersed)
 }
 if (particles.valid())
 {
-    particles->writeTiming(Info);
+    particles->diagnostics().writeTiming(Info);
 }

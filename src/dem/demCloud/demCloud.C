@@ -6,7 +6,6 @@
 #include "demCloud.H"
 #include "checkedInput.H"
 #include "initialParticles.H"
-#include <chrono>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -14,9 +13,6 @@ namespace Foam
 {
     defineTypeNameAndDebug(demCloud, 0);
 }
-
-const Foam::scalar Foam::demCloud::maxOverlapFraction_ = 0.5;
-
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -70,68 +66,28 @@ void Foam::demCloud::makeContactModel(const scalar dMax)
     verlet_.setWeight((rho/props_.rhoP())*props_.g(), props_.lanes());
     contacts_.setLaw(contact_->range(), props_.lanes());
     lists_.setup(dMax, contact_->range(), ghosts_.exchange());
-}
-
-
-Foam::FixedList<bool, 3> Foam::demCloud::periodicDirs(const cartesianGrid& grid)
-{
-    FixedList<bool, 3> p;
-    for (direction d = 0; d < 3; ++d)
-    {
-        p[d] = grid.periodic(d);
-    }
-    return p;
-}
-
-
-Foam::labelList Foam::demCloud::walls(const cartesianGrid& grid)
-{
-    DynamicList<label> walls;
-    for (direction d = 0; d < 3; ++d)
-    {
-        if (!grid.periodic(d))
-        {
-            walls.append(d);
-        }
-    }
-    return labelList(walls);
+    const neighbourExchange& exchange = ghosts_.exchange();
+    const label me = Pstream::myProcNo();
+    keys_.setup(lists_.cutoff(), exchange.boxLo(me), exchange.boxHi(me));
 }
 
 
 void Foam::demCloud::rebuild()
 {
     // Wrap into the domain (only here, so that images stay consistent)
-    vectorField& x = particles_.x();
-    forAll(x, i)
-    {
-        for (direction d = 0; d < 3; ++d)
-        {
-            if (periodic_[d])
-            {
-                const scalar L = hi_[d] - lo_[d];
-                if (x[i][d] >= hi_[d])
-                {
-                    x[i][d] -= L;
-                }
-                else if (x[i][d] < lo_[d])
-                {
-                    x[i][d] += L;
-                }
-            }
-        }
-    }
+    domain_.wrap(particles_.x());
     ghosts_.migrate(particles_, *contact_);
-    lists_.sort(particles_, ghosts_.kept());
+    keys_.sort(particles_, ghosts_.kept());
     // Particles arriving bring their external forces
     verlet_.setExternal(particles_);
     ghosts_.select(particles_, lists_.cutoff());
     ghosts_.update(particles_);
-    lists_.build(particles_, ghosts_, *contact_);
+    lists_.build(particles_, ghosts_, keys_, *contact_);
     // No contact sums yet
     contacts_.clear(particles_.size());
     ghosts_.keepUsed(lists_.ghostPairG());
     lists_.rebuilt(particles_);
-    ++nRebuilds_;
+    diagnostics_.rebuilt();
 }
 
 
@@ -195,21 +151,16 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     ),
     props_(dict_),
     holdAll_(props_.holdAll()),
-    lo_(grid_.origin()),
-    hi_(grid_.origin() + cmptMultiply(grid_.spacing(), vector(grid_.nCells()))),
-    periodic_(periodicDirs(grid_)),
-    wallDirs_(walls(grid_)),
+    domain_(grid_),
     particles_(),
     ghosts_(grid_),
-    lists_(lo_, hi_, periodic_, wallDirs_),
-    contacts_(lo_, hi_, wallDirs_),
+    keys_(domain_.lo(), domain_.hi()),
+    lists_(domain_.lo(), domain_.hi(), domain_.periodic(), domain_.wallDirs()),
+    contacts_(domain_.lo(), domain_.hi(), domain_.wallDirs()),
     verlet_(),
-    contactForcesRead_(false),
-    dt_(0),
-    nRebuilds_(0),
-    dMin_(0),
-    wallTime_(Zero),
-    particleSteps_(0)
+    check_(name_, dict_.name(), domain_, particles_, ghosts_, lists_),
+    diagnostics_(props_, particles_, contacts_),
+    contactForcesRead_(false)
 {
     particles_.density(props_.rhoP());
 
@@ -225,49 +176,24 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
       : dict_.name() + " initialParticles"
     );
     particles_.completeState();
-    checkCentres(source);
+    check_.centres(contact_->range(), source);
     const labelList fileId(particles_.id());
     particles_.setDerived(*contact_);
     prescribeMotion(0);
 
     rebuild();
-    checkPairs(source, fileId);
-    dMin_ = returnReduce
-    (
-        particles_.size() ? min(particles_.d()) : GREAT, minOp<scalar>()
-    );
+    check_.pairs(contact_->range(), source, fileId);
+    check_.setSmallestDiameter();
     if (!restart || !contactForcesRead_)
     {
         contactForces();
     }
 
-    label nFixed = 0;
-    for (const bool f : particles_.fixed())
-    {
-        nFixed += f;
-    }
-    Info<< "demCloud " << name_ << ": " << nParticles() << " particles ("
-        << returnReduce(nFixed, sumOp<label>()) << " fixed)"
-        << (restart ? " read from time " : " created at time ")
-        << mesh.time().timeName() << nl;
-    contact_->writeInfo(Info);
-    Info<< "    substeps per step: ";
-    if (props_.nSubSteps())
-    {
-        Info<< props_.nSubSteps();
-    }
-    else
-    {
-        Info<< "auto (" << nSubSteps(mesh.time().deltaTValue())
-            << " for deltaT " << mesh.time().deltaTValue() << ")";
-    }
-    Info<< (holdAll_ ? "; all particles held fixed" : "");
-    if (props_.prescribed())
-    {
-        Info<< "; mobile particles move with U " << props_.prescribedU()
-            << " and omega " << props_.prescribedOmega();
-    }
-    Info<< nl << endl;
+    diagnostics_.printStart
+    (
+        name_, restart, mesh.time(), *contact_,
+        nSubSteps(mesh.time().deltaTValue()), holdAll_
+    );
 }
 
 
@@ -281,27 +207,12 @@ void Foam::demCloud::requireReach(const scalar r)
 
 Foam::label Foam::demCloud::nSubSteps(const scalar deltaT) const
 {
-    if (props_.nSubSteps())
-    {
-        return props_.nSubSteps();
-    }
-    scalar mMin = GREAT;
-    forAll(particles_.d(), i)
-    {
-        mMin = min(mMin, mass(i));
-    }
-    reduce(mMin, minOp<scalar>());
-    if (mMin == GREAT)
-    {
-        return 1;
-    }
-    const scalar Tc =
-        min(contact_->duration(0.5*mMin), contact_->duration(mMin));
     return
-        max
+        props_.nSubSteps()
+      ? props_.nSubSteps()
+      : demIntegrator::nSubSteps
         (
-            label(1),
-            label(std::ceil(deltaT*props_.substepsPerContact()/Tc))
+            deltaT, props_.substepsPerContact(), particles_, *contact_
         );
 }
 
@@ -332,24 +243,17 @@ void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
     else if (!holdAll_)
     {
         const scalar dt = deltaT/nSub;
-        dt_ = dt;
         verlet_.setExternal(particles_);
 
         // Velocity Verlet: half kick, drift; forces; half kick.  The
         // second half kick of a substep and the first of the next (the
         // same forces) are one pass with the force sums and the drift.
-        typedef std::chrono::steady_clock clock;
-        auto seconds = [](const clock::time_point& a, const clock::time_point& b)
-        {
-            return std::chrono::duration<scalar>(b - a).count();
-        };
-        clock::time_point t0 = clock::now();
+        typedef demDiagnostics::part part;
+        diagnostics_.startClock();
         sumForces(dt, demIntegrator::stage::kickDrift);
-        clock::time_point t1 = clock::now();
-        wallTime_[1] += seconds(t0, t1);
+        diagnostics_.lap(part::integration);
         for (label s = 0; s < nSub; ++s)
         {
-            t0 = t1;
             // The ghost messages travel during the list check's reduction
             ghosts_.send(particles_);
             const bool valid = lists_.valid(particles_, verlet_.maxSpeed());
@@ -358,10 +262,9 @@ void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
             {
                 rebuild();
             }
-            t1 = clock::now();
-            wallTime_[valid ? 2 : 3] += seconds(t0, t1);
+            diagnostics_.lap(valid ? part::listCheck : part::rebuilds);
             pairForces(dt, s + 1 == nSub);
-            clock::time_point t2 = clock::now();
+            diagnostics_.lap(part::contacts);
             sumForces
             (
                 dt,
@@ -369,12 +272,9 @@ void Foam::demCloud::evolve(const scalar deltaT, const label nSub)
               ? demIntegrator::stage::kickKickDrift
               : demIntegrator::stage::kick
             );
-            t0 = t1;
-            t1 = clock::now();
-            wallTime_[0] += seconds(t0, t2);
-            wallTime_[1] += seconds(t2, t1);
+            diagnostics_.lap(part::integration);
         }
-        particleSteps_ += scalar(nSub)*size();
+        diagnostics_.substepped(nSub);
     }
     report(holdAll_ ? 0 : nSub);
 }
@@ -386,18 +286,10 @@ void Foam::demCloud::prescribeMotion(const scalar deltaT)
     {
         return;
     }
-    demParticles& p = particles_;
-    forAll(p.x(), i)
-    {
-        if (!p.fixed()[i])
-        {
-            p.U()[i] = props_.prescribedU();
-            p.omega()[i] = props_.prescribedOmega();
-            p.cs()[i].Up = p.U()[i];
-            p.cs()[i].omegaP = p.omega()[i];
-            p.x()[i] += deltaT*p.U()[i];
-        }
-    }
+    demIntegrator::prescribe
+    (
+        particles_, props_.prescribedU(), props_.prescribedOmega(), deltaT
+    );
     if (deltaT > 0)
     {
         lists_.moved(deltaT*mag(props_.prescribedU()));
@@ -406,12 +298,6 @@ void Foam::demCloud::prescribeMotion(const scalar deltaT)
             rebuild();
         }
     }
-}
-
-
-void Foam::demCloud::refresh()
-{
-    rebuild();
 }
 
 

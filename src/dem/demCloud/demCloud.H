@@ -18,52 +18,38 @@ Description
     derived so that the shortest contact (two of the smallest particles)
     spans at least substepsPerContact substeps.
 
-    The dashpots are integrated explicitly, which is stable while a
-    particle's summed damping rate times the substep stays below one.  In a
-    dense bed with c_t = c_n and ~10 substeps per contact it does not: a
-    pair's normal and tangential dashpots are then scaled by
-    0.9/(dt (rate_i + rate_j)), with rate_i the sum over particle i's
-    contacts at the previous substep of c_n/m_i (normal) or 3.5 c_t/m_i
-    (tangential, rotation included).  Resolved contacts (a binary
-    collision at >= 10 substeps) are not affected (src/dem/README.md).
+    The dashpots are integrated explicitly; where a dense bed would make
+    that unstable, a pair's dashpots are limited (demContacts,
+    src/dem/README.md).
 
     The cloud is a facade over parts with one job each:
     - demProperties: the keywords of the dictionary;
+    - demDomain: the box, its periodic directions and its walls;
     - demParticles: the owned particles (structure of arrays) and their
       state in <time>/lagrangian/<cloudName>/;
     - demGhosts: migration to the processors owning the centres, and the
       ghost copies (other processors' particles, periodic images) over
       neighbourExchange, refreshed every substep;
-    - demNeighbourLists: the key grid and the spatial sort, the neighbour
-      lists (skin a tenth of the largest diameter, rebuilt whenever a
-      particle has moved half the skin and before the state is written),
-      the candidate pairs of each substep and the wall candidates;
+    - demKeyGrid: the key grid and the spatial sort;
+    - demNeighbourLists: the neighbour lists (skin a tenth of the largest
+      diameter, rebuilt whenever a particle has moved half the skin and
+      before the state is written), the candidate pairs of each substep
+      and the wall candidates;
     - demContacts: the contact loop over the candidates and the walls,
       instantiated for the law (contactLaw), with the law's vector kernel
       where it has one;
-    - demIntegrator: the sums, kicks and drift of velocity Verlet.
-    Owned pairs are evaluated once (-F on the partner), in the order of the
-    pairs' keys, so that the force on a particle sums its contacts in the
-    order of the partners' keys (cell of a global grid at the last
-    rebuild, id, periodic image): serial and parallel runs agree to the
-    last bit, and a restart continues exactly.
-
-    Where the state enters (read or created) it is checked: every centre
-    finite and between the walls, and no mobile sphere overlapping a wall
-    or another sphere (the pairs of the neighbour lists) by more than the
-    force range Delta_c; otherwise a FatalError names the particles and
-    the state's source.  After every evolve a non-finite position,
-    velocity or spin, or a contact overlapping by more than half the
-    smallest diameter, stops the run before anything is written.
+    - demIntegrator: the sums, kicks and drift of velocity Verlet;
+    - demStateCheck: the checks of the state where it enters (read or
+      created) and after every evolve, each a FatalError naming the
+      particles;
+    - demDiagnostics: the global sums, the summary of each step and the
+      timing.
+    Every sum over contacts runs in the order of the keys (demKeyGrid,
+    demContacts): serial and parallel runs agree to the last bit.
 
     The state is read from and written to <time>/lagrangian/<cloudName>/
-    as an OpenFOAM cloud (positions and coordinates for ParaView and
-    foamToVTK) with the fields centre (exact centres; a restart reads
-    these), d, U, omega, fixed (0/1), id, Uold and omegaOld (at the start of
-    the last evolve), and contactForce, contactTorque,
-    normalDampingRate and tangentialDampingRate (the substep's carry-over),
-    so that a restart continues exactly.  Without a state at the start
-    time the particles come from initialParticles (see
+    (demParticles), so that a restart continues exactly.  Without a state
+    at the start time the particles come from initialParticles (see
     initialParticles.H).
 
 Usage
@@ -122,6 +108,7 @@ Usage
     dem.evolve(runTime.deltaTValue());
     runTime.write();
     dem.write();                    // at write times
+    dem.diagnostics().writeTiming(Info);
     \endverbatim
 
 SourceFiles
@@ -141,9 +128,13 @@ SourceFiles
 #include "demProperties.H"
 #include "demParticles.H"
 #include "demGhosts.H"
+#include "demDomain.H"
+#include "demKeyGrid.H"
 #include "demNeighbourLists.H"
 #include "demContacts.H"
 #include "demIntegrator.H"
+#include "demStateCheck.H"
+#include "demDiagnostics.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -155,10 +146,6 @@ class demCloud
 public:
 
     typedef dem::contactState contactState;
-    typedef dem::contactEnd contactEnd;
-    typedef dem::sortKey sortKey;
-    typedef dem::pairData pairData;
-    typedef dem::contactJob contactJob;
 
 
 private:
@@ -178,52 +165,26 @@ private:
         //- Is every particle held fixed?
         bool holdAll_;
 
-        // Geometry
-
-            point lo_;
-            point hi_;
-            FixedList<bool, 3> periodic_;
-
-            //- The non-periodic directions (walls at lo and hi)
-            labelList wallDirs_;
-
         // The parts
 
+            const demDomain domain_;
             demParticles particles_;
             demGhosts ghosts_;
+            demKeyGrid keys_;
             demNeighbourLists lists_;
             demContacts contacts_;
             demIntegrator verlet_;
+            demStateCheck check_;
+            demDiagnostics diagnostics_;
 
         autoPtr<contactModel> contact_;
 
         //- Were the contact forces part of the state read?
         bool contactForcesRead_;
 
-        //- The substep of the current evolve() (0 before any)
-        scalar dt_;
-
-        //- Rebuilds so far (diagnostics)
-        label nRebuilds_;
-
-        //- The smallest diameter of the state, and the fraction of it a
-        //  contact may overlap before the run stops as gone wrong
-        scalar dMin_;
-        static const scalar maxOverlapFraction_;
-
-        // Timing of evolve() on this processor [s]: contacts, sums/kicks/
-        // drift, ghost refresh and list check, rebuilds; and the
-        // particle-substeps done
-
-            FixedList<scalar, 4> wallTime_;
-            scalar particleSteps_;
 
 
     // Private Member Functions
-
-        //- The periodic directions and the walls of the grid
-        static FixedList<bool, 3> periodicDirs(const cartesianGrid& grid);
-        static labelList walls(const cartesianGrid& grid);
 
         //- Set the prescribed velocities; with a step, also move the
         //  particles by it (and rebuild the lists when needed)
@@ -253,28 +214,8 @@ private:
         //  motion (dt = 0)
         void contactForces();
 
-        //- Print the state summary line
+        //- Check the state (demStateCheck) and print the summary line
         void report(const label nSub) const;
-
-        // Checks (demCloudCheck.C): a FatalError naming what is wrong,
-        // collective
-
-            //- Centres finite and within the walls, walls overlapped by at
-            //  most Delta_c (before the rebuild); source names the state
-            void checkCentres(const string& source) const;
-
-            //- No pair overlapping by more than Delta_c (after the
-            //  rebuild); fileId: the ids in the order read
-            void checkPairs(const string& source, const labelList& fileId) const;
-
-            //- After an evolve, from the reduced sums: finite energies,
-            //  the deepest contact within maxOverlapFraction_ dMin_
-            void checkEvolved
-            (
-                const scalar kinetic,
-                const scalar potential,
-                const scalar overlap
-            ) const;
 
 
 public:
@@ -302,7 +243,6 @@ public:
 
             inline const word& name() const;
             inline const dictionary& dict() const;
-            inline const contactModel& contact() const;
 
             //- Particle and fluid density [kg/m^3]
             inline scalar rhoP() const;
@@ -345,10 +285,6 @@ public:
             inline vectorField& externalTorque();
             inline const vectorField& externalTorque() const;
 
-            //- Short names of externalForce() and externalTorque()
-            inline vectorField& fExt();
-            inline vectorField& tExt();
-
             //- Velocity and spin of each owned particle at the start of the
             //  last evolve() (part of the state: a coupling's virtual mass
             //  uses the change over the last stage)
@@ -364,12 +300,6 @@ public:
 
             inline scalar mass(const label i) const;
             inline scalar inertia(const label i) const;
-
-            //- Gravity plus buoyancy on particle i [N]
-            inline vector weight(const label i) const;
-
-            //- Neighbour-list builds so far (construction included)
-            inline label nRebuilds() const;
 
             //- The processors near this one and the exchange with them
             inline const neighbourExchange& exchange() const;
@@ -395,46 +325,26 @@ public:
             //- Set all velocities to zero and recompute the contact forces
             void stop();
 
-            //- Rebuild now: wrap the positions into the domain, move the
-            //  particles to the processors owning their centres, choose the
-            //  ghosts, sort and build the neighbour lists.  evolve()
-            //  rebuilds only when a particle has moved half the skin, so
-            //  in between a centre may lie up to half the skin outside the
-            //  domain or its processor's box.
-            void refresh();
 
+        // Diagnostics
 
-        // Global diagnostics
-
-            label nParticles() const;
-            scalar kineticEnergy() const;
-
-            //- Gravitational potential energy -sum(weight . x) (meaningful
-            //  when gravity has no periodic component)
-            scalar potentialEnergy() const;
-            scalar elasticEnergy() const;
-
-            //- Largest penetration Delta_c - gap over all contacts
-            scalar maxOverlap() const;
-
-            //- Sum over mobile particles of net weight times diameter
-            scalar weightTimesDiameter() const;
+            //- The global sums (energies, contacts), the list builds and
+            //  the timing of evolve()
+            inline const demDiagnostics& diagnostics() const;
 
 
         // Output
 
             //- Write the state now into the current time directory.  The
             //  lists are rebuilt first (positions wrapped into the domain,
-            //  particles on the processors owning their centres), so that
-            //  the run continues exactly as a restart from this state does
+            //  particles on the processors owning their centres; evolve()
+            //  rebuilds only when a particle has moved half the skin), so
+            //  that the run continues exactly as a restart from this state
+            //  does
             void writeState();
 
             //- Write the state if this is a write time
             void write();
-
-            //- Print the wall time of evolve() so far by part, per
-            //  particle-substep (this processor)
-            void writeTiming(Ostream& os) const;
 };
 
 

@@ -1,6 +1,4 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "mathematicalConstants.H"
-
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 inline const Foam::word& Foam::demCloud::name() const
@@ -12,12 +10,6 @@ inline const Foam::word& Foam::demCloud::name() const
 inline const Foam::dictionary& Foam::demCloud::dict() const
 {
     return dict_;
-}
-
-
-inline const Foam::contactModel& Foam::demCloud::contact() const
-{
-    return *contact_;
 }
 
 
@@ -142,21 +134,9 @@ inline bool Foam::demCloud::prescribed() const
 }
 
 
-inline Foam::label Foam::demCloud::nRebuilds() const
+inline const Foam::demDiagnostics& Foam::demCloud::diagnostics() const
 {
-    return nRebuilds_;
-}
-
-
-inline Foam::vectorField& Foam::demCloud::fExt()
-{
-    return particles_.fExt();
-}
-
-
-inline Foam::vectorField& Foam::demCloud::tExt()
-{
-    return particles_.tExt();
+    return diagnostics_;
 }
 
 
@@ -169,13 +149,6 @@ inline Foam::scalar Foam::demCloud::mass(const label i) const
 inline Foam::scalar Foam::demCloud::inertia(const label i) const
 {
     return particles_.inertia(i);
-}
-
-
-inline Foam::vector Foam::demCloud::weight(const label i) const
-{
-    const scalar rho = props_.netDensity();
-    return (rho*constant::mathematical::pi/6*pow3(particles_.d()[i]))*props_.g();
 }
 
 

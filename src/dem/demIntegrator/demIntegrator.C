@@ -42,6 +42,51 @@ void Foam::demIntegrator::setExternal(const demParticles& p)
 }
 
 
+Foam::label Foam::demIntegrator::nSubSteps
+(
+    const scalar deltaT,
+    const scalar perContact,
+    const demParticles& p,
+    const contactModel& law
+)
+{
+    scalar mMin = GREAT;
+    forAll(p.d(), i)
+    {
+        mMin = min(mMin, p.mass(i));
+    }
+    reduce(mMin, minOp<scalar>());
+    if (mMin == GREAT)
+    {
+        return 1;
+    }
+    const scalar Tc = min(law.duration(0.5*mMin), law.duration(mMin));
+    return max(label(1), label(std::ceil(deltaT*perContact/Tc)));
+}
+
+
+void Foam::demIntegrator::prescribe
+(
+    demParticles& p,
+    const vector& U,
+    const vector& omega,
+    const scalar deltaT
+)
+{
+    forAll(p.x(), i)
+    {
+        if (!p.fixed()[i])
+        {
+            p.U()[i] = U;
+            p.omega()[i] = omega;
+            p.cs()[i].Up = p.U()[i];
+            p.cs()[i].omegaP = p.omega()[i];
+            p.x()[i] += deltaT*p.U()[i];
+        }
+    }
+}
+
+
 template<Foam::demIntegrator::stage What>
 void Foam::demIntegrator::sum
 (

@@ -14,7 +14,9 @@ Description
     largest speed, which bounds the displacements (demNeighbourLists).
 
     The external force and torque are added where any is not zero
-    (setExternal()).
+    (setExternal()).  nSubSteps() derives the substeps of a step from the
+    shortest contact; prescribe() moves the particles at given rates
+    instead (a prescribed motion).
 
 Usage
     \verbatim
@@ -38,6 +40,7 @@ SourceFiles
 
 #include "demParticles.H"
 #include "demContacts.H"
+#include "contactModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -115,6 +118,27 @@ public:
             demContacts& contacts,
             const scalar dt,
             const stage what
+        );
+
+        //- Substeps for a step of deltaT such that the shortest contact
+        //  (two of the lightest particles, or one and a wall) spans at
+        //  least perContact substeps (collective)
+        static label nSubSteps
+        (
+            const scalar deltaT,
+            const scalar perContact,
+            const demParticles& p,
+            const contactModel& law
+        );
+
+        //- Move and turn the mobile particles at the rates U and omega
+        //  over deltaT (a prescribed motion; their contact states too)
+        static void prescribe
+        (
+            demParticles& p,
+            const vector& U,
+            const vector& omega,
+            const scalar deltaT
         );
 
         //- The largest speed after the last drift (this processor)

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
-    demNeighbourLists: the key grid, the spatial sort, the lists, the
-    candidates and the check of the lists
+    demNeighbourLists: the lists, the candidates and the check of the lists
 \*---------------------------------------------------------------------------*/
 
 #include "demNeighbourLists.H"
@@ -27,10 +26,6 @@ Foam::demNeighbourLists::demNeighbourLists
     candidateMargin_(0),
     wallLo_(Zero),
     wallHi_(Zero),
-    keyCells_(Zero),
-    keyCellSize_(Zero),
-    keyLo_(Zero),
-    keyHi_(Zero),
     candidatesFound_(false),
     candidateMove_(0),
     moveBound_(0),
@@ -60,17 +55,6 @@ void Foam::demNeighbourLists::setup
         wallLo_[d] = periodic_[d] ? -GREAT : lo_[d] + reach + margin;
         wallHi_[d] = periodic_[d] ? GREAT : hi_[d] - reach - margin;
     }
-
-    // The key grid over the domain, and its cells over this processor's box
-    const label me = Pstream::myProcNo();
-    for (direction d = 0; d < 3; ++d)
-    {
-        const scalar L = hi_[d] - lo_[d];
-        keyCells_[d] = max(label(1), label(L/cutoff_));
-        keyCellSize_[d] = L/keyCells_[d];
-    }
-    keyLo_ = keyCell(exchange.boxLo(me));
-    keyHi_ = keyCell(exchange.boxHi(me));
 
     for (direction d = 0; d < 3; ++d)
     {
@@ -117,104 +101,11 @@ const Foam::UList<Foam::dem::contactJob>& Foam::demNeighbourLists::jobs
 }
 
 
-Foam::labelVector Foam::demNeighbourLists::keyCell(const point& p) const
-{
-    labelVector c;
-    for (direction d = 0; d < 3; ++d)
-    {
-        const scalar s = (p[d] - lo_[d])/keyCellSize_[d];
-        c[d] = label(std::floor(max(scalar(0), min(s, keyCells_[d] - 0.5))));
-    }
-    return c;
-}
-
-
-
-void Foam::demNeighbourLists::sort
-(
-    demParticles& particles,
-    const labelUList& kept
-)
-{
-    // Keys from the cells of the global key grid (the same in serial and
-    // in parallel: every sum then has the same order), and the owned
-    // particles in key order: by cell (lexicographic, so that a particle's
-    // partners come in a few streams through memory, which the hardware
-    // prefetches; a Z-order was slower), then by id.  All owned centres
-    // lie in this processor's box now, so their cells in [keyLo_, keyHi_].
-    // Only the particles kept: the others have left.
-    const labelVector n(keyHi_ - keyLo_ + labelVector::one);
-    const label nCells = n.x()*n.y()*n.z();
-    labelList& start = keyCellStart_;
-    start.setSize(nCells + 1);
-    start = 0;
-    List<sortKey>& key = particles.key();
-    key.setSize(particles.size());
-    DynamicList<label>& cell = pairScratch_;
-    cell.setSize(particles.size());
-    for (const label i : kept)
-    {
-        const labelVector c(keyCell(particles.x()[i]));
-        const labelVector l(c - keyLo_);
-        cell[i] = l.x() + n.x()*(l.y() + n.y()*l.z());
-        const sortKey global =
-            c.x()
-          + sortKey(keyCells_.x())*(c.y() + sortKey(keyCells_.y())*c.z());
-        key[i] = (global << 32) | (sortKey(27)*sortKey(particles.id()[i]) + 13);
-        ++start[cell[i] + 1];
-    }
-    for (label c = 0; c < nCells; ++c)
-    {
-        start[c + 1] += start[c];
-    }
-
-
-    // Counting sort by cell, then insertion by key within each cell (a
-    // cell holds a few particles)
-    labelList& order = order_;
-    order.setSize(kept.size());
-    for (const label i : kept)
-    {
-        order[start[cell[i]]++] = i;
-    }
-    for (label c = nCells; c > 0; --c)
-    {
-        start[c] = start[c - 1];
-    }
-    start[0] = 0;
-    for (label c = 0; c < nCells; ++c)
-    {
-        for (label k = start[c] + 1; k < start[c + 1]; ++k)
-        {
-            const label i = order[k];
-            label m = k;
-            while (m > start[c] && key[order[m - 1]] > key[i])
-            {
-                order[m] = order[m - 1];
-                --m;
-            }
-            order[m] = i;
-        }
-    }
-
-
-    bool same = order.size() == particles.size();
-    forAll(order, k)
-    {
-        same = same && order[k] == k;
-    }
-    if (!same)
-    {
-        particles.subset(order);
-    }
-}
-
-
-
 void Foam::demNeighbourLists::build
 (
     const demParticles& particles,
     const demGhosts& ghosts,
+    const demKeyGrid& keys,
     const contactModel& law
 )
 {
@@ -229,11 +120,11 @@ void Foam::demNeighbourLists::build
     const scalarField& gRadius = ghosts.radius();
 
     // The owned particles are stored by cell of the key grid (cells no
-    // smaller than the reach), x fastest (sortSpatially): the particles of
-    // a row of three cells are one range of indices.  The rows of the
+    // smaller than the reach), x fastest (demKeyGrid::sort): the particles
+    // of a row of three cells are one range of indices.  The rows of the
     // cells (cx - 1 .. cx + 1, cy, cz) in the local key range, clipped
-    const labelVector n(keyHi_ - keyLo_ + labelVector::one);
-    const labelList& start = keyCellStart_;
+    const labelVector n(keys.nLocal());
+    const labelList& start = keys.cellStart();
     auto row = [&]
     (
         const labelVector& c,
@@ -253,15 +144,6 @@ void Foam::demNeighbourLists::build
             q1 = start[first + min(c.x() + 1, n.x() - 1) + 1];
         }
     };
-    auto localCell = [&](const point& p)
-    {
-        labelVector c(keyCell(p) - keyLo_);
-        for (direction d = 0; d < 3; ++d)
-        {
-            c[d] = max(label(0), min(c[d], n[d] - 1));
-        }
-        return c;
-    };
 
     // Owned pairs once, from the end in the smaller cell (or first in a
     // cell): the rest of its own cell and the next, the row above, the
@@ -276,7 +158,7 @@ void Foam::demNeighbourLists::build
         const point& xi = x[i];
         const scalar ri = radius[i];
         const bool fi = fixed[i];
-        const labelVector c(localCell(xi));
+        const labelVector c(keys.localCell(xi));
         auto scan = [&](const label q0, const label q1)
         {
             for (label q = q0; q < q1; ++q)
@@ -316,7 +198,7 @@ void Foam::demNeighbourLists::build
     {
         const point& xg = gX[g];
         const scalar rg = gRadius[g];
-        const labelVector c(localCell(xg));
+        const labelVector c(keys.localCell(xg));
         for (label dz = -1; dz <= 1; ++dz)
         {
             for (label dy = -1; dy <= 1; ++dy)
@@ -449,47 +331,6 @@ void Foam::demNeighbourLists::build
     }
 
 
-}
-
-
-
-Foam::scalar Foam::demNeighbourLists::deepestOverlap
-(
-    const demParticles& particles,
-    const demGhosts& ghosts,
-    label& i,
-    label& j,
-    label& g
-) const
-{
-    const vectorField& x = particles.x();
-    const scalarField& r = particles.radius();
-    scalar deepest = -GREAT;
-    i = j = g = -1;
-    forAll(pairI_, p)
-    {
-        const label a = pairI_[p], b = pairJ_[p];
-        const scalar o = r[a] + r[b] - mag(x[b] - x[a]);
-        if (o > deepest)
-        {
-            deepest = o;
-            i = a;
-            j = b;
-        }
-    }
-    forAll(ghostPairI_, p)
-    {
-        const label a = ghostPairI_[p], b = ghostPairG_[p];
-        const scalar o = r[a] + ghosts.radius()[b] - mag(ghosts.x()[b] - x[a]);
-        if (o > deepest)
-        {
-            deepest = o;
-            i = a;
-            j = -1;
-            g = b;
-        }
-    }
-    return deepest;
 }
 
 

@@ -6,14 +6,13 @@ Class
 Description
     The neighbour lists of a demCloud and the order of its contact sums.
 
-    The key grid covers the domain with cells no smaller than the cutoff
-    (largest diameter + Delta_c + skin, skin = a tenth of the largest
-    diameter).  sort() gives each owned particle its key (its cell, then
-    its id, then the periodic image) and stores the particles by cell, x
-    fastest, then by id: the particles of a row of three cells are one
-    range of indices.  build() finds the pairs closer than Delta_c + skin:
-    each owned pair once, from the particle in the smaller cell, in key
-    order as found; ghost pairs from the ghost's side, then sorted by key.
+    The cutoff (the reach of the ghosts and the smallest cell of the key
+    grid) is the largest diameter + Delta_c + skin, skin = a tenth of the
+    largest diameter.  build() finds the pairs closer than Delta_c + skin
+    in the cells of the key grid (demKeyGrid, the particles sorted by
+    cell): each owned pair once, from the particle in the smaller cell, in
+    key order as found; ghost pairs from the ghost's side, then sorted by
+    key.
 
     The lists stay valid while no particle has moved half the skin since
     the build (valid(): the sum over the substeps of dt times the largest
@@ -28,9 +27,10 @@ Description
 Usage
     \verbatim
     demNeighbourLists lists(lo, hi, periodic, wallDirs);
-    lists.setup(dMax, law.range(), exchange);   // skin, cutoff, key grid
-    lists.sort(particles, kept);                // keys, storage order
-    lists.build(particles, ghosts, law);
+    lists.setup(dMax, law.range(), exchange);   // skin, cutoff, wall reach
+    keys.setup(lists.cutoff(), boxLo, boxHi);   // demKeyGrid
+    keys.sort(particles, kept);                 // keys, storage order
+    lists.build(particles, ghosts, keys, law);
     lists.rebuilt(particles);                   // positions at the build
     // every substep:
     if (!lists.valid(particles, maxSpeed)) { ... rebuild ... }
@@ -52,6 +52,7 @@ SourceFiles
 
 #include "demParticles.H"
 #include "demGhosts.H"
+#include "demKeyGrid.H"
 #include "DynamicField.H"
 #include "FixedList.H"
 
@@ -97,16 +98,6 @@ private:
         vector wallLo_;
         vector wallHi_;
 
-        //- The global grid of the sort keys: cells per direction and their
-        //  size; the range of its cells over this processor's box
-        labelVector keyCells_;
-        vector keyCellSize_;
-        labelVector keyLo_;
-        labelVector keyHi_;
-
-        //- Where each key cell's particles start (sort; build reads it)
-        labelList keyCellStart_;
-
         //- Pairs of owned particles (i < j in storage, which is key
         //  order), each once, in the order of their keys; pairCut_ their
         //  reach of contact r_i + r_j + Delta_c with a margin of round-off
@@ -144,8 +135,7 @@ private:
         //  in storage order
         DynamicList<label> wallCandidates_;
 
-        //- Scratch of the sort and the build (kept: no allocation)
-        DynamicList<label> pairScratch_;
+        //- Scratch of the build (kept: no allocation)
         labelList order_;
 
         //- Positions at the build
@@ -196,8 +186,8 @@ public:
 
     // Member Functions
 
-        //- Skin, cutoff (required of the exchange), wall reach and key
-        //  grid for the largest diameter dMax and the force range
+        //- Skin, cutoff (required of the exchange) and wall reach for the
+        //  largest diameter dMax and the force range
         void setup
         (
             const scalar dMax,
@@ -205,18 +195,13 @@ public:
             neighbourExchange& exchange
         );
 
-        //- The cell of the global key grid holding a point
-        labelVector keyCell(const point& p) const;
-
-        //- Set the keys; order the owned particles by key (by cell of the
-        //  key grid, then by id), keeping only those in kept
-        void sort(demParticles& particles, const labelUList& kept);
-
-        //- The lists of the owned particles and the ghosts
+        //- The lists of the owned particles (sorted by keys) and the
+        //  ghosts
         void build
         (
             const demParticles& particles,
             const demGhosts& ghosts,
+            const demKeyGrid& keys,
             const contactModel& law
         );
 
@@ -237,19 +222,6 @@ public:
             const demGhosts& ghosts,
             const scalar dt
         );
-
-        //- The deepest overlap r_i + r_j - |x_j - x_i| of the pairs of the
-        //  lists (at least one of them mobile) at the current positions:
-        //  its owned particle i and its partner, owned j >= 0 or ghost g
-        //  (j = -1); -GREAT without pairs
-        scalar deepestOverlap
-        (
-            const demParticles& particles,
-            const demGhosts& ghosts,
-            label& i,
-            label& j,
-            label& g
-        ) const;
 
         //- Add to the bound of the displacements since the build
         void moved(const scalar d)
@@ -273,6 +245,28 @@ public:
             scalar moveBound() const
             {
                 return moveBound_;
+            }
+
+            //- The pairs of owned particles (i < j, at least one mobile)
+            const DynamicList<label>& pairI() const
+            {
+                return pairI_;
+            }
+
+            const DynamicList<label>& pairJ() const
+            {
+                return pairJ_;
+            }
+
+            //- The pairs of an owned mobile particle and a ghost
+            const DynamicList<label>& ghostPairI() const
+            {
+                return ghostPairI_;
+            }
+
+            const DynamicList<label>& ghostPairG() const
+            {
+                return ghostPairG_;
             }
 
             //- The ghost of each ghost pair (demGhosts::keepUsed renumbers)

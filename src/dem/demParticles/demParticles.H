@@ -15,7 +15,13 @@ Description
     Reordering (subset) moves every array through kept scratch buffers, so
     that rebuilds do not allocate.  pack() and unpack() carry particles to
     another processor, read() and write() are the state in
-    <time>/lagrangian/<cloudName>/ (demParticlesIO.C), at full precision.
+    <time>/lagrangian/<cloudName>/ (demParticlesIO.C), at full precision:
+    an OpenFOAM cloud (positions and coordinates for ParaView and
+    foamToVTK) with the fields centre (exact centres; a restart reads
+    these), d, U, omega, fixed (0/1), id, Uold and omegaOld (at the start
+    of the last evolve), and contactForce, contactTorque,
+    normalDampingRate and tangentialDampingRate (the substep's
+    carry-over).
 
 Usage
     \verbatim

@@ -45,6 +45,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "vector.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -122,6 +123,13 @@ public:
         scalar netDensity() const
         {
             return buoyancy_ ? rhoP_ - rhoF_ : rhoP_;
+        }
+
+        //- The weight of a sphere of diameter d [N] (net of buoyancy with
+        //  buoyancy)
+        vector weight(const scalar d) const
+        {
+            return (netDensity()*constant::mathematical::pi/6*pow3(d))*g_;
         }
 
         //- Are all particles held (at the start)?

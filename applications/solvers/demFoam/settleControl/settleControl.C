@@ -88,8 +88,8 @@ bool Foam::settleControl::settled(const demCloud& dem)
     {
         return false;
     }
-    const scalar WD = dem.weightTimesDiameter();
-    const scalar r = WD > 0 ? dem.kineticEnergy()/WD : 0;
+    const scalar WD = dem.diagnostics().weightTimesDiameter();
+    const scalar r = WD > 0 ? dem.diagnostics().kineticEnergy()/WD : 0;
     armed_ = armed_ || r > ratio_;
     settled_ = armed_ && r < ratio_;
     return settled_;
@@ -113,8 +113,8 @@ void Foam::settleControl::write(demCloud& dem, Time& runTime) const
             runTime.setTime(bedTime_, 0);
             dem.writeState();
             writeProperties();
-            Info<< "settle: bed of " << dem.nParticles() << " particles, at"
-                << " rest, written to time " << runTime.timeName() << endl;
+            Info<< "settle: bed of " << dem.diagnostics().nParticles()
+                << " particles, at rest, written to time " << runTime.timeName() << endl;
             runTime.setTime(t, index);
         }
     }

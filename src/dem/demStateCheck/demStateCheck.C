@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
-    demCloud: the checks of the state where it enters (read or created) and
-    after every evolve (non-finite values, overlaps far beyond contact)
+    demStateCheck: the checks of a demCloud's state where it enters (read or
+    created) and after every evolve (non-finite values, overlaps far beyond
+    contact)
 \*---------------------------------------------------------------------------*/
 
-#include "demCloud.H"
+#include "demStateCheck.H"
 #include "runGuard.H"
 #include "OStringStream.H"
 
@@ -43,14 +44,99 @@ namespace
 }
 
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::scalar Foam::demStateCheck::maxOverlapFraction_ = 0.5;
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::demStateCheck::demStateCheck
+(
+    const word& cloudName,
+    const fileName& dictName,
+    const demDomain& domain,
+    const demParticles& particles,
+    const demGhosts& ghosts,
+    const demNeighbourLists& lists
+)
+:
+    cloudName_(cloudName),
+    dictName_(dictName),
+    domain_(domain),
+    particles_(particles),
+    ghosts_(ghosts),
+    lists_(lists),
+    dMin_(0)
+{}
+
+
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
-void Foam::demCloud::checkCentres(const string& source) const
+Foam::scalar Foam::demStateCheck::deepestOverlap
+(
+    label& i,
+    label& j,
+    label& g
+) const
+{
+    const vectorField& x = particles_.x();
+    const scalarField& r = particles_.radius();
+    const labelList& pairI = lists_.pairI();
+    const labelList& pairJ = lists_.pairJ();
+    const labelList& ghostPairI = lists_.ghostPairI();
+    const labelList& ghostPairG = lists_.ghostPairG();
+    scalar deepest = -GREAT;
+    i = j = g = -1;
+    forAll(pairI, p)
+    {
+        const label a = pairI[p], b = pairJ[p];
+        const scalar o = r[a] + r[b] - mag(x[b] - x[a]);
+        if (o > deepest)
+        {
+            deepest = o;
+            i = a;
+            j = b;
+        }
+    }
+    forAll(ghostPairI, p)
+    {
+        const label a = ghostPairI[p], b = ghostPairG[p];
+        const scalar o = r[a] + ghosts_.radius()[b] - mag(ghosts_.x()[b] - x[a]);
+        if (o > deepest)
+        {
+            deepest = o;
+            i = a;
+            j = -1;
+            g = b;
+        }
+    }
+    return deepest;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::demStateCheck::setSmallestDiameter()
+{
+    dMin_ = returnReduce
+    (
+        particles_.size() ? min(particles_.d()) : GREAT, minOp<scalar>()
+    );
+}
+
+
+void Foam::demStateCheck::centres
+(
+    const scalar range,
+    const string& source
+) const
 {
     // Before the rebuild: a centre that is not finite or lies outside the
     // walls would be taken to a cell by the migration
     const demParticles& p = particles_;
-    const scalar range = contact_->range();
+    const point& lo = domain_.lo();
+    const point& hi = domain_.hi();
     OStringStream found;
     label nBad = 0;
     forAll(p.x(), i)
@@ -72,29 +158,29 @@ void Foam::demCloud::checkCentres(const string& source) const
             const scalar r = 0.5*p.d()[i];
             for (direction d = 0; d < 3; ++d)
             {
-                const scalar L = hi_[d] - lo_[d];
-                if (periodic_[d])
+                const scalar L = hi[d] - lo[d];
+                if (domain_.periodic()[d])
                 {
                     // One period beyond: the rebuild wraps once
-                    if (x[d] < lo_[d] - L || x[d] >= hi_[d] + L)
+                    if (x[d] < lo[d] - L || x[d] >= hi[d] + L)
                     {
                         what<< " lies more than a period outside the domain"
-                            << " in " << axis(d) << " [" << lo_[d] << ", "
-                            << hi_[d] << ")";
+                            << " in " << axis(d) << " [" << lo[d] << ", "
+                            << hi[d] << ")";
                     }
                 }
-                else if (x[d] < lo_[d] || x[d] > hi_[d])
+                else if (x[d] < lo[d] || x[d] > hi[d])
                 {
                     what<< " lies outside the walls " << axis(d) << " = "
-                        << lo_[d] << " and " << hi_[d];
+                        << lo[d] << " and " << hi[d];
                 }
                 else if (!p.fixed()[i])
                 {
-                    const scalar o = r - min(x[d] - lo_[d], hi_[d] - x[d]);
+                    const scalar o = r - min(x[d] - lo[d], hi[d] - x[d]);
                     if (o > range)
                     {
                         what<< " overlaps the wall at " << axis(d) << " = "
-                            << (x[d] - lo_[d] < hi_[d] - x[d] ? lo_[d] : hi_[d])
+                            << (x[d] - lo[d] < hi[d] - x[d] ? lo[d] : hi[d])
                             << " by " << o << " (" << o/range
                             << " Delta_c, " << o/p.d()[i] << " D)";
                     }
@@ -113,7 +199,7 @@ void Foam::demCloud::checkCentres(const string& source) const
         found<< "    and " << nBad - maxListed << " more" << nl;
     }
     OStringStream head;
-    head<< "The particle state of cloud " << name_ << " (" << source.c_str()
+    head<< "The particle state of cloud " << cloudName_ << " (" << source.c_str()
         << ") is not one to start from:";
     OStringStream advice;
     advice<< "Every centre must lie within the domain (between the walls;"
@@ -125,13 +211,17 @@ void Foam::demCloud::checkCentres(const string& source) const
 }
 
 
-void Foam::demCloud::checkPairs(const string& source, const labelList& fileId) const
+void Foam::demStateCheck::pairs
+(
+    const scalar range,
+    const string& source,
+    const labelList& fileId
+) const
 {
     // After the rebuild, by the cloud's own lists (pairs within reach of
     // contact, at least one mobile): O(N), and ghost pairs in parallel
-    const scalar range = contact_->range();
     label i, j, g;
-    const scalar o = lists_.deepestOverlap(particles_, ghosts_, i, j, g);
+    const scalar o = deepestOverlap(i, j, g);
     const bool bad = o > range;
     OStringStream found;
     if (bad)
@@ -156,7 +246,7 @@ void Foam::demCloud::checkPairs(const string& source, const labelList& fileId) c
             << " D)" << nl;
     }
     OStringStream head;
-    head<< "The particle state of cloud " << name_ << " (" << source.c_str()
+    head<< "The particle state of cloud " << cloudName_ << " (" << source.c_str()
         << ") is not one to start from:";
     OStringStream advice;
     advice<< "No sphere may overlap another by more than the force range"
@@ -166,10 +256,17 @@ void Foam::demCloud::checkPairs(const string& source, const labelList& fileId) c
 }
 
 
-void Foam::demCloud::checkEvolved(const scalar kinetic, const scalar potential, const scalar overlap) const
+void Foam::demStateCheck::evolved
+(
+    const scalar range,
+    const word& timeName,
+    const scalar kinetic,
+    const scalar potential,
+    const scalar overlap
+) const
 {
     // The same verdict everywhere: the values are reduced ones
-    const scalar excess = overlap - contact_->range();
+    const scalar excess = overlap - range;
     if
     (
         std::isfinite(kinetic) && std::isfinite(potential)
@@ -179,6 +276,8 @@ void Foam::demCloud::checkEvolved(const scalar kinetic, const scalar potential, 
         return;
     }
     const demParticles& p = particles_;
+    const point& lo = domain_.lo();
+    const point& hi = domain_.hi();
     OStringStream found;
     label nBad = 0;
     forAll(p.x(), i)
@@ -197,39 +296,39 @@ void Foam::demCloud::checkEvolved(const scalar kinetic, const scalar potential, 
     if (!nBad)
     {
         label i, j, g;
-        const scalar o = lists_.deepestOverlap(particles_, ghosts_, i, j, g);
+        const scalar o = deepestOverlap(i, j, g);
         if (o > maxOverlapFraction_*dMin_)
         {
             found<< where().c_str() << "particle id " << p.id()[i] << " at " << p.x()[i]
                 << " and particle id "
                 << (j >= 0 ? p.id()[j] : label((ghosts_.key()[g] & 0xffffffff)/27))
                 << " at " << (j >= 0 ? p.x()[j] : ghosts_.x()[g])
-                << " overlap by " << o << " (" << o/contact_->range()
+                << " overlap by " << o << " (" << o/range
                 << " Delta_c)" << nl;
         }
         forAll(p.x(), k)
         {
-            for (const label d : wallDirs_)
+            for (const label d : domain_.wallDirs())
             {
                 const scalar ow =
-                    p.radius()[k] - min(p.x()[k][d] - lo_[d], hi_[d] - p.x()[k][d]);
+                    p.radius()[k] - min(p.x()[k][d] - lo[d], hi[d] - p.x()[k][d]);
                 if (!p.fixed()[k] && ow > maxOverlapFraction_*dMin_ && nBad++ < maxListed)
                 {
                     found<< where().c_str() << "particle index " << k << " id " << p.id()[k]
                         << " at " << p.x()[k] << " overlaps the wall normal to "
                         << axis(d) << " by " << ow << " ("
-                        << ow/contact_->range() << " Delta_c)" << nl;
+                        << ow/range << " Delta_c)" << nl;
                 }
             }
         }
     }
     OStringStream head;
-    head<< "The particles of cloud " << name_ << " went wrong at time "
-        << mesh_.time().timeName() << ": ";
+    head<< "The particles of cloud " << cloudName_ << " went wrong at time "
+        << timeName << ": ";
     if (std::isfinite(kinetic) && std::isfinite(potential))
     {
         head<< "the deepest overlap of a contact, " << excess << " ("
-            << excess/contact_->range() << " Delta_c), exceeds "
+            << excess/range << " Delta_c), exceeds "
             << maxOverlapFraction_ << " of the smallest diameter " << dMin_;
     }
     else
@@ -244,7 +343,7 @@ void Foam::demCloud::checkEvolved(const scalar kinetic, const scalar potential, 
         << " for innerFluid rigid use nPasses 1 (multi-direct forcing with the"
         << " rigid inner fluid is unstable at low density ratios); a stiffer"
         << " contact (knByWeight) or more substeps (substepsPerContact) in "
-        << "constant/" << dict_.name() << ".";
+        << "constant/" << dictName_ << ".";
     runGuard::stop(true, head.str(), found.str(), advice.str());
 }
 
