@@ -8,9 +8,14 @@ u_inf = 0.060 m/s, Re = 4.1, u_max/u_inf = 0.953.  The paper's box
 periodic in x and z (the grid layer's only choice): the sphere sees images
 every 100 mm instead of walls 50 mm away.  A wider box shows that effect.
 SI units.  Writes tests/results/ten-cate-e2.json (merging runs of earlier
-invocations).
+invocations) and checks u_max/u_inf of each run in the paper's width at 55
+cells against BOUND (README), and that the sphere stops without rebound:
+exit 1 outside.
 
-    python3 tests/validation/tenCateE2/run.py [--cells 55] [--width 100]
+    python3 tests/validation/tenCateE2/run.py [--cells 55] [--width 100] [--quick]
+
+--quick: 30 cells across (D/dx 4.5) for 2 s, past u_max (seconds), u_max/u_inf
+against QUICK_BOUND; cases in tests/work/quick-*, no results file.
 """
 import argparse
 import math
@@ -21,14 +26,21 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 from testlib import coupledcase as cc  # noqa: E402
 from testlib import foamcase as fc  # noqa: E402
 from testlib import benchutil  # noqa: E402
+from testlib import validation as vd  # noqa: E402
 
 D, RHO_P, RHO_F, MU = 0.015, 1120.0, 965.0, 0.212
 U_INF, UMAX_RATIO, RE_REF = 0.060, 0.953, 4.1
 HEIGHT, RELEASE, G = 0.160, 0.1275, 9.81
 RESULT = os.path.join(HERE, "..", "..", "results", "ten-cate-e2.json")
+# (u_max/u_inf)/0.953 - 1 in the 100 mm periodic box at 55 cells (D/dx
+# 8.25): +1.1% (149 mm: +3.4%)
+BOUND = (-0.01, 0.03)
+# quick: -5.54% at D/dx 4.5 (virtualMass 0 gives -5.05%)
+QUICK = dict(cells=30, time=2.0)
+QUICK_BOUND = (-0.058, -0.053)
 
 
-def e2(nx, width=0.100, T=3.5, writes=100):
+def e2(nx, width=0.100, T=3.5, writes=100, quick=False):
     """nx cells across the 100 mm of the paper's box (a multiple of 5)."""
     h = 0.100 / nx
     n = (int(round(width / h)), int(round(HEIGHT / h)), int(round(width / h)))
@@ -36,7 +48,7 @@ def e2(nx, width=0.100, T=3.5, writes=100):
     nu = MU / RHO_F
     dt = 0.45 * h * h / (3 * nu)          # explicit viscous terms at Di 0.45
     steps = writes * int(math.ceil(T / dt / writes))
-    case = cc.sphere_box("tenCateE2-%d-%g" % (nx, width * 1000), n, L,
+    case = cc.sphere_box(vd.quick_name("tenCateE2-%d-%g" % (nx, width * 1000), quick), n, L,
                          [(L[0] / 2, RELEASE, L[2] / 2, D)], nu, RHO_P, RHO_F, (0, -G, 0),
                          steps, dt, steps // writes, patches=fc.channel_patches())
     wall = cc.run(case)
@@ -65,12 +77,17 @@ def main():
     ap.add_argument("--cells", default="55")
     ap.add_argument("--width", default="100", help="box width in x and z [mm]")
     ap.add_argument("--time", type=float, default=3.5)
+    ap.add_argument("--quick", action="store_true",
+                    help="30 cells across, 2 s; no results file")
     a = ap.parse_args()
+    if a.quick:
+        a.cells, a.width, a.time = str(QUICK["cells"]), "100", QUICK["time"]
     load = os.getloadavg()
     runs = []
+    check = vd.Bounds("ten Cate E2" + (" (quick)" if a.quick else ""))
     for width in [float(w) / 1000 for w in a.width.split(",")]:
         for nx in [int(c) for c in a.cells.split(",")]:
-            r = e2(nx, width, a.time)
+            r = e2(nx, width, a.time, quick=a.quick)
             r["commit"] = benchutil.git_commit()
             runs.append(r)
             print("D/dx %.2f, box %g mm: u_max %.4f m/s, u_max/u_inf %.3f (ref %.3f, %+.1f%%), "
@@ -78,6 +95,19 @@ def main():
                   % (r["D/dx"], 1000 * r["box [m]"][0], r["u_max [m/s]"], r["u_max/u_inf"],
                      UMAX_RATIO, 100 * r["relative error of u_max/u_inf"], r["smallest gap / D"],
                      r["largest upward velocity after that [m/s]"], r["wall time [s]"]), flush=True)
+            if a.quick or (nx == 55 and width == 0.100):
+                check.within("(u_max/u_inf)/0.953 - 1, D/dx %.2f, 100 mm box" % r["D/dx"],
+                             r["relative error of u_max/u_inf"],
+                             *(QUICK_BOUND if a.quick else BOUND))
+            if not a.quick:
+                # it reaches the wall (the contact range, one cell) and
+                # stays: no rebound at St 0.5
+                check.that(r["time the gap reached one grid spacing (Delta_c) [s]"] is not None
+                           and r["largest upward velocity after that [m/s]"] < 1e-3 * U_INF,
+                           "D/dx %.2f, %g mm: the sphere reaches the wall and does not rebound"
+                           % (r["D/dx"], 1000 * r["box [m]"][0]))
+    if a.quick:
+        check.done()
     runs = cc.merged_runs(RESULT, runs, ("cells across 100 mm", "box [m]"))
     out = {"name": "ten-cate-e2",
            "what": "sphere settling from rest onto the bottom wall (ten Cate et al. 2002, E2): "
@@ -95,7 +125,8 @@ def main():
            "runs": sorted(runs, key=lambda r: (r["box [m]"][0], r["D/dx"]))}
     benchutil.write_json(RESULT, out)
     print("wrote", os.path.normpath(RESULT))
+    check.done()
 
 
 if __name__ == "__main__":
-    main()
+    vd.guarded(main)
