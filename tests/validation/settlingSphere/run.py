@@ -19,6 +19,16 @@ invocations; README.md lists the commands).
 the reference's settling speed) give a resolution study without a published
 reference (TO1's Ga 28.37 and density ratio 2.5 at D/dx 5, 8, 10); their
 rows carry no error.
+
+Each run of the reference's setting (Ga 144, ratio 1.5, the fringe, L = 16 D,
+the 5.34 D box, D/dx 8 or finer, 2 passes, retraction 0.3 or 0.5, the
+default time step and virtual mass) is checked against BOUNDS (README): Re
+free, the drag held; every run must finish with a finite figure.  Exit 1
+outside a bound.
+
+--quick: D/dx 6, retraction 0.5, held in the inflow until 6 D/u_g, then free
+to 16 D/u_g (under a minute of one core), Re against QUICK_BOUND; cases in
+tests/work/quick-*, no results file.
 """
 import argparse
 import json
@@ -33,10 +43,20 @@ from testlib import coupledcase as cc  # noqa: E402
 from testlib import foamcase as fc  # noqa: E402
 from testlib import ibmcase as ic  # noqa: E402
 from testlib import benchutil  # noqa: E402
+from testlib import validation as vd  # noqa: E402
 
 GA, RATIO, RE_REF = 144.0, 1.5, 185.08
 U_IN = 1.285                             # their settling velocity [u_g], large box
 RESULT = os.path.join(HERE, "..", "..", "results", "settling-sphere.json")
+# Re/185.08 - 1 (free) and drag/net weight - 1 (held) of the reference's
+# setting at D/dx >= 8, by retraction: free r 0.5 +1.25%, +1.36% (8), +0.66%
+# (12), -0.41% (16); r 0.3 -4.21%, -3.07%, -2.97%; held r 0.5 -1.76%,
+# -0.63%, +0.62%, +2.04% (20, 8.4 D/u_g); r 0.3 +6.85%, +4.91%, +4.84%
+BOUNDS = {("free", 0.5): (-0.015, 0.02), ("free", 0.3): (-0.05, -0.02),
+          ("held", 0.5): (-0.025, 0.03), ("held", 0.3): (0.035, 0.08)}
+# quick: -1.21% (virtualMass 0: -1.16%, innerFluid rigid: -1.11%)
+QUICK = dict(resolution=6, retraction=0.5, release=6.0, time=16.0)
+QUICK_BOUND = (-0.0124, -0.0118)
 
 
 def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
@@ -195,7 +215,11 @@ def main():
                     help="immersedBoundaryProperties virtualMass (the library's default 1)")
     ap.add_argument("--held", action="store_true",
                     help="mode fixedBed: the sphere held in the inflow at the reference velocity")
+    ap.add_argument("--quick", action="store_true",
+                    help="D/dx 6, retraction 0.5, held until 6, free to 16 D/u_g; no results file")
     a = ap.parse_args()
+    if a.quick:
+        quick(a)
     reference = (a.ga, a.ratio) == (GA, RATIO)
     if not reference and not a.nofringe:
         sys.exit("run.py: --ga and --ratio other than 144 and 1.5 need --nofringe "
@@ -204,6 +228,7 @@ def main():
         sys.exit("run.py: --virtual-mass must lie in [0, 4] (immersedBoundaryProperties virtualMass)")
     load = os.getloadavg()
     runs = []
+    check = vd.Bounds("settling sphere")
     for length in [float(x) for x in a.length.split(",")]:
         for res in [int(x) for x in a.resolution.split(",")]:
             rec, series = settle(res, length, a.time, width=a.width, fringe=not a.nofringe,
@@ -228,6 +253,8 @@ def main():
             runs.append(rec)
             print(res, length, {k: v for k, v in rec.items() if k != "Re against time"},
                   flush=True)
+            bound_run(check, rec, reference and length == 16 and a.width == 5.34
+                      and a.dtfactor == 1.0 and a.virtual_mass is None and a.passes == 2)
     new = runs
     runs = cc.merged_runs(RESULT, runs, ("D/dx", "box / D", "fringe", "mode",
                                              "retraction [dx]", "nPasses", "start",
@@ -258,7 +285,43 @@ def main():
                                                       r["D/dx"], r["simulated time [D/u_g]"]))}
     benchutil.write_json(RESULT, out)
     print("wrote", os.path.normpath(RESULT))
+    check.done()
+
+
+def bound_run(check, rec, reference):
+    """The run's figure against its bound (the reference's setting), or
+    only finite and without blow-up."""
+    held = rec["mode"] == "fixedBed"
+    what = "drag/net weight - 1 (held)" if held else "Re/185.08 - 1"
+    value = rec.get("relative error of the drag at the reference velocity" if held
+                    else "relative error", rec.get("terminal Re (mean of the last quarter)"))
+    label = "%s, D/dx %d, retraction %g" % (what, rec["D/dx"], rec["retraction [dx]"])
+    check.that(not cc.blew_up(os.path.join(fc.PROJECT, rec["case"])),
+               "D/dx %d: no nan or inf in the log" % rec["D/dx"])
+    key = ("held" if held else "free", rec["retraction [dx]"])
+    if reference and rec["D/dx"] >= 8 and key in BOUNDS:
+        check.within(label, value, *BOUNDS[key])
+    else:
+        check.within(label + " (no bound for this setting: finite)", value,
+                     -float("inf"), float("inf"))
+
+
+def quick(a):
+    """The quick mode: exits."""
+    rec, series = settle(QUICK["resolution"], 16, QUICK["time"], name="quick-settlingSphere",
+                         retraction=QUICK["retraction"], release=QUICK["release"])
+    err = rec["terminal Re (mean of the last quarter)"] / RE_REF - 1
+    print("D/dx %d: Re %.2f (%+.2f%% from %.2f), spread %.1e, lateral drift %.2g D, %.0f s"
+          % (rec["D/dx"], rec["terminal Re (mean of the last quarter)"], 100 * err, RE_REF,
+             rec["spread of Re over the last quarter"], rec["largest lateral drift [D]"],
+             rec["wall time [s]"]), flush=True)
+    check = vd.Bounds("settling sphere (quick)")
+    check.that(not cc.blew_up(os.path.join(fc.PROJECT, rec["case"])), "no nan or inf in the log")
+    check.within("Re/185.08 - 1, D/dx %d, retraction %g, released at %g D/u_g"
+                 % (QUICK["resolution"], QUICK["retraction"], QUICK["release"]), err,
+                 *QUICK_BOUND)
+    check.done()
 
 
 if __name__ == "__main__":
-    main()
+    vd.guarded(main)
