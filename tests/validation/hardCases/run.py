@@ -10,9 +10,16 @@ particle kept and no blow-up:
   grid and with 185.08 (Uhlmann & Dusek 2014);
 - a neutrally buoyant sphere at rest in fluid at rest, under gravity, two
   grid spacings above the bottom wall of a closed channel: it stays at rest.
-Writes tests/results/coupled-hard-cases.json.
+Writes tests/results/coupled-hard-cases.json and checks the figures against
+BOUNDS (README): exit 1 when one lies outside, when a run stopped or blew up
+or lost its sphere.
 
-    python3 tests/validation/hardCases/run.py [--resolution 8] [--time 30]
+    python3 tests/validation/hardCases/run.py [--resolution 8] [--time 30] [--quick]
+
+--quick: the light sphere (0.5) at D/dx 6, retraction 0.5, held in the
+inflow until 6 D/u_g, then free to 16 D/u_g, and the sphere at rest for 200
+steps at D/dx 6; Re against QUICK_BOUND; cases in tests/work/quick-*, no
+results file.
 """
 import argparse
 import json
@@ -26,8 +33,17 @@ from validation.settlingSphere import run as settling  # noqa: E402
 from testlib import coupledcase as cc  # noqa: E402
 from testlib import foamcase as fc  # noqa: E402
 from testlib import benchutil  # noqa: E402
+from testlib import validation as vd  # noqa: E402
 
 RESULT = os.path.join(HERE, "..", "..", "results", "coupled-hard-cases.json")
+# D/dx 8, retraction 0.3: the light spheres' Re against the heavy one's
+# (-0.06%, -0.07%) and against 185.08 (-4.51%, -4.52%; the heavy sphere
+# -4.21% to -4.45%); at rest: exactly 0
+BOUNDS = {"against the heavy sphere": (-0.005, 0.005), "against 185.08": (-0.055, -0.03),
+          "at rest": 1e-10}
+# quick: -1.61% (virtualMass 0: -1.24%; ratio 0.3 at D/dx 6 diverges at 16 D/u_g)
+QUICK = dict(resolution=6, ratio=0.5, retraction=0.5, release=6.0, time=16.0, rest_steps=200)
+QUICK_BOUND = (-0.0175, -0.0147)
 
 
 def at_rest(resolution=8, steps=400, name="hardCases-atRest"):
@@ -77,12 +93,55 @@ def heavy_run(resolution, T):
     return rec
 
 
+def check_rest(check, rest):
+    check.that(rest["particles at the end"] == 1, "at rest: the sphere is kept")
+    check.within("at rest: largest |u_p|, |omega| and displacement",
+                 max(rest["largest |u_p| [sqrt(g D)]"], rest["largest |omega| [sqrt(g/D)]"],
+                     rest["largest displacement [D]"]), 0.0, BOUNDS["at rest"], "%.2g")
+
+
+def check_rising(check, rec):
+    """A light sphere's run: finished, no blow-up, kept."""
+    ratio = rec["density ratio"]
+    check.that("failed" not in rec, "ratio %g: the run finished%s"
+               % (ratio, "" if "failed" not in rec else " (%s)" % rec["failed"][-300:]))
+    if "failed" not in rec:
+        case = os.path.join(fc.PROJECT, rec["case"])
+        check.that(not cc.blew_up(case), "ratio %g: no nan or inf in the log" % ratio)
+        check.that(len(cc.history(case)[-1][1]) == 1, "ratio %g: the sphere is kept" % ratio)
+
+
+def quick():
+    """The quick mode: exits."""
+    check = vd.Bounds("hard cases (quick)")
+    try:
+        rec, series = settling.settle(QUICK["resolution"], 16, QUICK["time"],
+                                      ratio=QUICK["ratio"], name="quick-hardCases-rising",
+                                      retraction=QUICK["retraction"], release=QUICK["release"])
+    except fc.RunError as e:
+        rec = {"density ratio": QUICK["ratio"], "failed": str(e)[-1500:]}
+    check_rising(check, rec)
+    err = rec.get("terminal Re (mean of the last quarter)", float("nan")) / settling.RE_REF - 1
+    print("ratio %g, D/dx %d: Re %+.2f%% from 185.08" % (QUICK["ratio"], QUICK["resolution"],
+                                                        100 * err), flush=True)
+    check.within("ratio %g: Re/185.08 - 1, D/dx %d, retraction %g, released at %g D/u_g"
+                 % (QUICK["ratio"], QUICK["resolution"], QUICK["retraction"], QUICK["release"]),
+                 err, *QUICK_BOUND)
+    check_rest(check, at_rest(QUICK["resolution"], QUICK["rest_steps"],
+                              name="quick-hardCases-atRest"))
+    check.done()
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--resolution", type=int, default=8)
     ap.add_argument("--time", type=float, default=30.0)
     ap.add_argument("--reuse", action="store_true", help="read finished runs, do not repeat them")
+    ap.add_argument("--quick", action="store_true",
+                    help="ratio 0.5 at D/dx 6, 16 D/u_g, and the sphere at rest; no results file")
     a = ap.parse_args()
+    if a.quick:
+        quick()
     load = os.getloadavg()
     rising = [heavy_run(a.resolution, a.time)]
     for ratio in (0.5, 0.3):
@@ -103,6 +162,15 @@ def main():
             rec["relative error against 185.08"] = Re / settling.RE_REF - 1
     rest = at_rest(a.resolution)
     print(rest, flush=True)
+    check = vd.Bounds("hard cases")
+    for rec in rising[1:]:
+        check_rising(check, rec)
+        for what in ("against the heavy sphere", "against 185.08"):
+            key = ("relative difference from the heavy sphere's Re" if what.endswith("sphere")
+                   else "relative error against 185.08")
+            check.within("ratio %g: Re %s, D/dx %d" % (rec["density ratio"], what, a.resolution),
+                         rec.get(key), *BOUNDS[what])
+    check_rest(check, rest)
     out = {"name": "coupled-hard-cases",
            "what": "light spheres rising from rest at Ga 144 (density ratios 0.5, 0.3; the "
                    "heavy 1.5 on the same grid for comparison) in the periodic 5.34 x 16 x 5.34 D "
@@ -116,10 +184,11 @@ def main():
                        "terms, cartesian operators, FFT solves",
            "machine": benchutil.machine(load),
            "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
-           "rising": rising, "at rest": rest}
+           "bounds": check.rows, "rising": rising, "at rest": rest}
     benchutil.write_json(RESULT, out)
     print("wrote", os.path.normpath(RESULT))
+    check.done()
 
 
 if __name__ == "__main__":
-    main()
+    vd.guarded(main)
