@@ -26,6 +26,15 @@ times volume, last quarter of 30 D/u_g) must agree.  --kernel, --passes,
 --flux-interpolation (interpolationSchemes flux(U), generic) set both runs of
 --given; each row records them, and the collocation signatures of both runs'
 last fields (checkerboard parts of p and u, the cell velocities' divergence).
+
+The errors of the new rows with the default settings are checked against
+BOUNDS (README; by given motion, U_x and D/dx), the others only for a
+finite figure: exit 1 outside a bound or when a run stopped.
+
+--quick: the free sphere at U_x 4, D/dx 5, virtual mass 1 (or
+--virtual-mass), 12 D/u_g, with the inner-fluid integral against the rigid
+inner fluid (exact for a rigid interior; both share the forcing's error),
+against QUICK_BOUND; cases in tests/work/quick-*, no results file.
 """
 import argparse
 import json
@@ -39,21 +48,33 @@ from testlib import coupledcase as cc  # noqa: E402
 from testlib import foamcase as fc  # noqa: E402
 from testlib import ibmcase as ic  # noqa: E402
 from testlib import benchutil  # noqa: E402
+from testlib import validation as vd  # noqa: E402
 
 GA, RATIO = 28.37, 2.5
 RESULT = os.path.join(HERE, "..", "..", "results", "galilean-settling.json")
 # the inner-fluid integral's volume at a stage's end: moving with the sphere
 # (the earlier rows: "fixed", the start's cells)
 VOLUME = "moving"
+# error against Galilean invariance, default settings, by (given motion,
+# U_x, D/dx): free -6.6% (1, 5), -22.6% and -22.7% (4, 5; virtual mass 3
+# and 1), -11.6% (4, 8); given motion +5.6% (1, 5), +31.7% (4, 5), +11.9% (4, 8)
+BOUNDS = {(False, 1.0, 5): (-0.09, -0.045), (False, 4.0, 5): (-0.26, -0.19),
+          (False, 4.0, 8): (-0.14, -0.09), (True, 1.0, 5): (0.04, 0.075),
+          (True, 4.0, 5): (0.29, 0.35), (True, 4.0, 8): (0.10, 0.14)}
+QUICK = dict(ux=4.0, resolution=5, virtualMass=1.0, time=12.0)
+QUICK_BOUND = (-1.0, 1.0)
 
 
-def settle(Ux, res, vm, dtFactor, T, inner="integral"):
+def settle(Ux, res, vm, dtFactor, T, inner="integral", quick=False):
     nu, g = 1.0 / GA, 1.0 / (RATIO - 1)
     n, L = cc.grid((5.4, 16.0, 5.4), res)
     h = L[0] / n[0]
     dt = 0.35 * h / max(1.0, abs(Ux) + 0.7) * dtFactor
     steps = 60 * int(math.ceil(T / dt / 60))
-    case = cc.sphere_box("galileanSettling-%g-%d-vm%g-dt%g-%s" % (Ux, res, vm, dtFactor, inner),
+    case = cc.sphere_box(vd.quick_name("galileanSettling-%g-%d-vm%g-dt%g-%s-T%g"
+                                       % (Ux, res, vm, dtFactor, inner, T), quick)
+                         if quick else
+                         "galileanSettling-%g-%d-vm%g-dt%g-%s" % (Ux, res, vm, dtFactor, inner),
                          n, L,
                          [(L[0] / 2, 0.75 * L[1], L[2] / 2, 1.0)], nu, RATIO, 1.0, (0, -g, 0),
                          steps, dt, steps // 60, driving=("flowRate", ((0, 1, 0), 0.0)),
@@ -200,7 +221,8 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--ux", default="0,1,4")
     ap.add_argument("--resolution", type=int, default=5)
-    ap.add_argument("--virtual-mass", type=float, default=3.0)
+    ap.add_argument("--virtual-mass", type=float, default=None,
+                    help="of the free sphere (default 3; --quick: 1)")
     ap.add_argument("--dtfactor", type=float, default=1.0)
     ap.add_argument("--time", type=float, default=30.0)
     ap.add_argument("--given", action="store_true", help="a sphere of given motion (above)")
@@ -219,7 +241,13 @@ def main():
     ap.add_argument("--flux-interpolation", default="linear",
                     help="--given, generic operators: interpolationSchemes flux(U), the "
                          "face flux of u* that the projection corrects")
+    ap.add_argument("--quick", action="store_true",
+                    help="free sphere at U_x 4, D/dx 5, 12 D/u_g: the inner-fluid integral "
+                         "against the rigid inner fluid; no results file")
     a = ap.parse_args()
+    if a.quick:
+        quick(QUICK["virtualMass"] if a.virtual_mass is None else a.virtual_mass)
+    a.virtual_mass = 3.0 if a.virtual_mass is None else a.virtual_mass
     load = os.getloadavg()
     if a.given:
         runs = [given(float(u), a.resolution, a.time, a.dtfactor, kernel=a.kernel,
@@ -233,6 +261,7 @@ def main():
         for k, v in SETTINGS.items():
             r.setdefault(k, v)
         r["case"] = relative(r["case"])
+    new = list(runs)
     key = ("given motion", "U_x [u_g]", "D/dx", "virtual mass", "time-step factor",
            "inner fluid", "inner-fluid volume") + tuple(SETTINGS)
     old = json.load(open(RESULT))["runs"] if os.path.exists(RESULT) else []
@@ -270,6 +299,19 @@ def main():
                   r["settling velocity [u_g] (mean of the last quarter)"],
                   "%+.1f%%" % (100 * r["error"]) if "error" in r else "-",
                   r["sphere's u_x [u_g]"], r["sphere's spin omega_z [u_g/D]"]), flush=True)
+    check = vd.Bounds("Galilean settling")
+    for r in new:
+        label = "%s, U_x %g, D/dx %d: error against Galilean invariance" % (
+            "given motion" if r["given motion"] else "free, virtual mass %g" % r["virtual mass"],
+            r["U_x [u_g]"], r["D/dx"])
+        figure = r.get("error", r.get("settling velocity [u_g] (mean of the last quarter)"))
+        k = (r["given motion"], r["U_x [u_g]"], r["D/dx"])
+        if k in BOUNDS and r["time-step factor"] == 1.0 and r["inner fluid"] == "integral" \
+                and all(r[s] == v for s, v in SETTINGS.items()) and "error" in r:
+            check.within(label, figure, *BOUNDS[k])
+        else:
+            check.within(label + " (no bound for this setting: finite)", figure,
+                         -float("inf"), float("inf"))
     benchutil.write_json(RESULT, {
         "name": "galilean-settling",
         "what": "free sphere (Ga 28.37, density ratio 2.5: TO1's) settling from rest in a "
@@ -289,7 +331,23 @@ def main():
                                             r["U_x [u_g]"],
                                             tuple(str(r[k]) for k in SETTINGS)))})
     print("wrote", os.path.normpath(RESULT))
+    check.done()
+
+
+def quick(vm):
+    """The quick mode: exits."""
+    v = {}
+    for inner in ("rigid", "integral"):
+        r = settle(QUICK["ux"], QUICK["resolution"], vm, 1.0, QUICK["time"], inner, quick=True)
+        v[inner] = r["settling velocity [u_g] (mean of the last quarter)"]
+        print("inner fluid %s: settling velocity %.4f u_g, u_x %.3f u_g, %.0f s"
+              % (inner, v[inner], r["sphere's u_x [u_g]"], r["wall time [s]"]), flush=True)
+    check = vd.Bounds("Galilean settling (quick)")
+    check.within("U_x %g, D/dx %d, virtual mass %g: settling velocity, inner-fluid integral "
+                 "against rigid inner fluid - 1" % (QUICK["ux"], QUICK["resolution"], vm),
+                 v["integral"] / v["rigid"] - 1, *QUICK_BOUND)
+    check.done()
 
 
 if __name__ == "__main__":
-    main()
+    vd.guarded(main)

@@ -48,6 +48,7 @@ starts no chunk that would end later than S seconds after the command.  --trial 
 a short point (tests/work/laminarBedload-trial) and prints its figures
 without writing the JSON.  --table prints the README's table from the JSON.
 """
+import argparse
 import json
 import math
 import os
@@ -81,8 +82,62 @@ FUNCTIONS = """functions
 """
 
 
+# (option, type, help): every option but the flags takes a value; absent,
+# each keeps the default main() gives it
+OPTIONS = (
+    ("--theta", str, "Theta_Pois of the points, comma-separated (0.3,0.45,0.2)"),
+    ("--ga", float, "Galileo number (3)"),
+    ("--resolution", int, "D/dx (8)"),
+    ("--spinup", float, "flow over the fixed bed before the release [D/u_g] (3; --trial 0.5)"),
+    ("--time", float, "after the release [D/u_g] (40; --trial 2)"),
+    ("--write", float, "write interval [D/u_g] (0.5; --trial 0.1)"),
+    ("--bed", float, "depth of the settled bed [D] (5)"),
+    ("--fluid", float, "depth of the clear fluid above it [D] (7)"),
+    ("--viscous", str, "explicit (default), crankNicolson or auto"),
+    ("--virtual-mass", float, "immersedBoundaryProperties virtualMass (library default 1)"),
+    ("--dt-scale", float, "multiplies the fluid time step, in [0.1, 1]"),
+    ("--substeps", int, "DEM substeps per contact duration (substepsPerContact, 10)"),
+    ("--inner-fluid", str, "immersedBoundaryProperties innerFluid: integral or rigid"),
+    ("--passes", int, "immersedBoundaryProperties nPasses"),
+    ("--retraction", float, "immersedBoundaryProperties retraction [dx]"),
+    ("--span", float, "spanwise width L_z [D] (4)"),
+    ("--states", str, "saved particle states DIR/<time>/centre, d for the interface"),
+    ("--extend", float, "continue the finished cases to this time after the release [D/u_g]"),
+    ("--until", float, "continue a point in chunks up to this time [D/u_g]"),
+    ("--chunk", float, "the chunks of --until [D/u_g] (50)"),
+    ("--budget", float, "start no chunk that would end later than this after the command [s]"),
+    ("--average", float, "start of the averaging window [D/u_g] (a third past the spin-up)"),
+)
+FLAGS = (("--reuse", "only re-analyse the finished cases in tests/work/"),
+         ("--trial", "a short point (tests/work/laminarBedload-trial); prints its figures, "
+                     "writes no JSON"),
+         ("--table", "print the README's table from the JSON"))
+ARGS = None
+
+
+def parse(argv=None):
+    """The command line (argparse: unknown options are refused, --help
+    prints the usage)."""
+    ap = argparse.ArgumentParser(
+        description=__doc__.split("\n\n")[0], allow_abbrev=False,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="\n\n".join(__doc__.split("\n\n")[2:]))
+    for name, kind, text in OPTIONS:
+        ap.add_argument(name, type=kind, default=None, help=text)
+    for name, text in FLAGS:
+        ap.add_argument(name, action="store_true", help=text)
+    return ap.parse_args(argv)
+
+
+def given(name):
+    """The option is on the command line."""
+    return getattr(ARGS, name[2:].replace("-", "_")) not in (None, False)
+
+
 def arg(name, default, kind=float):
-    return kind(sys.argv[sys.argv.index(name) + 1]) if name in sys.argv else default
+    """The option's value, default when it is not given."""
+    value = getattr(ARGS, name[2:].replace("-", "_"))
+    return default if value is None else kind(value)
 
 
 def fit(theta):
@@ -540,7 +595,9 @@ def table():
 
 
 def main():
-    if "--table" in sys.argv:
+    global ARGS
+    ARGS = parse()
+    if given("--table"):
         return table()
     thetas = [float(x) for x in arg("--theta", "0.3,0.45,0.2", str).split(",")]
     Ga = arg("--ga", 3.0)
@@ -548,7 +605,7 @@ def main():
     spinup = arg("--spinup", 3.0)
     T = arg("--time", 40.0)
     writes = arg("--write", 0.5)
-    if "--trial" in sys.argv:
+    if given("--trial"):
         thetas, spinup, T = thetas[:1], arg("--spinup", 0.5), arg("--time", 2.0)
         writes = arg("--write", 0.1)
     load, started = os.getloadavg(), time.time()
@@ -563,28 +620,28 @@ def main():
     if vm is not None and not 0 <= vm <= 4:
         sys.exit("run.py: --virtual-mass must lie in [0, 4] (immersedBoundaryProperties virtualMass)")
     factors = {}
-    if "--dt-scale" in sys.argv:
+    if given("--dt-scale"):
         factors["dt-scale"] = arg("--dt-scale", 1.0)
         if not 0.1 <= factors["dt-scale"] <= 1.0:
             sys.exit("run.py: --dt-scale must lie in [0.1, 1]")
-    if "--substeps" in sys.argv:
+    if given("--substeps"):
         factors["substeps"] = arg("--substeps", 10, int)
         if not 1 <= factors["substeps"] <= 1000:
             sys.exit("run.py: --substeps must lie in [1, 1000] (substepsPerContact)")
-    if "--inner-fluid" in sys.argv:
+    if given("--inner-fluid"):
         factors["inner-fluid"] = arg("--inner-fluid", "integral", str)
         if factors["inner-fluid"] not in ("integral", "rigid"):
             sys.exit("run.py: --inner-fluid must be integral or rigid")
-    if "--passes" in sys.argv:
+    if given("--passes"):
         factors["passes"] = arg("--passes", 2, int)
         if not 1 <= factors["passes"] <= 20:
             sys.exit("run.py: --passes must lie in [1, 20] (immersedBoundaryProperties nPasses)")
-    if "--retraction" in sys.argv:
+    if given("--retraction"):
         factors["retraction"] = arg("--retraction", 0.3)
         if not 0 <= factors["retraction"] <= 0.5:
             sys.exit("run.py: --retraction must lie in [0, 0.5] (immersedBoundaryProperties"
                      " retraction)")
-    if "--span" in sys.argv:
+    if given("--span"):
         factors["span"] = arg("--span", BOX[2])
         if not 2.0 <= factors["span"] <= 40.0:
             sys.exit("run.py: --span must lie in [2, 40] D")
@@ -593,18 +650,18 @@ def main():
     for theta in thetas:
         key = "Theta_Pois %g, D/dx %d, Ga %g%s%s%s" % (
             theta, N, Ga, box, "" if vm is None else ", virtual mass %g" % vm, tag)
-        name = "laminarBedload-trial" if "--trial" in sys.argv else (
+        name = "laminarBedload-trial" if given("--trial") else (
             "laminarBedload-%g-r%d-Ga%g%s%s%s" % (theta, N, Ga, "" if not box else
                                                  "-bed%g-fluid%g" % (bed, fluid),
                                                  "" if vm is None else "-vm%g" % vm, ftag))
         case = os.path.join(fc.WORK, name)
-        if "--extend" in sys.argv:
+        if given("--extend"):
             continued = float(fc.latest_time(case))
             extend(case, arg("--extend", T), writes)
-        elif "--reuse" not in sys.argv:
+        elif not given("--reuse"):
             case = run_point(name, theta, Ga, N, spinup, T, writes, bed, fluid, viscous, vm,
                              factors)
-        if "--until" in sys.argv:
+        if given("--until"):
             budget = arg("--budget", None)
             in_chunks(case, arg("--until", T), arg("--chunk", 50.0), writes,
                       started + budget if budget else None)
@@ -614,13 +671,13 @@ def main():
         t0 = t0 if t0 is not None else info["spin-up end time"] + (t_end - info["spin-up end time"]) / 3
         point = analyse(case, t0, arg("--states", None, str))
         print(json.dumps(point, indent=1), flush=True)
-        if "--trial" in sys.argv:
+        if given("--trial"):
             continue
         # read just before the merge: points run side by side write the same file
         report = json.load(open(RESULT)) if os.path.exists(RESULT) else {"points": {}}
         point["commit"] = benchutil.git_commit()
         point["coupling code"] = CODE
-        if "--extend" in sys.argv:
+        if given("--extend"):
             point["continued"] = ("from its state at t = %g u_g/D, by this commit (the earlier "
                                   "time run by the code of then)" % continued)
         report["points"][key] = point
