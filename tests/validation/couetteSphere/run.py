@@ -5,10 +5,15 @@ flow: walls at y = 0 and H moving at -U and +U along x (0/U fixedValue),
 shear rate G = 2U/H, Re_p = G a^2/nu = 0.025; periodic in x and z.  Stokes:
 the torque-free sphere stays where it is and turns at -G/2 about z.  The
 fluid starts as the linear profile, the sphere at rest.  Writes
-tests/results/couette-sphere.json (merging runs of earlier invocations).
+tests/results/couette-sphere.json (merging runs of earlier invocations) and
+checks each run in the 5 D box against BOUND and DRIFT (README): exit 1
+outside.
 
     python3 tests/validation/couetteSphere/run.py [--resolution 8,12] [--box 5]
-        [--operators cartesian,generic]
+        [--operators cartesian,generic] [--quick]
+
+--quick: D/dx 8, 0.5 D^2/nu (the sphere spins up within 0.25), against
+QUICK_BOUND; cases in tests/work/quick-*, no results file.
 """
 import argparse
 import math
@@ -19,9 +24,17 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 from testlib import coupledcase as cc  # noqa: E402
 from testlib import foamcase as fc  # noqa: E402
 from testlib import benchutil  # noqa: E402
+from testlib import validation as vd  # noqa: E402
 
 G, NU = 0.1, 1.0
 RESULT = os.path.join(HERE, "..", "..", "results", "couette-sphere.json")
+# omega_z/(-G/2) - 1 in the 5 D box: -0.16% (D/dx 8), -0.15% (12), the
+# walls' effect (8 D box: -0.03%); the largest drift off the centreline 4.3e-6 D
+BOUND = (-0.004, 0.001)
+DRIFT = 1e-4
+# quick: -0.180% (not yet the steady -0.16%; virtualMass 0 moves it by 1e-5)
+QUICK = dict(resolution=8, time=0.5)
+QUICK_BOUND = (-0.0025, -0.0012)
 
 
 def couette(resolution, box=5.0, operators="cartesian", T=1.0, writes=20, name="couetteSphere",
@@ -62,7 +75,21 @@ def main():
     ap.add_argument("--resolution", default="8,12")
     ap.add_argument("--box", default="5")
     ap.add_argument("--operators", default="cartesian")
+    ap.add_argument("--quick", action="store_true", help="D/dx 8, 0.5 D^2/nu; no results file")
     a = ap.parse_args()
+    if a.quick:
+        rec, _ = couette(QUICK["resolution"], T=QUICK["time"], name="quick-couetteSphere")
+        print("D/dx %d: omega/(-G/2) = %.5f (%+.3f%%), drift %.1e D, %.0f s" % (
+            rec["D/dx"], rec["omega_z / (-G/2) (mean of the last quarter)"],
+            100 * rec["relative error"], rec["largest |y - y0| / D"], rec["wall time [s]"]))
+        check = vd.Bounds("Couette sphere (quick)")
+        check.within("omega_z/(-G/2) - 1, D/dx %d, %g D^2/nu" % (QUICK["resolution"],
+                                                                 QUICK["time"]),
+                     rec["relative error"], *QUICK_BOUND)
+        check.within("largest drift off the centreline [D]", rec["largest |y - y0| / D"],
+                     0.0, DRIFT, "%.2g")
+        check.done()
+    check = vd.Bounds("Couette sphere")
     load = os.getloadavg()
     runs = []
     for box in [float(b) for b in a.box.split(",")]:
@@ -76,6 +103,11 @@ def main():
                       "%d cells, %.0f s" % (res, box, ops, rec["omega_z / (-G/2) (mean of the last quarter)"],
                                             100 * rec["relative error"], rec["largest |y - y0| / D"],
                                             rec["cells"], rec["wall time [s]"]), flush=True)
+                if box == 5:
+                    check.within("omega_z/(-G/2) - 1, D/dx %d, %s" % (res, ops),
+                                 rec["relative error"], *BOUND)
+                check.within("D/dx %d, H %g D: largest drift off the centreline [D]" % (res, box),
+                             rec["largest |y - y0| / D"], 0.0, DRIFT, "%.2g")
     runs = cc.merged_runs(RESULT, runs, ("D/dx", "H/D", "operators"))
     out = {"name": "couette-sphere",
            "what": "neutrally buoyant free sphere on the centreline of plane Couette flow "
@@ -92,7 +124,8 @@ def main():
            "runs": sorted(runs, key=lambda r: (r["H/D"], r["operators"], r["D/dx"]))}
     benchutil.write_json(RESULT, out)
     print("wrote", os.path.normpath(RESULT))
+    check.done()
 
 
 if __name__ == "__main__":
-    main()
+    vd.guarded(main)

@@ -62,7 +62,7 @@ BOUNDS = {(False, 1.0, 5): (-0.09, -0.045), (False, 4.0, 5): (-0.26, -0.19),
           (False, 4.0, 8): (-0.14, -0.09), (True, 1.0, 5): (0.04, 0.075),
           (True, 4.0, 5): (0.29, 0.35), (True, 4.0, 8): (0.10, 0.14)}
 QUICK = dict(ux=4.0, resolution=5, virtualMass=1.0, time=12.0)
-QUICK_BOUND = (-1.0, 1.0)
+QUICK_BOUND = {"rigid": (-1.0, 1.0), "galilean": (-1.0, 1.0)}
 
 
 def settle(Ux, res, vm, dtFactor, T, inner="integral", quick=False):
@@ -337,15 +337,19 @@ def main():
 def quick(vm):
     """The quick mode: exits."""
     v = {}
-    for inner in ("rigid", "integral"):
-        r = settle(QUICK["ux"], QUICK["resolution"], vm, 1.0, QUICK["time"], inner, quick=True)
-        v[inner] = r["settling velocity [u_g] (mean of the last quarter)"]
-        print("inner fluid %s: settling velocity %.4f u_g, u_x %.3f u_g, %.0f s"
-              % (inner, v[inner], r["sphere's u_x [u_g]"], r["wall time [s]"]), flush=True)
+    for ux, inner in ((QUICK["ux"], "rigid"), (QUICK["ux"], "integral"), (0.0, "integral")):
+        r = settle(ux, QUICK["resolution"], vm, 1.0, QUICK["time"], inner, quick=True)
+        v[ux, inner] = r["settling velocity [u_g] (mean of the last quarter)"]
+        print("U_x %g, inner fluid %s: settling velocity %.4f u_g, u_x %.3f u_g, %.0f s"
+              % (ux, inner, v[ux, inner], r["sphere's u_x [u_g]"], r["wall time [s]"]),
+              flush=True)
     check = vd.Bounds("Galilean settling (quick)")
-    check.within("U_x %g, D/dx %d, virtual mass %g: settling velocity, inner-fluid integral "
-                 "against rigid inner fluid - 1" % (QUICK["ux"], QUICK["resolution"], vm),
-                 v["integral"] / v["rigid"] - 1, *QUICK_BOUND)
+    label = "U_x %g, D/dx %d, virtual mass %g, %g D/u_g: " % (
+        QUICK["ux"], QUICK["resolution"], vm, QUICK["time"])
+    check.within(label + "settling velocity, inner-fluid integral against rigid inner fluid - 1",
+                 v[QUICK["ux"], "integral"] / v[QUICK["ux"], "rigid"] - 1, *QUICK_BOUND["rigid"])
+    check.within(label + "settling velocity against U_x 0 - 1 (Galilean invariance)",
+                 v[QUICK["ux"], "integral"] / v[0.0, "integral"] - 1, *QUICK_BOUND["galilean"])
     check.done()
 
 
