@@ -7,25 +7,38 @@ in a box of 6.4 D x 17.4 D x 6.4 D (64 x 174 x 64 cells) with 188 spheres: the
 markers-to-cells ratio of LC1 (0.083: 79073 spheres of 315 markers in
 3072 x 768 x 128 cells).  1000 steps at CFL 0.5 on one core: divergence, the
 flow rate, the velocity left inside the spheres, the forcing residual, the
-bed's solid fraction and height.  Writes tests/results/fixed-bed.json.
+bed's solid fraction and height.  Writes tests/results/fixed-bed.json and
+checks the figures against BOUNDS (README): exit 1 outside one or when the
+run stopped.
 
     python3 tests/validation/fixedBed/run.py [--steps N]
 """
+import argparse
 import json
 import os
-import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 from testlib import ibmcase as ic  # noqa: E402
 from testlib import foamcase as fc  # noqa: E402
 from testlib import benchutil  # noqa: E402
+from testlib import validation as vd  # noqa: E402
 
 n = (64, 174, 64)
+# (figure, bound) of the run of 1000 steps: the goals of the hard case (no
+# divergence: |u| within the laminar profile's 1.5 u_b plus a margin; the
+# flow rate held; the velocity left inside the spheres well below 1% of u_b)
+# at about 10 times the figures (|u| 1.497, 7.5e-13, 7.2e-4, residual 0.0020)
+BOUNDS = (("largest |u| at the end / u_b", 1.6),
+          ("largest deviation of the bulk velocity from its target (relative)", 1e-11),
+          ("velocity inside the spheres, mean / u_b", 0.005),
+          ("forcing residual at the last step / u_b", 0.02))
 
 
 def main():
-    steps = int(sys.argv[sys.argv.index("--steps") + 1]) if "--steps" in sys.argv else 1000
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--steps", type=int, default=1000)
+    steps = ap.parse_args().steps
     case, info, L = ic.fixed_bed_case("fixedBed-full", n, 1.0, 188, steps=steps)
     start = time.time()
     out = fc.run(case, ["ibmDemFoam"], "ibmDemFoam").stdout
@@ -64,10 +77,15 @@ def main():
         "wall time per cell-step [ns]": ns,
         "immersed-boundary share of the step [%]": share,
     }
+    check = vd.Bounds("fixed bed")
+    for key, high in BOUNDS:
+        check.within(key, result[key], 0.0, high, "%.3g")
+    result["bounds"] = check.rows
     with open(os.path.join(HERE, "..", "..", "results", "fixed-bed.json"), "w") as f:
         json.dump(result, f, indent=1)
     print(json.dumps(result, indent=1))
+    check.done()
 
 
 if __name__ == "__main__":
-    main()
+    vd.guarded(main)

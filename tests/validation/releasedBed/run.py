@@ -6,29 +6,43 @@ parameters) released under the laminar closed-channel flow of LC1 (Re_b =
 700 over the fluid above the bed) in 64 x 174 x 64 cells: 1000 coupled steps
 at CFL 0.5 on one core.  Records: no blow-up, every particle kept, the flow
 rate held, the largest particle speed and overlap, how often the dashpot
-limiter acted, the step time by part.  Writes tests/results/released-bed.json.
+limiter acted, the step time by part.  Writes tests/results/released-bed.json
+and checks the figures against BOUNDS (README): exit 1 outside one, when a
+particle was lost or the run stopped.
 
     python3 tests/validation/releasedBed/run.py [--steps N] [--reuse]
 
 --reuse reports on the finished run in tests/work/releasedBed-full.
 """
+import argparse
 import json
 import os
 import re
-import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 from testlib import ibmcase as ic  # noqa: E402
 from testlib import foamcase as fc  # noqa: E402
 from testlib import benchutil  # noqa: E402
+from testlib import validation as vd  # noqa: E402
 
 n = (64, 174, 64)
+# (figure, bound) of the run of 1000 steps, about 10 times the figures
+# (|u| 1.496, 7.5e-13, overlap 0.0066 Delta_c, particles 0.0056 u_b)
+BOUNDS = (("largest |u| of the fluid at the end / u_b", 1.6),
+          ("largest deviation of the bulk velocity from its target (relative)", 1e-11),
+          ("largest overlap / Delta_c over the run", 0.07),
+          ("largest particle velocity component at the end / u_b", 0.06))
 
 
 def main():
-    steps = int(sys.argv[sys.argv.index("--steps") + 1]) if "--steps" in sys.argv else 1000
-    if "--reuse" in sys.argv:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--steps", type=int, default=1000)
+    ap.add_argument("--reuse", action="store_true",
+                    help="report on the finished run in tests/work/releasedBed-full")
+    a = ap.parse_args()
+    steps = a.steps
+    if a.reuse:
         case = os.path.join(HERE, "..", "..", "work", "releasedBed-full")
         L = tuple(x * 0.1 for x in n)
         d = ic.read_cloud_field(case, "0", "d")
@@ -82,10 +96,18 @@ def main():
         "step time by part [s]": parts,
         "step time by part [%]": {k: 100 * v / total for k, v in parts.items()},
     }
+    check = vd.Bounds("released bed")
+    check.that(result["particles at the end"] == result["particles at the start"],
+               "every particle kept (%d of %d)" % (result["particles at the end"],
+                                                    result["particles at the start"]))
+    for key, high in BOUNDS:
+        check.within(key, result[key], 0.0, high, "%.3g")
+    result["bounds"] = check.rows
     with open(os.path.join(HERE, "..", "..", "results", "released-bed.json"), "w") as f:
         json.dump(result, f, indent=1)
     print(json.dumps(result, indent=1))
+    check.done()
 
 
 if __name__ == "__main__":
-    main()
+    vd.guarded(main)

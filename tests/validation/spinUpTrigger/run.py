@@ -14,7 +14,9 @@ flowStatistics/test_turbulence's floor: developed turbulence has about 0.6).
 
     python3 tests/validation/spinUpTrigger/run.py [NAME ...]
 
-writes tests/results/spin-up-trigger.json.
+writes tests/results/spin-up-trigger.json and checks each case run with the
+strong trigger (streaks 0.3, vortices 0.2 u_b, TO1's) against TURBULENT
+(README): exit 1 below it or when a run stopped.
 """
 import json
 import os
@@ -27,6 +29,7 @@ from testlib import foamcase as fc  # noqa: E402
 from testlib import channelcase as cc  # noqa: E402
 from ibmDem import channelstats as cs  # noqa: E402
 from testlib import benchutil  # noqa: E402
+from testlib import validation as vd  # noqa: E402
 
 RESULT = os.path.join(HERE, "..", "..", "results", "spin-up-trigger.json")
 STRONG = (0.3, 0.2)
@@ -38,6 +41,9 @@ CASES = {   # name: Re = u_b H/nu, L_x/H, L_z/H, (streaks, vortices) in u_b
     "TO1-reduced box, Re 2400, trigger 0.3/0.2": (2400, 2.79, 1.115, STRONG),
 }
 CELLS_PER_H, END, FLOOR = 29, 40.0, 0.2
+# the strong trigger keeps the flow turbulent: min v_rms/u_tau over t > 20 of
+# 0.46 and 0.55 (developed channel turbulence about 0.6; decaying runs 0.11-0.24)
+TURBULENT = (0.3, 1.0)
 
 
 def run(name, Re, Lx, Lz, trigger):
@@ -66,6 +72,11 @@ def run(name, Re, Lx, Lz, trigger):
 def main():
     load = os.getloadavg()
     names = sys.argv[1:] or list(CASES)
+    unknown = [n for n in names if n not in CASES]
+    if unknown or "-h" in names or "--help" in names:
+        print("usage: run.py [NAME ...], NAME one of:\n  " + "\n  ".join(CASES))
+        sys.exit(2 if unknown and "-h" not in names and "--help" not in names else 0)
+    check = vd.Bounds("spin-up trigger")
     report = json.load(open(RESULT)) if os.path.exists(RESULT) else {"cases": {}}
     for name in names:
         report["cases"][name] = run(name, *CASES[name])
@@ -73,6 +84,9 @@ def main():
         print("%s: v_rms/u_tau %s, min over t > 20 %.3f (%.0f s)" % (
             name, " ".join("%.2f" % v for v in c["v_rms / u_tau at t u_b/H"].values()),
             c["min v_rms / u_tau over t > 20"], c["wall time [s]"]), flush=True)
+        if CASES[name][3] == STRONG:
+            check.within("%s: min v_rms/u_tau over t > 20" % name,
+                         c["min v_rms / u_tau over t > 20"], *TURBULENT)
     report.update({
         "name": "spin-up-trigger",
         "what": "open channel without a bed, depth H, free-slip top, constant flow rate, "
@@ -84,7 +98,8 @@ def main():
         "machine": benchutil.machine(load),
         "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), "cores": 1})
     benchutil.write_json(RESULT, report)
+    check.done()
 
 
 if __name__ == "__main__":
-    main()
+    vd.guarded(main)
