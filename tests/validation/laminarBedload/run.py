@@ -47,6 +47,12 @@ continues them to T D/u_g after the release; --until T continues a point
 starts no chunk that would end later than S seconds after the command.  --trial runs
 a short point (tests/work/laminarBedload-trial) and prints its figures
 without writing the JSON.  --table prints the README's table from the JSON.
+
+Each point of the default setting (no factor, the default virtual mass) is
+checked against BOUND (README): <q_p>/q_v against 1.66 Theta_Pois^3.08 at
+the measured Theta_Pois, every particle kept; exit 1 outside, or when a run
+stopped.  --quick: the --trial point at Theta_Pois 0.3 (tests/work/
+quick-laminarBedload, no JSON), its flux against QUICK_BOUND.
 """
 import argparse
 import json
@@ -61,8 +67,14 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 from testlib import ibmcase as ic  # noqa: E402
 from testlib import foamcase as fc  # noqa: E402
 from testlib import benchutil  # noqa: E402
+from testlib import validation as vd  # noqa: E402
 
 RESULT = os.path.join(HERE, "..", "..", "results", "laminar-bedload.json")
+# <q_p>/q_v against 1.66 Theta_Pois^3.08 - 1 at the measured Theta_Pois of
+# the points over a bed at rest: -37%, -27%, -23% at 0.2, 0.25, 0.3 (bed 10
+# D, fluid 12 D); -18% at 0.35, where the bed starts to move in bulk
+BOUND = (-0.45, -0.1)
+QUICK_BOUND = (-10.0, 10.0)
 # The coupling's fixes that change the flux, in each point ("coupling code"):
 # earlier points say which fix they ran before (their keys too)
 CODE = "current: the inner-fluid integral over the moving volume"
@@ -111,7 +123,9 @@ OPTIONS = (
 FLAGS = (("--reuse", "only re-analyse the finished cases in tests/work/"),
          ("--trial", "a short point (tests/work/laminarBedload-trial); prints its figures, "
                      "writes no JSON"),
-         ("--table", "print the README's table from the JSON"))
+         ("--table", "print the README's table from the JSON"),
+         ("--quick", "the --trial point at Theta_Pois 0.3 (tests/work/quick-laminarBedload) "
+                     "against its bound; writes no JSON"))
 ARGS = None
 
 
@@ -605,7 +619,10 @@ def main():
     spinup = arg("--spinup", 3.0)
     T = arg("--time", 40.0)
     writes = arg("--write", 0.5)
-    if given("--trial"):
+    quick = given("--quick")
+    if quick:
+        thetas = [arg("--theta", 0.3)]
+    if given("--trial") or quick:
         thetas, spinup, T = thetas[:1], arg("--spinup", 0.5), arg("--time", 2.0)
         writes = arg("--write", 0.1)
     load, started = os.getloadavg(), time.time()
@@ -645,12 +662,13 @@ def main():
         factors["span"] = arg("--span", BOX[2])
         if not 2.0 <= factors["span"] <= 40.0:
             sys.exit("run.py: --span must lie in [2, 40] D")
+    check = vd.Bounds("laminar bedload" + (" (quick)" if quick else ""))
     tag = "".join(", %s %s" % (k, v) for k, v in sorted(factors.items()))
     ftag = "".join("-%s%s" % (k, v) for k, v in sorted(factors.items()))
     for theta in thetas:
         key = "Theta_Pois %g, D/dx %d, Ga %g%s%s%s" % (
             theta, N, Ga, box, "" if vm is None else ", virtual mass %g" % vm, tag)
-        name = "laminarBedload-trial" if given("--trial") else (
+        name = "quick-laminarBedload" if quick else "laminarBedload-trial" if given("--trial") else (
             "laminarBedload-%g-r%d-Ga%g%s%s%s" % (theta, N, Ga, "" if not box else
                                                  "-bed%g-fluid%g" % (bed, fluid),
                                                  "" if vm is None else "-vm%g" % vm, ftag))
@@ -671,7 +689,17 @@ def main():
         t0 = t0 if t0 is not None else info["spin-up end time"] + (t_end - info["spin-up end time"]) / 3
         point = analyse(case, t0, arg("--states", None, str))
         print(json.dumps(point, indent=1), flush=True)
-        if given("--trial"):
+        check.that(point["cost"]["particles at the end"] == point["cost"]["particles"],
+                   "Theta_Pois %g: every particle kept (%d of %d)" % (
+                       theta, point["cost"]["particles at the end"], point["cost"]["particles"]))
+        if quick:
+            check.within("Theta_Pois %g, %g D/u_g after the release: <q_p>/q_v against "
+                         "1.66 Theta_Pois^3.08 - 1" % (theta, T),
+                         point["error at Theta_Pois"], *QUICK_BOUND)
+        elif not factors and vm is None and not given("--trial"):
+            check.within("Theta_Pois %g: <q_p>/q_v against 1.66 Theta_Pois^3.08 - 1" % theta,
+                         point["error at Theta_Pois"], *BOUND)
+        if given("--trial") or quick:
             continue
         # read just before the merge: points run side by side write the same file
         report = json.load(open(RESULT)) if os.path.exists(RESULT) else {"points": {}}
@@ -684,6 +712,7 @@ def main():
         report.pop("command", None)   # the key of an earlier version
         report.update(meta(load))
         benchutil.write_json(RESULT, report)
+    check.done()
 
 
 def meta(load):
@@ -718,4 +747,4 @@ def meta(load):
 
 
 if __name__ == "__main__":
-    main()
+    vd.guarded(main)
