@@ -62,7 +62,10 @@ BOUNDS = {(False, 1.0, 5): (-0.09, -0.045), (False, 4.0, 5): (-0.26, -0.19),
           (False, 4.0, 8): (-0.14, -0.09), (True, 1.0, 5): (0.04, 0.075),
           (True, 4.0, 5): (0.29, 0.35), (True, 4.0, 8): (0.10, 0.14)}
 QUICK = dict(ux=4.0, resolution=5, virtualMass=1.0, time=12.0)
-QUICK_BOUND = {"rigid": (-1.0, 1.0), "galilean": (-1.0, 1.0)}
+# quick, 12 D/u_g: integral against rigid +0.72% (still settling: +0.1% at 20 D/u_g;
+# virtualMass 0: +0.15%; the fixed volume of the stage start gave -31% at 20), and
+# against U_x 0 -19.2% (-22.7% at 30 D/u_g: the forcing's error at U_x dx/nu 23)
+QUICK_BOUND = {"rigid": (0.005, 0.0095), "galilean": (-0.21, -0.175)}
 
 
 def settle(Ux, res, vm, dtFactor, T, inner="integral", quick=False):
