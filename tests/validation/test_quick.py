@@ -16,8 +16,8 @@ from testlib import foamcase as fc
 HERE = os.path.dirname(os.path.abspath(__file__))
 RESULTS = os.path.join(fc.PROJECT, "tests", "results")
 # the longest first, so that the two workers end together
-CASES = ("galileanSettling", "hardCases", "settlingSphere", "tenCateE2", "sphereRe100",
-         "couetteSphere", "rotatingSphere", "stokesArray")
+CASES = ("galileanSettling", "laminarBedload", "hardCases", "settlingSphere", "tenCateE2",
+         "sphereRe100", "couetteSphere", "rotatingSphere", "stokesArray")
 
 
 def results_tree():

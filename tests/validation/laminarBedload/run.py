@@ -74,7 +74,9 @@ RESULT = os.path.join(HERE, "..", "..", "results", "laminar-bedload.json")
 # the points over a bed at rest: -37%, -27%, -23% at 0.2, 0.25, 0.3 (bed 10
 # D, fluid 12 D); -18% at 0.35, where the bed starts to move in bulk
 BOUND = (-0.45, -0.1)
-QUICK_BOUND = (-10.0, 10.0)
+# quick (the --trial point, 2 D/u_g after the release, still accelerating): -84.5%
+# (virtualMass 0: -84.5% too; innerFluid rigid diverges)
+QUICK_BOUND = (-0.87, -0.82)
 # The coupling's fixes that change the flux, in each point ("coupling code"):
 # earlier points say which fix they ran before (their keys too)
 CODE = "current: the inner-fluid integral over the moving volume"
@@ -668,10 +670,11 @@ def main():
     for theta in thetas:
         key = "Theta_Pois %g, D/dx %d, Ga %g%s%s%s" % (
             theta, N, Ga, box, "" if vm is None else ", virtual mass %g" % vm, tag)
-        name = "quick-laminarBedload" if quick else "laminarBedload-trial" if given("--trial") else (
+        name = ("quick-laminarBedload%s%s" % ("" if vm is None else "-vm%g" % vm, ftag) if quick
+                else "laminarBedload-trial" if given("--trial") else (
             "laminarBedload-%g-r%d-Ga%g%s%s%s" % (theta, N, Ga, "" if not box else
                                                  "-bed%g-fluid%g" % (bed, fluid),
-                                                 "" if vm is None else "-vm%g" % vm, ftag))
+                                                 "" if vm is None else "-vm%g" % vm, ftag)))
         case = os.path.join(fc.WORK, name)
         if given("--extend"):
             continued = float(fc.latest_time(case))
