@@ -11,7 +11,10 @@ bed's solid fraction and height.  Writes tests/results/fixed-bed.json and
 checks the figures against BOUNDS (README): exit 1 outside one or when the
 run stopped.
 
-    python3 tests/validation/fixedBed/run.py [--steps N]
+    python3 tests/validation/fixedBed/run.py [--steps N] [--quick]
+
+--quick: 36 spheres in 32 x 100 x 32 cells, 100 steps (seconds), against
+QUICK_BOUNDS; case in tests/work/quick-fixedBed, no results file.
 """
 import argparse
 import json
@@ -33,13 +36,22 @@ BOUNDS = (("largest |u| at the end / u_b", 1.6),
           ("largest deviation of the bulk velocity from its target (relative)", 1e-11),
           ("velocity inside the spheres, mean / u_b", 0.005),
           ("forcing residual at the last step / u_b", 0.02))
+QUICK = dict(n=(32, 100, 32), particles=36, steps=100)
+# quick: |u| 1.50, 2.8e-14, 1.43e-3, residual 0.0024
+QUICK_BOUNDS = (BOUNDS[0], (BOUNDS[1][0], 1e-12)) + BOUNDS[2:]
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--steps", type=int, default=1000)
-    steps = ap.parse_args().steps
-    case, info, L = ic.fixed_bed_case("fixedBed-full", n, 1.0, 188, steps=steps)
+    ap.add_argument("--quick", action="store_true",
+                    help="36 spheres, 32 x 100 x 32 cells, 100 steps; no results file")
+    a = ap.parse_args()
+    global n
+    steps, particles, name = a.steps, 188, "fixedBed-full"
+    if a.quick:
+        n, particles, steps, name = QUICK["n"], QUICK["particles"], QUICK["steps"], "quick-fixedBed"
+    case, info, L = ic.fixed_bed_case(name, n, 1.0, particles, steps=steps)
     start = time.time()
     out = fc.run(case, ["ibmDemFoam"], "ibmDemFoam").stdout
     wall = time.time() - start
@@ -77,10 +89,12 @@ def main():
         "wall time per cell-step [ns]": ns,
         "immersed-boundary share of the step [%]": share,
     }
-    check = vd.Bounds("fixed bed")
-    for key, high in BOUNDS:
+    check = vd.Bounds("fixed bed" + (" (quick)" if a.quick else ""))
+    for key, high in (QUICK_BOUNDS if a.quick else BOUNDS):
         check.within(key, result[key], 0.0, high, "%.3g")
     result["bounds"] = check.rows
+    if a.quick:
+        check.done()
     with open(os.path.join(HERE, "..", "..", "results", "fixed-bed.json"), "w") as f:
         json.dump(result, f, indent=1)
     print(json.dumps(result, indent=1))

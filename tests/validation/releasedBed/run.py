@@ -13,6 +13,8 @@ particle was lost or the run stopped.
     python3 tests/validation/releasedBed/run.py [--steps N] [--reuse]
 
 --reuse reports on the finished run in tests/work/releasedBed-full.
+--quick: 36 spheres in 32 x 100 x 32 cells, 100 steps (seconds), against
+QUICK_BOUNDS; case in tests/work/quick-releasedBed, no results file.
 """
 import argparse
 import json
@@ -33,6 +35,9 @@ BOUNDS = (("largest |u| of the fluid at the end / u_b", 1.6),
           ("largest deviation of the bulk velocity from its target (relative)", 1e-11),
           ("largest overlap / Delta_c over the run", 0.07),
           ("largest particle velocity component at the end / u_b", 0.06))
+QUICK = dict(n=(32, 100, 32), particles=36, steps=100)
+# quick: |u| 1.49, 2.8e-14, overlap 0.0074 Delta_c, particles 0.0135 u_b
+QUICK_BOUNDS = (BOUNDS[0], (BOUNDS[1][0], 1e-12)) + BOUNDS[2:]
 
 
 def main():
@@ -40,8 +45,13 @@ def main():
     ap.add_argument("--steps", type=int, default=1000)
     ap.add_argument("--reuse", action="store_true",
                     help="report on the finished run in tests/work/releasedBed-full")
+    ap.add_argument("--quick", action="store_true",
+                    help="36 spheres, 32 x 100 x 32 cells, 100 steps; no results file")
     a = ap.parse_args()
-    steps = a.steps
+    global n
+    steps, particles, name = a.steps, 188, "releasedBed-full"
+    if a.quick:
+        n, particles, steps, name = QUICK["n"], QUICK["particles"], QUICK["steps"], "quick-releasedBed"
     if a.reuse:
         case = os.path.join(HERE, "..", "..", "work", "releasedBed-full")
         L = tuple(x * 0.1 for x in n)
@@ -53,7 +63,7 @@ def main():
         log = open(os.path.join(case, "log.ibmDemFoam")).read()
         wall = float(re.findall(r"ClockTime = (\S+) s", log)[-1])
     else:
-        case, info, L = ic.fixed_bed_case("releasedBed-full", n, 1.0, 188, steps=steps)
+        case, info, L = ic.fixed_bed_case(name, n, 1.0, particles, steps=steps)
         ic.release_bed(case)
         start = time.time()
         fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
@@ -96,13 +106,15 @@ def main():
         "step time by part [s]": parts,
         "step time by part [%]": {k: 100 * v / total for k, v in parts.items()},
     }
-    check = vd.Bounds("released bed")
+    check = vd.Bounds("released bed" + (" (quick)" if a.quick else ""))
     check.that(result["particles at the end"] == result["particles at the start"],
                "every particle kept (%d of %d)" % (result["particles at the end"],
                                                     result["particles at the start"]))
-    for key, high in BOUNDS:
+    for key, high in (QUICK_BOUNDS if a.quick else BOUNDS):
         check.within(key, result[key], 0.0, high, "%.3g")
     result["bounds"] = check.rows
+    if a.quick:
+        check.done()
     with open(os.path.join(HERE, "..", "..", "results", "released-bed.json"), "w") as f:
         json.dump(result, f, indent=1)
     print(json.dumps(result, indent=1))
