@@ -3,7 +3,8 @@
 """The quick mode of each validation (run.py --quick: a coarse, short run
 whose figure is checked against its own bound, README of each case) exits 0,
 and none writes under tests/results.  Two run side by side (the machine's
-two cores); each one's output is printed when it ends."""
+two cores); each one's output is printed when it ends, with its wall and CPU
+time (user + system, its solvers included)."""
 import hashlib
 import os
 import subprocess
@@ -30,18 +31,25 @@ def results_tree():
 
 
 def quick(case):
+    """Run one quick mode: (case, exit code, output, wall time, CPU time of
+    the run and its solvers)."""
     start = time.time()
-    proc = subprocess.run([sys.executable, os.path.join(HERE, case, "run.py"), "--quick"],
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    return case, proc.returncode, proc.stdout, time.time() - start
+    proc = subprocess.Popen([sys.executable, os.path.join(HERE, case, "run.py"), "--quick"],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    out = proc.stdout.read()
+    _, status, usage = os.wait4(proc.pid, 0)
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    return (case, proc.returncode, out, time.time() - start,
+            usage.ru_utime + usage.ru_stime)
 
 
 def main():
     chk = fc.Check("quick modes of the validations")
     before = results_tree()
     with ThreadPoolExecutor(max_workers=2) as pool:
-        for case, code, out, wall in pool.map(quick, CASES):
-            print("%s --quick (%.0f s):\n%s" % (case, wall, out[-3000:]), flush=True)
+        for case, code, out, wall, cpu in pool.map(quick, CASES):
+            print("%s --quick (%.0f s wall, %.1f s CPU):\n%s" % (case, wall, cpu, out[-3000:]),
+                  flush=True)
             chk.that(code == 0, "%s --quick exits 0 (exit %d)" % (case, code))
     after = results_tree()
     changed = sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
