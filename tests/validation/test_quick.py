@@ -18,8 +18,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 RESULTS = os.path.join(fc.PROJECT, "tests", "results")
 # the longest first, so that the two workers end together
 CASES = ("galileanSettling", "laminarBedload", "hardCases", "settlingSphere", "tenCateE2",
-         "sphereRe100", "couetteSphere", "releasedBed", "fixedBed", "rotatingSphere",
-         "stokesArray")
+         "sphereRe100", "spinUpTrigger", "couetteSphere", "releasedBed", "fixedBed",
+         "rotatingSphere", "stokesArray")
 
 
 def results_tree():

@@ -17,6 +17,12 @@ flowStatistics/test_turbulence's floor: developed turbulence has about 0.6).
 writes tests/results/spin-up-trigger.json and checks each case run with the
 strong trigger (streaks 0.3, vortices 0.2 u_b, TO1's) against TURBULENT
 (README): exit 1 below it or when a run stopped.
+
+    python3 tests/validation/spinUpTrigger/run.py --quick
+
+--quick: the TO1-reduced box at Re 2018 with the strong trigger, to 10 H/u_b
+(seconds), v_rms/u_tau at the end against QUICK_BOUND; case in
+tests/work/quick-*, no results file.
 """
 import json
 import os
@@ -44,13 +50,16 @@ CELLS_PER_H, END, FLOOR = 29, 40.0, 0.2
 # the strong trigger keeps the flow turbulent: min v_rms/u_tau over t > 20 of
 # 0.46 and 0.55 (developed channel turbulence about 0.6; decaying runs 0.11-0.24)
 TURBULENT = (0.3, 1.0)
+QUICK = dict(name="TO1-reduced box, Re 2018, trigger 0.3/0.2", end=10.0)
+# quick: 0.597 at 10 H/u_b (the full run 0.60; the weak trigger 0.22)
+QUICK_BOUND = (0.5, 0.7)
 
 
-def run(name, Re, Lx, Lz, trigger):
+def run(name, Re, Lx, Lz, trigger, end=END, prefix="spinUpTrigger-"):
     h = 1.0 / CELLS_PER_H
     n = (int(round(Lx / h)), CELLS_PER_H, int(round(Lz / h)))
-    case = cc.make("spinUpTrigger-" + re.sub(r"[^A-Za-z0-9.]+", "-", name), n, top="slip",
-                   endTime=END, writeInterval=END / 2, averagingStart=END / 2, nu=1.0 / Re,
+    case = cc.make(prefix + re.sub(r"[^A-Za-z0-9.]+", "-", name), n, top="slip",
+                   endTime=end, writeInterval=end / 2, averagingStart=end / 2, nu=1.0 / Re,
                    maxCo=0.5, writeFormat="binary", L=(n[0] * h, 1.0, n[2] * h),
                    trigger=["-streaks", "%g" % trigger[0], "-vortices", "%g" % trigger[1]])
     out = open(os.path.join(case, "log.setTurbulentChannelFlow")).read()
@@ -58,8 +67,9 @@ def run(name, Re, Lx, Lz, trigger):
     proc = fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
     hist = cs.read_history(cs.output_times(case, what="history.dat")[0][1])
     rows = list(zip(hist["time"], hist["vRms"]))
-    at = {T: min(rows, key=lambda r: abs(r[0] - T))[1] / uTau for T in (5, 10, 20, 30, 40)}
-    late = min(v for t, v in rows if t > END / 2) / uTau
+    at = {T: min(rows, key=lambda r: abs(r[0] - T))[1] / uTau for T in (5, 10, 20, 30, 40)
+          if T <= end}
+    late = min(v for t, v in rows if t > end / 2) / uTau
     return {"Re = u_b H/nu": Re, "box / H": [n[0] * h, 1.0, n[2] * h], "grid": list(n),
             "trigger (streaks, vortices) / u_b": list(trigger),
             "u_tau of the initial law of the wall / u_b": uTau,
@@ -71,10 +81,20 @@ def run(name, Re, Lx, Lz, trigger):
 
 def main():
     load = os.getloadavg()
+    if sys.argv[1:] == ["--quick"]:
+        c = run(QUICK["name"], *CASES[QUICK["name"]], end=QUICK["end"],
+                prefix=vd.quick_name("spinUpTrigger-"))
+        v = c["v_rms / u_tau at t u_b/H"][str(int(QUICK["end"]))]
+        print("%s: v_rms/u_tau %s (%.0f s)" % (QUICK["name"], " ".join(
+            "%.3f" % x for x in c["v_rms / u_tau at t u_b/H"].values()), c["wall time [s]"]))
+        check = vd.Bounds("spin-up trigger (quick)")
+        check.within("%s: v_rms/u_tau at t = %g H/u_b" % (QUICK["name"], QUICK["end"]), v,
+                     *QUICK_BOUND)
+        check.done()
     names = sys.argv[1:] or list(CASES)
     unknown = [n for n in names if n not in CASES]
     if unknown or "-h" in names or "--help" in names:
-        print("usage: run.py [NAME ...], NAME one of:\n  " + "\n  ".join(CASES))
+        print("usage: run.py [NAME ...] | --quick, NAME one of:\n  " + "\n  ".join(CASES))
         sys.exit(2 if unknown and "-h" not in names and "--help" not in names else 0)
     check = vd.Bounds("spin-up trigger")
     report = json.load(open(RESULT)) if os.path.exists(RESULT) else {"cases": {}}
