@@ -110,17 +110,28 @@ def galilean_settling():
 
 
 def laminar_bedload():
+    """One row per resolution of the series of the current code (the error
+    budget's factor runs aside)."""
     points = load("laminar-bedload.json")["points"]
-    # the series of the current code; the error budget's factor runs aside
-    cur = {k: p for k, p in points.items() if "before" not in k and
-           "error at Theta_Pois" in p and "factors" not in p}
-    errs = sorted(p["error at Theta_Pois"] for p in cur.values())
-    t = max(p["cost"]["coupled wall time [s]"] for p in cur.values())
-    thetas = sorted(p["Theta_Pois target"] for p in cur.values())
-    return ("laminar bedload, Θ %g–%g" % (thetas[0], thetas[-1]),
-            "Kidanemariam & Uhlmann 2014 (IJMF), 1.66 Θ^3.08",
-            "D/dx 8, Ga 3", "%s to %s in q_p" % (pct(errs[0]), pct(errs[-1])),
-            secs(t) + " a point", "laminar-bedload.json")
+    cur = [p for k, p in points.items() if "before" not in k and
+           "error at Theta_Pois" in p and "factors" not in p]
+    rows = []
+    for res in sorted({p["cost"]["D/dx"] for p in cur}):
+        pts = [p for p in cur if p["cost"]["D/dx"] == res]
+        errs = sorted(p["error at Theta_Pois"] for p in pts)
+        thetas = sorted(p["Theta_Pois target"] for p in pts)
+        t = max(p["cost"]["coupled wall time [s]"] for p in pts)
+        # a series still running: how far its points have come after the release
+        ran = max(p["averaging window (t u_g/D)"][1] - p["released at (t u_g/D)"] for p in pts)
+        span = "Θ %g–%g" % (thetas[0], thetas[-1]) if len(thetas) > 1 else "Θ %g" % thetas[0]
+        rows.append(("laminar bedload, %s%s" % (span, "" if ran > 290 else
+                                                ", %.0f of 300 D/u_g" % ran),
+                     "Kidanemariam & Uhlmann 2014 (IJMF), 1.66 Θ^3.08",
+                     "D/dx %d, Ga 3" % res,
+                     "%s to %s in q_p" % (pct(errs[0]), pct(errs[-1])) if len(errs) > 1
+                     else "%s in q_p" % pct(errs[0]),
+                     secs(t) + " a point", "laminar-bedload.json"))
+    return rows
 
 
 def channel(key, label):
@@ -215,7 +226,9 @@ def rows(functions):
     out = []
     for f in functions:
         try:
-            out.append(f())
+            r = f()
+            # a function gives one row, or a list of rows
+            out.extend(r if isinstance(r, list) else [r])
         except (KeyError, IndexError, ValueError, TypeError, OSError) as e:
             out.append(None)
             print("readmeTables: %s skipped (%s: %s)" % (getattr(f, "__name__", "row"),
