@@ -319,8 +319,10 @@ def in_chunks(case, until, chunk, writes, deadline):
 
 def coupled_logs(case):
     info = json.load(open(os.path.join(case, "setup.json")))
-    return [open(os.path.join(case, "log.ibmDemFoam" + s)).read()
-            for s in [""] + ["-ext%d" % (i + 1) for i in range(len(info.get("extensions", [])))]]
+    # a chunk still running has no log yet (fc.run writes it at the end)
+    paths = [os.path.join(case, "log.ibmDemFoam" + s) for s in
+             [""] + ["-ext%d" % (i + 1) for i in range(len(info.get("extensions", [])))]]
+    return [open(p).read() for p in paths if os.path.exists(p)]
 
 
 def series(case, fo, name):
