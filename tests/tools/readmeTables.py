@@ -124,13 +124,14 @@ def laminar_bedload():
         # a series still running: how far its points have come after the release
         ran = max(p["averaging window (t u_g/D)"][1] - p["released at (t u_g/D)"] for p in pts)
         span = "Θ %g–%g" % (thetas[0], thetas[-1]) if len(thetas) > 1 else "Θ %g" % thetas[0]
-        rows.append(("laminar bedload, %s%s" % (span, "" if ran > 290 else
-                                                ", %.0f of 300 D/u_g" % ran),
+        partial = ran < 290
+        rows.append(("laminar bedload, %s%s" % (span, ", running" if partial else ""),
                      "Kidanemariam & Uhlmann 2014 (IJMF), 1.66 Θ^3.08",
                      "D/dx %d, Ga 3" % res,
                      "%s to %s in q_p" % (pct(errs[0]), pct(errs[-1])) if len(errs) > 1
                      else "%s in q_p" % pct(errs[0]),
-                     secs(t) + " a point", "laminar-bedload.json"))
+                     secs(t) + (" for the first %.0f of 300 D/u_g" % ran if partial
+                                else " a point"), "laminar-bedload.json"))
     return rows
 
 
