@@ -94,6 +94,7 @@ Usage
 #include "runGuard.H"
 #include "OStringStream.H"
 #include <functional>
+#include "nextWriteDeltaT.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -126,6 +127,7 @@ int main(int argc, char *argv[])
         #include "setRK3DeltaT.H"
 
         ++runTime;
+        snapToWrittenTime(runTime);
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 

@@ -21,7 +21,7 @@
             maxCo/max(CoPerDt, VSMALL),
             maxDi/max(DiPerDt, VSMALL)
         );
-        runTime.setDeltaT(min(min(dtMax, 1.2*dt), maxDeltaT));
+        runTime.setDeltaT(nextWriteDeltaT(runTime, min(min(dtMax, 1.2*dt), maxDeltaT)), false);
         Info<< "deltaT = " << runTime.deltaTValue() << endl;
     }
     if (CoPerDt == VGREAT || runTime.deltaTValue() < minDeltaT)
