@@ -96,7 +96,7 @@ def main():
     for what, rel, old, new, words in (
             ("boxes that do not make the ranks", "system/decomposeParDict", "n (32 1 8)", "n (32 1 7)",
              ["system/decomposeParDict", "numberOfSubdomains", "256", "224"]),
-            ("method scotch", "system/decomposeParDict", "method simple", "method scotch",
+            ("method scotch", "system/decomposeParDict", "method          simple;", "method          scotch;",
              ["system/decomposeParDict", "method scotch", "simple or hierarchical"]),
             ("a mesh block other than the grid", "system/blockMeshDict", "($nx $ny $nz)",
              "($nx $ny 64)", ["system/blockMeshDict", "3072 x 768 x 128"]),
@@ -105,6 +105,7 @@ def main():
             ("a keyword without its ';'", "system/controlDict", "maxDi           0.5;",
              "maxDi           0.5", ["system/controlDict", "maxDi"])):
         fc.copy_tutorial(os.path.join(TUTORIALS, "LC1"), case)
+        dry_run(case)      # a summary of the good set-up, which must not outlive the broken one
         edit(case, rel, old, new)
         proc = dry_run(case)
         missing = [w for w in words if w not in proc.stdout]
@@ -113,7 +114,7 @@ def main():
                        what, proc.returncode, words, " (missing %s)" % missing if missing else "",
                        proc.stdout.strip().splitlines()[-1] if proc.stdout.strip() else ""))
         check.that(not os.path.exists(os.path.join(case, "dryRun", "summary.json")),
-                   "%s: no summary written" % what)
+                   "%s: no summary left (that of the good set-up removed)" % what)
     check.done()
 
 
