@@ -7,11 +7,11 @@ must restore the flux and the driving pressure gradient; with the generic
 and with the cartesian stage operators.
 - fixed time step: the restarted run must reproduce the uninterrupted one to
   round-off (1e-14 relative, U and p);
-- adjustable time step: the restart must also restore deltaT.  Here
-  OpenFOAM's adjustableRunTime stretches deltaT to land on write times from
-  the current time value, which differs in its last bits between an
-  accumulated and a re-read time; U must agree to 1e-12 and the time-step
-  history to 1e-12 relative.
+- adjustable time step: the restart must also restore deltaT and take the
+  same steps to the write times (the solver counts them on the grid of the
+  first start and sets the time at a write to the value its name gives, the
+  value a restart reads): U, p and the time-step history equal to the last
+  bit.
 The first part runs one write interval beyond the write it restarts from
 (that write removed, as if the run had been killed), so its driving-force
 file already holds the rows of the redone steps: the series over both
@@ -71,7 +71,7 @@ def main():
     for operators, tag, control, tolU, tolp in (
             (ops,) + c for ops in ("generic", "cartesian") for c in (
                 ("fixed", "adjustTimeStep no;", 1e-14, 1e-14),
-                ("adjustable", "adjustTimeStep yes; maxCo 0.8; maxDeltaT 0.02;", 1e-12, None))):
+                ("adjustable", "adjustTimeStep yes; maxCo 0.8; maxDeltaT 0.02;", 0, 0))):
         print("  operators %s" % operators)
         whole = case("restart-%s-%s-whole" % (operators, tag), 0.3, control, operators)
         fc.run(whole, ["ibmDemFoam"], "ibmDemFoam")
@@ -87,7 +87,7 @@ def main():
         dp = rel(fc.read_internal(whole, tw, "p"), fc.read_internal(split, ts, "p"))
         print("  %s time step: U differs by %.2e, p by %.2e (relative)" % (tag, dU, dp))
         check.that(dU <= tolU, "%s: U after restart equals the uninterrupted run (%g)" % (tag, tolU))
-        if tolp:
+        if tolp is not None:
             check.that(dp <= tolp, "%s: p after restart equals the uninterrupted run (%g)" % (tag, tolp))
         (tw_, gw), (ts_, gs) = zip(*gradP(whole)), zip(*gradP(split))
         check.that(all(b > a for a, b in zip(ts_, ts_[1:])),
@@ -97,8 +97,7 @@ def main():
         if tag == "adjustable":
             dw = deltaTs(whole, ["ibmDemFoam"])
             ds = deltaTs(split, ["ibmDemFoam", "ibmDemFoam.restart"])
-            check.that(len(dw) == len(ds) and rel(dw, ds) <= 1e-12,
-                       "adjustable: deltaT history restored (%d steps)" % len(dw))
+            check.that(dw == ds, "adjustable: deltaT history restored to the last bit (%d steps)" % len(dw))
     check.done()
 
 
