@@ -189,7 +189,7 @@ def check(c, pc, nprocs):
         with open(os.devnull, "w") as null:
             saved, sys.stdout = sys.stdout, null
             try:
-                end = c.stage(mode)
+                c.stage(mode)
             finally:
                 sys.stdout = saved
         shutil.copy("system/stage", "system/stage.%s" % mode)
