@@ -206,15 +206,26 @@ def cloud_count(case, t):
 
 
 def status():
+    rows = {}
     for name in ("uninterrupted", "restarted"):
         case = os.path.join(WORK, name)
         if not os.path.isdir(case):
             print("%s: not started" % name)
             continue
-        rows = per_step(case)
+        r = rows[name] = per_step(case)
         end = re.search(r"^endTime (\S+);", open(os.path.join(case, "system", "stage")).read(), re.M)
-        print("%s: %d steps, t = %s of %s D/u_b, last written %g" % (
-            name, len(rows), rows[-1][0] if rows else "0", end.group(1) if end else "?", latest(case)))
+        print("%s: %d steps, t = %s of %s D/u_b, last written %g; largest overlap %s Delta_c, "
+              "forcing residual largest %s, last %s u_b" % (
+                  name, len(r), r[-1][0] if r else "0", end.group(1) if end else "?", latest(case),
+                  max((x[2] for x in r), key=float) if r else "-",
+                  max((x[1] for x in r), key=float) if r else "-", r[-1][1] if r else "-"))
+    if len(rows) == 2:
+        a, b = rows["uninterrupted"], rows["restarted"]
+        n = min(len(a), len(b))
+        diff = next((i for i in range(n) if a[i] != b[i]), None)
+        print("the first %d steps of both: %s" % (n, "identical (time, residual, overlap)" if diff is None
+                                                  else "differ first at step %d: %s / %s"
+                                                  % (diff + 1, a[diff], b[diff])))
 
 
 def report(c, dt, end, stops, steps_asked, load0):
