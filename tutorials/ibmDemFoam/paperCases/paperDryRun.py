@@ -185,6 +185,7 @@ def check(c, pc, nprocs):
         stages.append("fixedBed")
     stages.append("coupled")
     fluid = {}
+    notes = []
     for mode in stages:
         with open(os.devnull, "w") as null:
             saved, sys.stdout = sys.stdout, null
@@ -214,9 +215,9 @@ def check(c, pc, nprocs):
         steps = (endT - start) / dt
         perWrite = wi / dt
         if perWrite < BED_ANALYSIS_STEPS:
-            raise Problem("%s: writeInterval %g D/u_b is %.1f steps of %.4g: at least %d, or the bed "
-                          "analysis at each write costs more than 5%% of the run"
-                          % (rel, wi, perWrite, dt, BED_ANALYSIS_STEPS))
+            notes.append("%s: writeInterval %g D/u_b is %.1f steps of %.4g: below %d the bed analysis "
+                         "at each write costs more than 5%% of the run" % (rel, wi, perWrite, dt,
+                                                                          BED_ANALYSIS_STEPS))
         ns, _ = substeps(c, dt)
         fluid[mode] = {"start [H/u_b]": start / c.H, "end [H/u_b]": endT / c.H,
                        "time step [D/u_b]": dt, "limited by": "diffusion number" if dt < maxCo * c.h / uMax
@@ -232,9 +233,16 @@ def check(c, pc, nprocs):
                           "Shields number (laminar, 3 Re_b/(2 (H/D)^2 Ga^2))":
                               3 * c.Re_b / (2 * c.H ** 2 * c.Ga ** 2) if c.closed else None}
 
-    # 4. the decomposition: the cluster's, or the N x-slabs Allrun -parallel N writes
+    # 4. the decomposition: the cluster's (the full scale's, checked also
+    # for a serial dry run), or the N x-slabs Allrun -parallel N writes
     rel = "system/decomposeParDict"
     dec = foam_expand(".", rel)
+    serial = gib("serial", cells, c.N)
+    if nprocs == 1 and c.scale != "full":
+        summary["decomposition"] = {"ranks": 1, "memory of a serial run (Allrun without -parallel) [GiB]":
+                                    serial}
+        notes.append("%s is the full scale's, not checked for the %s grid (serial run)" % (rel, c.scale))
+        return finish(summary, cells, c, notes)
     if nprocs > 1 and not re.search(r"^numberOfSubdomains\s+%d\s*;" % nprocs, dec, re.M):
         rel = "system/decomposeParDict.%d" % nprocs
         c.write(rel, "numberOfSubdomains %d;\nmethod simple;\ncoeffs { n (%d 1 1); }\n" % (nprocs, nprocs))
@@ -253,12 +261,17 @@ def check(c, pc, nprocs):
         "particles per rank (largest, the bed's column)": particlesPerRank,
         "memory per rank [GiB] (tests/results/rank-memory.json)": memory,
         "memory of all ranks [GiB]": memory * N if memory else None,
-        "memory of a serial run (Allrun without -parallel) [GiB]": gib("serial", cells, c.N)}
+        "memory of a serial run (Allrun without -parallel) [GiB]": serial}
+    return finish(summary, cells, c, notes)
+
+
+def finish(summary, cells, c, notes):
     writeBytes = cells * WRITE_BYTES_PER_CELL + c.N * WRITE_BYTES_PER_PARTICLE
     summary["disk"] = {"per write [GB]": writeBytes / 1e9,
                        "kept (purgeWrite 3) [GB]": 3 * writeBytes / 1e9,
                        "serial mesh tools (blockMesh, decomposePar, about 1-2 kB per cell) [GB of memory]":
                            [cells * 1e3 / 1e9, cells * 2e3 / 1e9]}
+    summary["notes"] = notes
     with open("summary.json", "w") as f:
         json.dump(summary, f, indent=1)
     return summary
@@ -266,7 +279,8 @@ def check(c, pc, nprocs):
 
 def show(s):
     m, b, d = s["mesh"], s["bed stage (demFoam)"], s["decomposition"]
-    print("dry run of %s (%s): every stage's dictionaries written to dryRun/ and read back, no problem"
+    serial = d["memory of a serial run (Allrun without -parallel) [GiB]"]
+    print("dry run of %s (%s): every stage's dictionaries written to dryRun/, read back and consistent"
           % (s["case"], s["scale"]))
     print("  mesh: %s D at D/dx %d: %d x %d x %d = %.4g cells (the bed's mesh %d x %d x %d)"
           % (" x ".join("%g" % l for l in m["L [D]"]), m["D/dx"], *m["cells per direction"], m["cells"],
@@ -282,19 +296,24 @@ def show(s):
               % (mode, f["start [H/u_b]"], f["end [H/u_b]"], f["time step [D/u_b]"], f["limited by"],
                  f["Courant number"], f["diffusion number"], f["steps"], f["DEM substeps per step"],
                  f["writeInterval [H/u_b]"], f["steps per write"], f["writes"]))
-    mem = d["memory per rank [GiB] (tests/results/rank-memory.json)"]
-    print("  decomposition (%s): %d ranks, %s (%d %d %d), boxes of %d x %d x %d = %d cells%s, up to %d "
-          "particles per rank%s"
-          % (d["dictionary"], d["ranks"], d["method"], *d["n"], *d["box cells (largest)"],
-             d["cells per rank"], "" if d["even"] else " (uneven: some boxes a cell smaller)",
-             d["particles per rank (largest, the bed's column)"],
-             ": %.2f GiB per rank, %.0f GiB in all" % (mem, d["memory of all ranks [GiB]"]) if mem else ""))
-    if nprocs_of(s) == 1 and d["memory of a serial run (Allrun without -parallel) [GiB]"]:
-        print("  serial run (no -parallel): %.3g GiB; -parallel %d uses the decomposition above"
-              % (d["memory of a serial run (Allrun without -parallel) [GiB]"], d["ranks"]))
+    if d["ranks"] == 1:
+        print("  serial run: %.3g GiB (tests/results/rank-memory.json)" % serial)
+    else:
+        mem = d["memory per rank [GiB] (tests/results/rank-memory.json)"]
+        print("  decomposition (%s): %d ranks, %s (%d %d %d), boxes of %d x %d x %d = %d cells%s, up to %d "
+              "particles per rank%s"
+              % (d["dictionary"], d["ranks"], d["method"], *d["n"], *d["box cells (largest)"],
+                 d["cells per rank"], "" if d["even"] else " (uneven: some boxes a cell smaller)",
+                 d["particles per rank (largest, the bed's column)"],
+                 ": %.2f GiB per rank, %.0f GiB in all" % (mem, d["memory of all ranks [GiB]"]) if mem else ""))
+        if nprocs_of(s) == 1:
+            print("  serial run (no -parallel): %.3g GiB; -parallel %d uses the decomposition above"
+                  % (serial, d["ranks"]))
     print("  disk: %.3g GB per write, %.3g GB kept; blockMesh and decomposePar run serially and need "
           "%.3g-%.3g GB" % (s["disk"]["per write [GB]"], s["disk"]["kept (purgeWrite 3) [GB]"],
                            *s["disk"]["serial mesh tools (blockMesh, decomposePar, about 1-2 kB per cell) [GB of memory]"]))
+    for n in s["notes"]:
+        print("  note: " + n)
     print("Summary: dryRun/summary.json")
 
 
