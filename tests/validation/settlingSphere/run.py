@@ -19,6 +19,16 @@ invocations; README.md lists the commands).
 the reference's settling speed) give a resolution study without a published
 reference (TO1's Ga 28.37 and density ratio 2.5 at D/dx 5, 8, 10); their
 rows carry no error.
+
+Each run of the reference's setting (Ga 144, ratio 1.5, the fringe, L = 16 D,
+the 5.34 D box, D/dx 8 or finer, 2 passes, retraction 0.3 or 0.5, the
+default time step and virtual mass) is checked against BOUNDS (README): Re
+free, the drag held; every run must finish with a finite figure.  Exit 1
+outside a bound.
+
+--quick: D/dx 6, retraction 0.5, held in the inflow until 6 D/u_g, then free
+to 16 D/u_g (under a minute of one core), Re against QUICK_BOUND; cases in
+tests/work/quick-*, no results file.
 """
 import argparse
 import json
@@ -33,16 +43,26 @@ from testlib import coupledcase as cc  # noqa: E402
 from testlib import foamcase as fc  # noqa: E402
 from testlib import ibmcase as ic  # noqa: E402
 from testlib import benchutil  # noqa: E402
+from testlib import validation as vd  # noqa: E402
 
 GA, RATIO, RE_REF = 144.0, 1.5, 185.08
 U_IN = 1.285                             # their settling velocity [u_g], large box
 RESULT = os.path.join(HERE, "..", "..", "results", "settling-sphere.json")
+# Re/185.08 - 1 (free) and drag/net weight - 1 (held) of the reference's
+# setting at D/dx >= 8, by retraction: free r 0.5 +1.25%, +1.36% (8), +0.66%
+# (12), -0.41% (16); r 0.3 -4.21%, -3.07%, -2.97%; held r 0.5 -1.76%,
+# -0.63%, +0.62%, +2.04% (20, 8.4 D/u_g); r 0.3 +6.85%, +4.91%, +4.84%
+BOUNDS = {("free", 0.5): (-0.015, 0.02), ("free", 0.3): (-0.05, -0.02),
+          ("held", 0.5): (-0.025, 0.03), ("held", 0.3): (0.035, 0.08)}
+# quick: -1.21% (virtualMass 0: -1.16%, innerFluid rigid: -1.11%)
+QUICK = dict(resolution=6, retraction=0.5, release=6.0, time=16.0)
+QUICK_BOUND = (-0.0124, -0.0118)
 
 
 def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
            name="settlingSphere", writes=40, mode="coupled", reuse=False,
            retraction=0.3, passes=2, release=None, extend=False, dtFactor=1.0,
-           virtualMass=None):
+           virtualMass=None, convection="linear"):
     """Units D = 1, u_g = 1, rho_f = 1.  With the fringe: the fluid flows up
     at U_IN, driven back to that uniform stream in the last quarter of the
     box (src/fluid/fringeRegion; Uhlmann & Dusek's inflow at the estimated
@@ -68,6 +88,7 @@ def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
     forcing += "" if dtFactor == 1.0 else "-dt%g" % dtFactor
     forcing += "" if Ga == GA else "-Ga%g" % Ga
     forcing += "" if virtualMass is None else "-vm%g" % virtualMass
+    forcing += "" if convection == "linear" else "-" + convection
     case_name = "%s-%d-%g-%g%s-%s%s" % (name, resolution, length, ratio,
                                         "-fringe" if fringe else "", mode, forcing)
     case = os.path.join(fc.WORK, case_name)
@@ -89,6 +110,8 @@ def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
         fc.write(case, "constant/immersedBoundaryProperties",
                  ic.ibm_dict(nPasses=passes, retraction=retraction)
                  + ("" if virtualMass is None else "virtualMass %g;\n" % virtualMass))
+        if convection != "linear":
+            set_convection(case, convection)
         if fringe:
             start = 0.75 * L[1] if Uin > 0 else 0.0
             fc.write(case, "constant/fringeProperties",
@@ -123,6 +146,7 @@ def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
               "steps": steps, "deltaT [D/u_g]": dt, "simulated time [D/u_g]": steps * dt,
               "wall time [s]": wall, "cores": 1, "density ratio": ratio, "Ga": Ga, "mode": mode,
               "virtual mass": 1 if virtualMass is None else virtualMass,
+              "convection": convection,
               "terminal Re (mean of the last quarter)": Re,
               "spread of Re over the last quarter": spread,
               "settling velocity [u_g]": Re * nu,
@@ -156,6 +180,15 @@ def start_label(mode, release):
     if mode == "fixedBed":
         return "held"
     return "held until %g D/u_g" % release if release else "rest"
+
+
+def set_convection(case, convection):
+    """RK3 convection of the cartesian path (fvSolution RK3 { operators cartesian; })."""
+    path = os.path.join(case, "system", "fvSolution")
+    text, n = re.subn(r"operators cartesian;", "operators cartesian; convection %s;" % convection,
+                      open(path).read(), count=1)
+    assert n == 1, path
+    open(path, "w").write(text)
 
 
 def set_end_time(case, end):
@@ -193,9 +226,15 @@ def main():
                     help="density ratio (the reference's 1.5)")
     ap.add_argument("--virtual-mass", type=float, default=None,
                     help="immersedBoundaryProperties virtualMass (the library's default 1)")
+    ap.add_argument("--convection", choices=("linear", "cubic", "fourthOrder"), default="linear",
+                    help="fvSolution RK3 convection (the default linear)")
     ap.add_argument("--held", action="store_true",
                     help="mode fixedBed: the sphere held in the inflow at the reference velocity")
+    ap.add_argument("--quick", action="store_true",
+                    help="D/dx 6, retraction 0.5, held until 6, free to 16 D/u_g; no results file")
     a = ap.parse_args()
+    if a.quick:
+        quick(a)
     reference = (a.ga, a.ratio) == (GA, RATIO)
     if not reference and not a.nofringe:
         sys.exit("run.py: --ga and --ratio other than 144 and 1.5 need --nofringe "
@@ -204,13 +243,15 @@ def main():
         sys.exit("run.py: --virtual-mass must lie in [0, 4] (immersedBoundaryProperties virtualMass)")
     load = os.getloadavg()
     runs = []
+    check = vd.Bounds("settling sphere")
     for length in [float(x) for x in a.length.split(",")]:
         for res in [int(x) for x in a.resolution.split(",")]:
             rec, series = settle(res, length, a.time, width=a.width, fringe=not a.nofringe,
                                  mode="fixedBed" if a.held else "coupled", reuse=a.reuse,
                                  retraction=a.retraction, passes=a.passes,
                                  release=a.release, extend=a.extend, dtFactor=a.dtfactor,
-                                 ratio=a.ratio, Ga=a.ga, virtualMass=a.virtual_mass)
+                                 ratio=a.ratio, Ga=a.ga, virtualMass=a.virtual_mass,
+                                 convection=a.convection)
             rec["command"] = " ".join(["python3"] + sys.argv)
             rec["date"] = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
             rec["commit"] = benchutil.git_commit()
@@ -228,11 +269,14 @@ def main():
             runs.append(rec)
             print(res, length, {k: v for k, v in rec.items() if k != "Re against time"},
                   flush=True)
+            bound_run(check, rec, reference and length == 16 and a.width == 5.34
+                      and a.dtfactor == 1.0 and a.virtual_mass is None and a.passes == 2)
     new = runs
     runs = cc.merged_runs(RESULT, runs, ("D/dx", "box / D", "fringe", "mode",
                                              "retraction [dx]", "nPasses", "start",
                                              "simulated time [D/u_g]", "deltaT [D/u_g]", "Ga",
-                                             "density ratio", "virtual mass"))
+                                             "density ratio", "virtual mass", "convection"),
+                          defaults={"convection": "linear"})
     # an extended case replaces its shorter rows
     runs = [r for r in runs if r in new or r["case"] not in [n["case"] for n in new]]
     out = {"name": "settling-sphere",
@@ -258,7 +302,43 @@ def main():
                                                       r["D/dx"], r["simulated time [D/u_g]"]))}
     benchutil.write_json(RESULT, out)
     print("wrote", os.path.normpath(RESULT))
+    check.done()
+
+
+def bound_run(check, rec, reference):
+    """The run's figure against its bound (the reference's setting), or
+    only finite and without blow-up."""
+    held = rec["mode"] == "fixedBed"
+    what = "drag/net weight - 1 (held)" if held else "Re/185.08 - 1"
+    value = rec.get("relative error of the drag at the reference velocity" if held
+                    else "relative error", rec.get("terminal Re (mean of the last quarter)"))
+    label = "%s, D/dx %d, retraction %g" % (what, rec["D/dx"], rec["retraction [dx]"])
+    check.that(not cc.blew_up(os.path.join(fc.PROJECT, rec["case"])),
+               "D/dx %d: no nan or inf in the log" % rec["D/dx"])
+    key = ("held" if held else "free", rec["retraction [dx]"])
+    if reference and rec["D/dx"] >= 8 and key in BOUNDS:
+        check.within(label, value, *BOUNDS[key])
+    else:
+        check.within(label + " (no bound for this setting: finite)", value,
+                     -float("inf"), float("inf"))
+
+
+def quick(a):
+    """The quick mode: exits."""
+    rec, series = settle(QUICK["resolution"], 16, QUICK["time"], name="quick-settlingSphere",
+                         retraction=QUICK["retraction"], release=QUICK["release"])
+    err = rec["terminal Re (mean of the last quarter)"] / RE_REF - 1
+    print("D/dx %d: Re %.2f (%+.2f%% from %.2f), spread %.1e, lateral drift %.2g D, %.0f s"
+          % (rec["D/dx"], rec["terminal Re (mean of the last quarter)"], 100 * err, RE_REF,
+             rec["spread of Re over the last quarter"], rec["largest lateral drift [D]"],
+             rec["wall time [s]"]), flush=True)
+    check = vd.Bounds("settling sphere (quick)")
+    check.that(not cc.blew_up(os.path.join(fc.PROJECT, rec["case"])), "no nan or inf in the log")
+    check.within("Re/185.08 - 1, D/dx %d, retraction %g, released at %g D/u_g"
+                 % (QUICK["resolution"], QUICK["retraction"], QUICK["release"]), err,
+                 *QUICK_BOUND)
+    check.done()
 
 
 if __name__ == "__main__":
-    main()
+    vd.guarded(main)
