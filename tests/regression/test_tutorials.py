@@ -56,7 +56,7 @@ def main():
                    % stages)
         check.that(0 < rerun < 0.75 * first, "LC1 rerun: %d steps from the write before the "
                    "last (the whole stage: %d)" % (rerun, first))
-        # not bit-exact: 5.3e-14 relative, the same in every run (RESTART_TOL)
+        # bit-exact (RESTART_TOL 0)
         check.that(dU is not None and dU <= tu.RESTART_TOL,
                    "LC1 restarted from the write before the last: U at the last write as in "
                    "the uninterrupted run (%s relative, bound %g)"
