@@ -82,9 +82,11 @@ def main():
                        and f["steps per write"] >= 35,
                        "%s %s: Co %.3g, Di %.3g, %.0f steps per write" % (
                            name, stage, f["Courant number"], f["diffusion number"], f["steps per write"]))
-        left = sorted(f for f in os.listdir(case) if f != "dryRun")
+        left = [f for f in fc.case_tree(case) if not f.startswith("dryRun" + os.sep)]
+        extra = sorted(set(left) - set(own))
         check.that(left == own and not os.path.exists(os.path.join(case, "constant", "polyMesh")),
-                   "%s: nothing meshed or written in the case but dryRun/ (%s)" % (name, left))
+                   "%s: nothing meshed or written in the case but dryRun/ (left over: %s)"
+                   % (name, extra or "none"))
 
         # -parallel N: the N x-slabs Allrun writes
         proc = dry_run(case, "-parallel", "64")
