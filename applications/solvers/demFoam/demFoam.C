@@ -20,7 +20,16 @@ Usage
     demFoam -cloud beads
     decomposePar && mpirun -np 2 demFoam -parallel && reconstructPar
     foamToVTK                       // VTK/lagrangian/<cloudName>
+    demFoam -relocate               // the state of the start time
+                                    // rewritten on this case's mesh
     \endverbatim
+
+    -relocate reads the particle state of the start time, checks it and
+    writes it again on this case's mesh, then stops: a state written on
+    another mesh (a bed settled on a coarse mesh of its own and copied into
+    the flow case) is then one that decomposePar, reconstructPar and
+    foamToVTK can place.  The solvers read the centres, so the run is the
+    same either way.
 
     constant/<cloudName>Properties: see demCloud.H, contactModel.H,
     linearSpringDashpot.H, initialParticles.H and settleControl.H.
@@ -43,6 +52,12 @@ int main(int argc, char *argv[])
         "DEM-only run of a soft-sphere cloud: settles a bed of particles."
     );
     argList::addOption("cloud", "name", "Cloud name (default: particles)");
+    argList::addBoolOption
+    (
+        "relocate",
+        "Write the particle state of the start time on this case's mesh"
+        " (a state written on another mesh) and stop"
+    );
 
     platformTuning::keepLargeAllocations();
     platformTuning::preferSharedMemoryCopy();
@@ -51,6 +66,7 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createMesh.H"
     #include "createCloud.H"
+    #include "relocate.H"
 
     Info<< "\nStarting time loop\n" << endl;
 
