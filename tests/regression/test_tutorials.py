@@ -13,7 +13,8 @@ bed height and its change, the particles against caseParameters, Theta and
 u_tau against the driving gradient's momentum balance) within the bounds of
 tutorials.PHYSICS and PHYSICS_MARGINS.  LC1 rerun after its last write is
 removed restarts only the coupled stage and ends where the uninterrupted run
-did (within tutorials.RESTART_TOL); its Allclean leaves the tutorial's own
+did (within tutorials.RESTART_TOL), and the series of postProcessing at
+that write, taken out before the rerun, come back the same to the digit; its Allclean leaves the tutorial's own
 files (the whole tree).  The references are
 rewritten only by tests/regression/update, never here.  Fails when a
 tutorial's Allrun fails, a number is missing or off, a physics figure is
@@ -51,7 +52,7 @@ def main():
     if "LC1" in results and results["LC1"][0] is not None:
         # An interrupted coupled stage (its last write removed) restarts from
         # the write before; the earlier stages are not redone
-        stages, dU, first, rerun = tu.restart("LC1")
+        stages, dU, first, rerun, differ = tu.restart("LC1")
         check.that(stages == ["ibmDemFoam-coupled"], "LC1 rerun: only the coupled stage runs %s"
                    % stages)
         check.that(0 < rerun < 0.75 * first, "LC1 rerun: %d steps from the write before the "
@@ -61,6 +62,11 @@ def main():
                    "LC1 restarted from the write before the last: U at the last write as in "
                    "the uninterrupted run (%s relative, bound %g)"
                    % ("%.2e" % dU if dU is not None else "-", tu.RESTART_TOL))
+        # the bed analysis at that write (the celerity over the lag from the
+        # write before, whose profile the restart reads back) as well
+        check.that(dU is not None and not differ, "LC1 restarted: every postProcessing "
+                   "series' rows at the last write as the uninterrupted run wrote them%s"
+                   % (" (they differ in %s)" % differ if differ else ""))
         fc.allclean_restores(check, os.path.join(tu.WORK, "LC1"), tu.tracked("LC1"),
                              "LC1: Allclean leaves the tutorial's files")
     check.done()

@@ -138,16 +138,34 @@ def driving(case):
     return float(last[1]), float(last[4])
 
 
+def series_rows(case, t):
+    """{series file: (its lines of time t, all its lines)} under
+    postProcessing."""
+    out = {}
+    for f in sorted(glob.glob(os.path.join(case, "postProcessing", "*", "*", "*.dat"))):
+        lines = open(f).readlines()
+        at = [l for l in lines if l[0] != "#" and l.split()
+              and abs(float(l.split()[0]) - t) <= 1e-9 * max(1.0, t)]
+        out[os.path.relpath(f, case)] = (at, lines)
+    return out
+
+
 def restart(name):
-    """Remove the last written time of the paper case's finished test run
-    and run Allrun -test again: (the stages it ran, the largest difference
-    of U at that time between the rerun and the first run relative to the
-    largest |U| (None if the rerun failed), the steps of the first run and
-    of the rerun)."""
+    """Remove the last written time of the paper case's finished test run,
+    and its rows of every postProcessing series (as a run stopped before
+    that write), and run Allrun -test again: (the stages it ran, the largest
+    difference of U at that time between the rerun and the first run
+    relative to the largest |U| (None if the rerun failed), the steps of the
+    first run and of the rerun, the series whose rows at that time the rerun
+    wrote otherwise)."""
     case = os.path.join(WORK, name)
     times = [d for d in os.listdir(case) if re.match(r"^[0-9.]+$", d) and float(d) > 0]
     last = max(times, key=float)
     before = flat(fc.read_internal(case, last, "U"))
+    rows = series_rows(case, float(last))
+    for f, (at, lines) in rows.items():
+        with open(os.path.join(case, f), "w") as out:
+            out.writelines(l for l in lines if l not in at)
     shutil.rmtree(os.path.join(case, last))
     log = os.path.join(case, "log.ibmDemFoam-coupled")
     steps = lambda: len(re.findall(r"(?m)^Courant number max", open(log).read()))
@@ -157,7 +175,12 @@ def restart(name):
     if rc == 0 and os.path.isdir(os.path.join(case, last)):
         after = flat(fc.read_internal(case, last, "U"))
         dU = max(abs(a - b) for a, b in zip(before, after)) / max(abs(b) for b in before)
-    return re.findall(r"(?m)^Running (\S+)", out), dU, first, steps() - first
+    # the rerun writes its rows under postProcessing/<name>/<its start time>/
+    by_series = lambda rows: {(f.split(os.sep)[1], os.path.basename(f)): at
+                              for f, (at, _) in rows.items() if at}
+    ref, again = by_series(rows), by_series(series_rows(case, float(last)))
+    differ = sorted("%s/%s" % k for k in ref if again.get(k) != ref[k])
+    return re.findall(r"(?m)^Running (\S+)", out), dU, first, steps() - first, differ
 
 
 def flat(field):

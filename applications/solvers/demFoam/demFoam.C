@@ -42,6 +42,7 @@ Usage
 #include "demCloud.H"
 #include "settleControl.H"
 #include "platformTuning.H"
+#include "writeTimes.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -73,6 +74,7 @@ int main(int argc, char *argv[])
     while (runTime.run())
     {
         ++runTime;
+        snapToWrittenTime(runTime);     // a restart continues to the last bit
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 

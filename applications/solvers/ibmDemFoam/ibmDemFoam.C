@@ -94,7 +94,7 @@ Usage
 #include "runGuard.H"
 #include "OStringStream.H"
 #include <functional>
-#include "nextWriteDeltaT.H"
+#include "writeTimes.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

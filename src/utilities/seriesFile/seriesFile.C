@@ -16,10 +16,12 @@ Foam::seriesFile::seriesFile
     const Time& runTime,
     const word& name,
     const word& file,
-    const string& header
+    const string& header,
+    const label precision
 )
 :
-    header_(header)
+    header_(header),
+    precision_(precision)
 {
     const fileName dir(runTime.globalPath()/"postProcessing"/name);
     path_ = dir/runTime.timeName()/(file + ".dat");
@@ -95,7 +97,7 @@ void Foam::seriesFile::write(const scalar t, const UList<scalar>& values)
         {
             os_() << "# " << header_.c_str() << nl;
         }
-        os_().precision(15);
+        os_().precision(precision_);
     }
     os_() << t;
     for (const scalar v : values)

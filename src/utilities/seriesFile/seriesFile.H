@@ -11,6 +11,8 @@ Description
     are read, and a row is written only for a time later than all the
     times they hold (a file of the same start time is appended to).
     The earlier rows are available, e.g. for quantities over a lag.
+    Rows have 15 significant digits; 17 for a series a restart reads back
+    as state (it then continues to the last bit).
 
 Usage
     \verbatim
@@ -42,6 +44,9 @@ class seriesFile
         fileName path_;
         string header_;
 
+        //- Significant digits of the values
+        const label precision_;
+
         //- Rows of the existing files (time first), in time order
         List<scalarList> earlier_;
 
@@ -57,7 +62,8 @@ public:
             const Time& runTime,
             const word& name,
             const word& file,
-            const string& header
+            const string& header,
+            const label precision = 15
         );
 
 

@@ -11,6 +11,10 @@ t = 4: every write time from the start time 0 to 4 appears once in the
 files (no gaps, no duplicates: the restart's start time 2 is analysed
 again only where its row is missing, as after a run stopped between its
 last write and the analysis), and the first file has its header line.
+The restarted run's bed series (bedHeight, bedProfile, correlation,
+celerity) equal an uninterrupted run's to the last bit, times included
+(demFoam sets the time at a write to the value of its name, which a
+restart reads).
 """
 import math
 import os
@@ -87,6 +91,16 @@ def main():
         with open(path, "w") as f:
             f.writelines(lines[:-1])
     fc.run(c, ["demFoam"], "demFoam.restart")
+    whole = bc.case("flux-whole", N, L, funcs, endTime=4.0, deltaT=0.1, writeInterval=0.5,
+                    cloud=CLOUD)
+    bc.write_state(whole, SPHERES, N, L)
+    fc.run(whole, ["demFoam"], "demFoam")
+    for file in ("bedHeight", "bedProfile", "correlation", "celerity"):
+        a, b = bc.series(c, "bed", file)[0], bc.series(whole, "bed", file)[0]
+        d = max([abs(x - y) for r, q in zip(a, b) for x, y in zip(r, q)] + [0.0])
+        check.that(len(a) == len(b) and d == 0, "%s: the restarted run's rows are the "
+                   "uninterrupted run's (%d and %d rows, largest difference %.1e)"
+                   % (file, len(a), len(b), d))
 
     mean = sum(bc.sphere_volume(p["d"]) * p["U"][0] for p in SPHERES) / (L[0] * L[2])
     rows, header = bc.series(c, "flux", "flux")

@@ -54,8 +54,9 @@ void Foam::functionObjects::bedInterface::openFiles()
     const Time& t = time_;
     heightFile_.reset(new seriesFile(t, name(), "bedHeight",
         "time mean min max rms lambda_av"));
+    // Full precision: a restart reads its last rows back for the celerity
     profileFile_.reset(new seriesFile(t, name(), "bedProfile",
-        "time h_b at x =" + xs.str()));
+        "time h_b at x =" + xs.str(), 17));
     correlationFile_.reset(new seriesFile(t, name(), "correlation",
         "time R_h at r_x =" + rs.str()));
     celerityFile_.reset(new seriesFile(t, name(), "celerity",

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /*---------------------------------------------------------------------------*\
-Function
-    nextWriteDeltaT, snapToWrittenTime
+Functions
+    Foam::nextWriteDeltaT, Foam::snapToWrittenTime
 
 Description
     nextWriteDeltaT: the time step dt shortened or stretched, as OpenFOAM's
@@ -18,7 +18,8 @@ Description
     snapToWrittenTime: at a write time, the time value set to that of its
     name (OpenFOAM restarts from the time the folder's name gives, not the
     17-digit value of uniform/time), when the two agree to round-off.
-    With both, a restart from a write continues as the uninterrupted run.
+    With both, a restart from a write continues as the uninterrupted run;
+    with a fixed step, snapToWrittenTime alone does.
 
 Usage
     \verbatim
@@ -28,6 +29,12 @@ Usage
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
+
+#ifndef writeTimes_H
+#define writeTimes_H
+
+#include "Time.H"
+#include "IStringStream.H"
 
 namespace Foam
 {
@@ -87,5 +94,7 @@ inline scalar nextWriteDeltaT(const Time& runTime, const scalar dt)
 }
 
 } // End namespace Foam
+
+#endif
 
 // ************************************************************************* //
