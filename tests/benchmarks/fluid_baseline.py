@@ -28,6 +28,9 @@ Usage (after '. etc/bashrc', on an otherwise idle machine):
         # 1 and 2 ranks, 3 repetitions -> tests/results/fluid-baseline.json
     python3 tests/benchmarks/fluid_baseline.py --operators cartesian
         # the same -> tests/results/fluid-step.json
+    python3 tests/benchmarks/fluid_baseline.py --operators cartesian --convection
+        # and explicit viscous terms with RK3 convection fourthOrder
+        # -> tests/results/fluid-step-convection.json
     python3 tests/benchmarks/fluid_baseline.py --quick  # 32x16x16, < 1 min
         # -> tests/work/benchmarks/fluid-baseline-quick.json
     python3 tests/benchmarks/fluid_baseline.py --setup-check
@@ -74,7 +77,12 @@ def binary(variant):
 
 
 def viscous(variant):
-    return "explicit" if variant.endswith(" explicit") else "crankNicolson"
+    return "explicit" if " explicit" in variant else "crankNicolson"
+
+
+def convection(variant):
+    """The RK3 convection of the cartesian path ("... fourthOrder" -> fourthOrder)."""
+    return variant.split()[-1] if variant.endswith(" fourthOrder") else "linear"
 
 
 def diffusion_number(n):
@@ -97,14 +105,14 @@ IBM_P_SOLVER = "GAMG"               # --p-solver FFT: generic path with the FFT 
 IBM_OPERATORS = "generic"           # --operators cartesian: the fluid-step benchmark
 
 
-def ibm_fv_solution(scheme="crankNicolson"):
+def ibm_fv_solution(scheme="crankNicolson", conv="linear"):
     return """solvers
 {
     p { %s }
     U { solver PCG; preconditioner DIC; tolerance %r; relTol 0; }
 }
-RK3 { viscousScheme %s; operators %s; pRefCell 0; pRefValue 0; }
-""" % (IBM_P_SOLVERS[IBM_P_SOLVER], U_TOL, scheme, IBM_OPERATORS)
+RK3 { viscousScheme %s; operators %s; convection %s; pRefCell 0; pRefValue 0; }
+""" % (IBM_P_SOLVERS[IBM_P_SOLVER], U_TOL, scheme, IBM_OPERATORS, conv)
 
 PIMPLE_FV_SOLUTION = """solvers
 {
@@ -223,7 +231,7 @@ def prepare_solver(case, variant):
     """The solver's own system and constant files."""
     if binary(variant) == "ibmDemFoam":
         fc.write(case, "system/fvSchemes", fc.FV_SCHEMES)
-        fc.write(case, "system/fvSolution", ibm_fv_solution(viscous(variant)))
+        fc.write(case, "system/fvSolution", ibm_fv_solution(viscous(variant), convection(variant)))
         fc.write(case, "constant/transportProperties",
                  "nu [0 2 -1 0 0 0 0] %r;\n" % NU)
         fc.write(case, "constant/drivingForceProperties",
@@ -419,7 +427,12 @@ def main():
                          "as 'ibmDemFoam explicit' (the case's diffusion number allows it)")
     ap.add_argument("--decomposition", choices=("x", "y"), default="x",
                     help="simple (n 1 1) or (1 n 1) for n ranks")
+    ap.add_argument("--convection", action="store_true",
+                    help="with --operators cartesian: the explicit-viscous variant with RK3 "
+                         "convection fourthOrder as well (-> fluid-step-convection.json)")
     args = ap.parse_args()
+    if args.convection and (args.operators != "cartesian" or args.viscous != "both"):
+        ap.error("--convection needs --operators cartesian (and --viscous both)")
     global IBM_P_SOLVER, IBM_OPERATORS, SOLVERS, DECOMPOSITION
     IBM_P_SOLVER = args.p_solver
     IBM_OPERATORS = args.operators
@@ -441,6 +454,11 @@ def main():
         ex["algorithm"] = ex["algorithm"].replace("Crank-Nicolson viscous terms",
                                                   "explicit viscous terms (RK3 weights)")
         ex["U"] = "none: u* is explicit (1 Poisson solve per stage, 3 per step)"
+    if args.convection:
+        SOLVERS = SOLVERS[:2] + ("ibmDemFoam explicit fourthOrder",) + SOLVERS[2:]
+        c4 = SETTINGS["ibmDemFoam explicit fourthOrder"] = dict(SETTINGS["ibmDemFoam explicit"])
+        c4["algorithm"] = c4["algorithm"].replace("central convection",
+                                                  "fourth-order central convection")
 
     cfg = dict(QUICK if args.quick else SETUP_CHECK if args.setup_check else FULL)
     for key in ("steps", "short_steps", "reps", "ranks"):
@@ -449,7 +467,8 @@ def main():
     if not 0 <= cfg["short_steps"] < cfg["steps"]:
         ap.error("need 0 <= --short-steps < --steps")
     full = cfg == FULL and DECOMPOSITION == "x" and args.viscous == "both"
-    name = "fluid-step" if IBM_OPERATORS == "cartesian" else "fluid-baseline"
+    name = ("fluid-step-convection" if args.convection else
+            "fluid-step" if IBM_OPERATORS == "cartesian" else "fluid-baseline")
     tag = (name if full else name + "-quick" if cfg == QUICK
            else name + "-setup-check" if cfg == SETUP_CHECK
            else name + "-custom")

@@ -85,7 +85,19 @@ def drag_history(case, log="ibmDemFoam"):
     return fc.log_values(case, log, r"residual \|U_d - U\| max (\S+)")
 
 
-def stokes_case(phi, resolution, retraction, name=None, nPasses=2):
+def set_convection(case, convection):
+    """RK3 convection of the cartesian path (fvSolution RK3 { operators
+    cartesian; }): linear (the default), cubic or fourthOrder."""
+    if convection == "linear":
+        return
+    path = os.path.join(case, "system", "fvSolution")
+    text, n = re.subn(r"operators cartesian;", "operators cartesian; convection %s;" % convection,
+                      open(path).read(), count=1)
+    assert n == 1, path
+    open(path, "w").write(text)
+
+
+def stokes_case(phi, resolution, retraction, name=None, nPasses=2, convection="linear"):
     """One sphere of D = 1 in the periodic cube of solid fraction phi, about
     `resolution` cells per diameter; Re = U D/nu = 0.01; explicit viscous
     terms at diffusion number 0.45 for 0.6 viscous times L^2/nu (steady to
@@ -100,6 +112,7 @@ def stokes_case(phi, resolution, retraction, name=None, nPasses=2):
                           (N, N, N), (L, L, L), [(L / 2, L / 2, L / 2, D)], nu, U, T, dt,
                           ibm=ibm_dict(retraction=retraction, nPasses=nPasses),
                           writeInterval=T)
+    set_convection(case, convection)
     start = time.time()
     fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
     wall = time.time() - start

@@ -41,9 +41,10 @@ the box's spanwise width L_z in D (default 4; the bed keeps its depth).
 --states DIR gives saved particle states (DIR/<time>/centre, d) for the
 interface from the plane average of a case run without particleFlux's
 solidFraction.dat.
---reuse only re-analyses the finished cases in tests/work/; --extend T
+--reuse only re-analyses the finished cases in tests/work/ (a point that
+has run is never started afresh: without --reuse run.py stops); --extend T
 continues them to T D/u_g after the release; --until T continues a point
-(after its run or --extend) in chunks of C D/u_g (default 50) up to T, and
+(after its run, --reuse or --extend) in chunks of C D/u_g (default 50) up to T, and
 starts no chunk that would end later than S seconds after the command.  --trial runs
 a short point (tests/work/laminarBedload-trial) and prints its figures
 without writing the JSON.  --table prints the README's table from the JSON.
@@ -685,6 +686,12 @@ def main():
             continued = float(fc.latest_time(case))
             extend(case, arg("--extend", T), writes)
         elif not given("--reuse"):
+            if not quick and not given("--trial") and \
+                    os.path.exists(os.path.join(case, "setup.json")):
+                # a long point is never started afresh over its own results
+                sys.exit("run.py: %s has run already: --reuse [--until T] analyses [and "
+                         "continues] it; remove the folder to start it afresh"
+                         % fc.project_path(case))
             case = run_point(name, theta, Ga, N, spinup, T, writes, bed, fluid, viscous, vm,
                              factors)
         if given("--until"):

@@ -22,7 +22,8 @@ rows carry no error.
 
 Each run of the reference's setting (Ga 144, ratio 1.5, the fringe, L = 16 D,
 the 5.34 D box, D/dx 8 or finer, 2 passes, retraction 0.3 or 0.5, the
-default time step and virtual mass) is checked against BOUNDS (README): Re
+default time step and virtual mass; the convection linear, or fourthOrder
+with retraction 0.3) is checked against BOUNDS (README): Re
 free, the drag held; every run must finish with a finite figure.  Exit 1
 outside a bound.
 
@@ -51,9 +52,11 @@ RESULT = os.path.join(HERE, "..", "..", "results", "settling-sphere.json")
 # Re/185.08 - 1 (free) and drag/net weight - 1 (held) of the reference's
 # setting at D/dx >= 8, by retraction: free r 0.5 +1.25%, +1.36% (8), +0.66%
 # (12), -0.41% (16); r 0.3 -4.21%, -3.07%, -2.97%; held r 0.5 -1.76%,
-# -0.63%, +0.62%, +2.04% (20, 8.4 D/u_g); r 0.3 +6.85%, +4.91%, +4.84%
-BOUNDS = {("free", 0.5): (-0.015, 0.02), ("free", 0.3): (-0.05, -0.02),
-          ("held", 0.5): (-0.025, 0.03), ("held", 0.3): (0.035, 0.08)}
+# -0.63%, +0.62%, +2.04% (20, 8.4 D/u_g); r 0.3 +6.85%, +4.91%, +4.84%;
+# with RK3 convection fourthOrder, free r 0.3 -1.19% (8), -0.97% (12)
+BOUNDS = {("free", 0.5, "linear"): (-0.015, 0.02), ("free", 0.3, "linear"): (-0.05, -0.02),
+          ("held", 0.5, "linear"): (-0.025, 0.03), ("held", 0.3, "linear"): (0.035, 0.08),
+          ("free", 0.3, "fourthOrder"): (-0.02, 0.0)}
 # quick: -1.21% (virtualMass 0: -1.16%, innerFluid rigid: -1.11%)
 QUICK = dict(resolution=6, retraction=0.5, release=6.0, time=16.0)
 QUICK_BOUND = (-0.0124, -0.0118)
@@ -111,7 +114,7 @@ def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
                  ic.ibm_dict(nPasses=passes, retraction=retraction)
                  + ("" if virtualMass is None else "virtualMass %g;\n" % virtualMass))
         if convection != "linear":
-            set_convection(case, convection)
+            ic.set_convection(case, convection)
         if fringe:
             start = 0.75 * L[1] if Uin > 0 else 0.0
             fc.write(case, "constant/fringeProperties",
@@ -180,15 +183,6 @@ def start_label(mode, release):
     if mode == "fixedBed":
         return "held"
     return "held until %g D/u_g" % release if release else "rest"
-
-
-def set_convection(case, convection):
-    """RK3 convection of the cartesian path (fvSolution RK3 { operators cartesian; })."""
-    path = os.path.join(case, "system", "fvSolution")
-    text, n = re.subn(r"operators cartesian;", "operators cartesian; convection %s;" % convection,
-                      open(path).read(), count=1)
-    assert n == 1, path
-    open(path, "w").write(text)
 
 
 def set_end_time(case, end):
@@ -312,10 +306,12 @@ def bound_run(check, rec, reference):
     what = "drag/net weight - 1 (held)" if held else "Re/185.08 - 1"
     value = rec.get("relative error of the drag at the reference velocity" if held
                     else "relative error", rec.get("terminal Re (mean of the last quarter)"))
-    label = "%s, D/dx %d, retraction %g" % (what, rec["D/dx"], rec["retraction [dx]"])
+    label = "%s, D/dx %d, retraction %g%s" % (
+        what, rec["D/dx"], rec["retraction [dx]"],
+        "" if rec.get("convection", "linear") == "linear" else ", " + rec["convection"])
     check.that(not cc.blew_up(os.path.join(fc.PROJECT, rec["case"])),
                "D/dx %d: no nan or inf in the log" % rec["D/dx"])
-    key = ("held" if held else "free", rec["retraction [dx]"])
+    key = ("held" if held else "free", rec["retraction [dx]"], rec.get("convection", "linear"))
     if reference and rec["D/dx"] >= 8 and key in BOUNDS:
         check.within(label, value, *BOUNDS[key])
     else:

@@ -8,10 +8,12 @@ retracted by 0.3 dx (Breugem 2012).  Writes tests/results/stokes-array.json
 and checks the figures against the bounds of BOUNDS (README): exit 1 when
 one lies outside.
 
-    python3 tests/validation/stokesArray/run.py [--quick]
+    python3 tests/validation/stokesArray/run.py [--quick] [--convection C]
 
 --quick: solid fraction 0.216, retraction 0.3, D/dx 8 and 12 (seconds), its
 own bounds (QUICK_BOUNDS); cases in tests/work/quick-*, no results file.
+--convection cubic | fourthOrder: the RK3 convection of the cartesian path
+(default linear); its results go to stokes-array-<C>.json.
 """
 import argparse
 import json
@@ -41,14 +43,19 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true",
                     help="phi 0.216, retraction 0.3, D/dx 8 and 12; no results file")
-    quick = ap.parse_args().quick
+    ap.add_argument("--convection", choices=("linear", "cubic", "fourthOrder"), default="linear",
+                    help="fvSolution RK3 convection (the default linear)")
+    args = ap.parse_args()
+    quick, conv = args.quick, args.convection
+    tag = "" if conv == "linear" else "-" + conv
     runs = []
     for phi in ((0.216,) if quick else (0.064, 0.216)):
         for rd in ((0.3,) if quick else (0.0, 0.3)):
             res = (8, 12) if quick else ((8, 12, 16, 24) if phi == 0.216 else (8, 12, 16))
             for r in res:
                 K, dx, cells, steps, wall, bal = ic.stokes_case(
-                    phi, r, rd, name=vd.quick_name("stokesArray-%g-%d-%g" % (phi, r, rd), quick))
+                    phi, r, rd, name=vd.quick_name("stokesArray-%g-%d-%g%s" % (phi, r, rd, tag),
+                                                   quick), convection=conv)
                 err = K / ZICK_HOMSY[phi] - 1
                 runs.append({"solid fraction": phi, "retraction": rd, "D/dx": dx,
                              "resolution": r, "cells": cells, "steps": steps,
@@ -77,21 +84,23 @@ def main():
                          row["observed order"], ORDER_MIN, 4.0, "%.3g")
     if not quick:
         out = {
-            "name": "stokes-array",
+            "name": "stokes-array" + tag,
             "what": "Stokes flow (Re = 0.01) through a simple-cubic array of fixed spheres: one "
                     "sphere in a triply periodic cube driven at constant superficial velocity U; "
                     "K = F/(6 pi mu a U), F the hydrodynamic force on the sphere (it equals the "
                     "driving pressure gradient times the cell volume: 'momentum balance error')",
             "reference": "Zick & Homsy (1982), J. Fluid Mech. 115, table 2",
-            "command": "python3 tests/validation/stokesArray/run.py",
+            "command": "python3 tests/validation/stokesArray/run.py"
+                       + ("" if conv == "linear" else " --convection " + conv),
             "settings": "kernel roma3, nPasses 2, explicit viscous terms at diffusion number 0.45, "
-                        "cartesian operators, FFT solves, 0.6 L^2/nu simulated",
+                        "cartesian operators (RK3 convection %s), FFT solves, 0.6 L^2/nu "
+                        "simulated" % conv,
             "machine": benchutil.machine(),
             "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
             "bounds": check.rows,
             "runs": runs,
         }
-        path = os.path.join(HERE, "..", "..", "results", "stokes-array.json")
+        path = os.path.join(HERE, "..", "..", "results", "stokes-array%s.json" % tag)
         with open(path, "w") as f:
             json.dump(out, f, indent=1)
         print("wrote", os.path.normpath(path))
