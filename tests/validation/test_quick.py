@@ -18,7 +18,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 RESULTS = os.path.join(fc.PROJECT, "tests", "results")
 # the longest first, so that the two workers end together
 CASES = ("galileanSettling", "laminarBedload", "hardCases", "settlingSphere", "tenCateE2",
-         "sphereRe100", "spinUpTrigger", "couetteSphere", "releasedBed", "fixedBed",
+         "sphereRe100", "channel180", "spinUpTrigger", "couetteSphere", "releasedBed", "fixedBed",
          "rotatingSphere", "stokesArray")
 
 
