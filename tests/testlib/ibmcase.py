@@ -282,3 +282,43 @@ def release_bed(case):
     with open(path, "w") as f:
         f.write(props)
     fc.write(case, "constant/couplingProperties", "mode coupled;\n")
+
+
+# Deliberate defects of the bed cases (fixed_bed_case, release_bed), which
+# their validations' bounds must catch: {name: (what, [(file, old, new)])};
+# a new that is a number scales the value old (a regular expression) matches
+BED_DEFECTS = {
+    "flowRate": ("the controller's flow rate 1e-9 above the target",
+                 [("constant/drivingForceProperties", r"Ubar (\S+);", 1 + 1e-9)]),
+    "fastFlow": ("the flow rate 10% above the target",
+                 [("constant/drivingForceProperties", r"Ubar (\S+);", 1.1)]),
+    "nPasses": ("one forcing pass (nPasses 1)",
+                [("constant/immersedBoundaryProperties", "nPasses 2;", "nPasses 1;")]),
+    "retraction": ("the markers on the surface (retraction 0)",
+                   [("constant/immersedBoundaryProperties", "retraction 0.3;", "retraction 0;")]),
+    "virtualMass": ("no virtual mass (virtualMass 0)",
+                    [("constant/immersedBoundaryProperties", "retraction 0.3;",
+                      "retraction 0.3; virtualMass 0;")]),
+    "soft": ("contacts 100 times softer (knByWeight 170)",
+             [("constant/particlesProperties", "knByWeight 17000;", "knByWeight 170;")]),
+    "light": ("the density ratio 1.05 instead of 2.5 (rhoP 1.05)",
+              [("constant/particlesProperties", "rhoP 2.5;", "rhoP 1.05;")]),
+}
+
+
+def bed_defect(case, name):
+    """Put the defect BED_DEFECTS[name] into the bed case; its description."""
+    what, edits = BED_DEFECTS[name]
+    for rel, old, new in edits:
+        path = os.path.join(case, rel)
+        text = open(path).read()
+        if isinstance(new, float):
+            m = re.search(old, text)
+            text = text[:m.start(1)] + repr(float(m.group(1)) * new) + text[m.end(1):]
+        elif old in text:
+            text = text.replace(old, new)
+        else:
+            raise ValueError("%s: no '%s' to change" % (rel, old))
+        with open(path, "w") as f:
+            f.write(text)
+    return what

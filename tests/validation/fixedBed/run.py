@@ -37,8 +37,11 @@ BOUNDS = (("largest |u| at the end / u_b", 1.6),
           ("velocity inside the spheres, mean / u_b", 0.005),
           ("forcing residual at the last step / u_b", 0.02))
 QUICK = dict(n=(32, 100, 32), particles=36, steps=100)
-# quick: |u| 1.50, 2.8e-14, 1.43e-3, residual 0.0024
-QUICK_BOUNDS = (BOUNDS[0], (BOUNDS[1][0], 1e-12)) + BOUNDS[2:]
+# quick: |u| 1.497, 2.8e-14, 1.43e-3, residual 0.00244; each bound below the
+# figure of a defect (--wrong, README): the flow 10% fast (|u| 1.597, inside
+# 4.24e-3), the flow rate 1e-9 off, one forcing pass (residual 0.00541)
+QUICK_BOUNDS = ((BOUNDS[0][0], 1.55), (BOUNDS[1][0], 1e-12), (BOUNDS[2][0], 0.003),
+                (BOUNDS[3][0], 0.004))
 
 
 def main():
@@ -46,12 +49,18 @@ def main():
     ap.add_argument("--steps", type=int, default=1000)
     ap.add_argument("--quick", action="store_true",
                     help="36 spheres, 32 x 100 x 32 cells, 100 steps; no results file")
+    ap.add_argument("--wrong", choices=sorted(ic.BED_DEFECTS),
+                    help="with --quick: a deliberate defect (testlib.ibmcase.BED_DEFECTS)")
     a = ap.parse_args()
+    if a.wrong and not a.quick:
+        ap.error("--wrong runs with --quick only")
     global n
     steps, particles, name = a.steps, 188, "fixedBed-full"
     if a.quick:
         n, particles, steps, name = QUICK["n"], QUICK["particles"], QUICK["steps"], "quick-fixedBed"
     case, info, L = ic.fixed_bed_case(name, n, 1.0, particles, steps=steps)
+    if a.wrong:
+        print("defect: %s" % ic.bed_defect(case, a.wrong), flush=True)
     start = time.time()
     out = fc.run(case, ["ibmDemFoam"], "ibmDemFoam").stdout
     wall = time.time() - start
@@ -91,7 +100,7 @@ def main():
     }
     check = vd.Bounds("fixed bed" + (" (quick)" if a.quick else ""))
     for key, high in (QUICK_BOUNDS if a.quick else BOUNDS):
-        check.within(key, result[key], 0.0, high, "%.3g")
+        check.within(key, result[key], 0.0, high, "%.4g")
     result["bounds"] = check.rows
     if a.quick:
         check.done()

@@ -36,8 +36,12 @@ BOUNDS = (("largest |u| of the fluid at the end / u_b", 1.6),
           ("largest overlap / Delta_c over the run", 0.07),
           ("largest particle velocity component at the end / u_b", 0.06))
 QUICK = dict(n=(32, 100, 32), particles=36, steps=100)
-# quick: |u| 1.49, 2.8e-14, overlap 0.0074 Delta_c, particles 0.0135 u_b
-QUICK_BOUNDS = (BOUNDS[0], (BOUNDS[1][0], 1e-12)) + BOUNDS[2:]
+# quick: |u| 1.49, 2.8e-14, overlap 0.0074 Delta_c, particles 0.0135 u_b; each
+# bound below the figure of a defect (--wrong, README): the flow 10% fast
+# (|u| 1.588), the flow rate 1e-9 off, contacts 100 times softer (overlap
+# 0.528 Delta_c, particles 0.049 u_b), density ratio 1.05 (particles 0.0285 u_b)
+QUICK_BOUNDS = ((BOUNDS[0][0], 1.55), (BOUNDS[1][0], 1e-12), BOUNDS[2],
+                (BOUNDS[3][0], 0.025))
 
 
 def main():
@@ -47,7 +51,11 @@ def main():
                     help="report on the finished run in tests/work/releasedBed-full")
     ap.add_argument("--quick", action="store_true",
                     help="36 spheres, 32 x 100 x 32 cells, 100 steps; no results file")
+    ap.add_argument("--wrong", choices=sorted(ic.BED_DEFECTS),
+                    help="with --quick: a deliberate defect (testlib.ibmcase.BED_DEFECTS)")
     a = ap.parse_args()
+    if a.wrong and not a.quick:
+        ap.error("--wrong runs with --quick only")
     global n
     steps, particles, name = a.steps, 188, "releasedBed-full"
     if a.quick:
@@ -65,6 +73,8 @@ def main():
     else:
         case, info, L = ic.fixed_bed_case(name, n, 1.0, particles, steps=steps)
         ic.release_bed(case)
+        if a.wrong:
+            print("defect: %s" % ic.bed_defect(case, a.wrong), flush=True)
         start = time.time()
         fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
         wall = time.time() - start
@@ -111,7 +121,7 @@ def main():
                "every particle kept (%d of %d)" % (result["particles at the end"],
                                                     result["particles at the start"]))
     for key, high in (QUICK_BOUNDS if a.quick else BOUNDS):
-        check.within(key, result[key], 0.0, high, "%.3g")
+        check.within(key, result[key], 0.0, high, "%.4g")
     result["bounds"] = check.rows
     if a.quick:
         check.done()
