@@ -43,6 +43,7 @@ Usage
 #include "settleControl.H"
 #include "platformTuning.H"
 #include "writeTimes.H"
+#include "messagePrecision.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -65,6 +66,7 @@ int main(int argc, char *argv[])
 
     #include "setRootCase.H"
     #include "createTime.H"
+    messagePrecision::set();    // the Time set them to writePrecision
     #include "createMesh.H"
     #include "createCloud.H"
     #include "relocate.H"
@@ -73,6 +75,7 @@ int main(int argc, char *argv[])
 
     while (runTime.run())
     {
+        messagePrecision::set();    // after a re-read of controlDict
         ++runTime;
         snapToWrittenTime(runTime);     // a restart continues to the last bit
 

@@ -5,6 +5,7 @@
 // (setRK3DeltaT.H); p, which enters U at the next stage, is checked at
 // write times only; the particles check themselves after every evolve.
 {
+    const messagePrecision messages;    // the texts built here print as Info
     const scalar dt = runTime.deltaTValue();
     CoPerDt = courantPerDt(U.primitiveField());
     const scalar Co = CoPerDt*dt;

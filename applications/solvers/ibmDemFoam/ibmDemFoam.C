@@ -92,6 +92,7 @@ Usage
 #include "couplingMode.H"
 #include "fringeRegion.H"
 #include "runGuard.H"
+#include "messagePrecision.H"
 #include "OStringStream.H"
 #include <functional>
 #include "writeTimes.H"
@@ -114,6 +115,7 @@ int main(int argc, char *argv[])
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
+    messagePrecision::set();    // the Time set them to writePrecision
     #include "createMesh.H"
     #include "createRK3Controls.H"
     #include "createFields.H"
@@ -123,6 +125,7 @@ int main(int argc, char *argv[])
 
     while (runTime.run())
     {
+        messagePrecision::set();    // after a re-read of controlDict
         #include "readRK3Controls.H"
         #include "setRK3DeltaT.H"
 

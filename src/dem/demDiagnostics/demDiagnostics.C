@@ -6,6 +6,7 @@
 
 #include "demDiagnostics.H"
 #include "contactModel.H"
+#include "messagePrecision.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -176,11 +177,15 @@ void Foam::demDiagnostics::print
         << overlap/range << nl
         << "DEM dashpots: limited in " << label(sums[limitedCount] + 0.5)
         << " of " << label(sums[contactCount] + 0.5)
-        << " contacts at the last substep" << nl
-        << "DEM energy: kinetic " << K << " elastic " << sums[elastic]
-        << " potential " << sums[potential] << " kinetic/(weight D) "
-        << (WD > 0 ? K/WD : 0) << nl
-        << "DEM lists: " << nRebuilds_ << " builds" << endl;
+        << " contacts at the last substep" << endl;
+    {
+        // At the write precision: the energies' sum is checked to round-off
+        const messagePrecision exact(IOstream::defaultPrecision());
+        Info<< "DEM energy: kinetic " << K << " elastic " << sums[elastic]
+            << " potential " << sums[potential] << " kinetic/(weight D) "
+            << (WD > 0 ? K/WD : 0) << endl;
+    }
+    Info<< "DEM lists: " << nRebuilds_ << " builds" << endl;
 }
 
 

@@ -8,6 +8,7 @@
 #include "demStateCheck.H"
 #include "runGuard.H"
 #include "OStringStream.H"
+#include "messagePrecision.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -137,6 +138,7 @@ void Foam::demStateCheck::centres
     const demParticles& p = particles_;
     const point& lo = domain_.lo();
     const point& hi = domain_.hi();
+    const messagePrecision messages;    // the texts built here print as Info
     OStringStream found;
     label nBad = 0;
     forAll(p.x(), i)
@@ -223,6 +225,7 @@ void Foam::demStateCheck::pairs
     label i, j, g;
     const scalar o = deepestOverlap(i, j, g);
     const bool bad = o > range;
+    const messagePrecision messages;    // the texts built here print as Info
     OStringStream found;
     if (bad)
     {
@@ -278,6 +281,7 @@ void Foam::demStateCheck::evolved
     const demParticles& p = particles_;
     const point& lo = domain_.lo();
     const point& hi = domain_.hi();
+    const messagePrecision messages;    // the texts built here print as Info
     OStringStream found;
     label nBad = 0;
     forAll(p.x(), i)

@@ -5,6 +5,7 @@
 #include "cartesianGrid.H"
 #include "runGuard.H"
 #include "OStringStream.H"
+#include "messagePrecision.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -132,6 +133,7 @@ void Foam::fringeRegion::checkParticles
     {
         return;
     }
+    const messagePrecision messages;    // the texts built here print as Info
     OStringStream found;
     bool bad = false;
     forAll(x, i)

@@ -10,8 +10,8 @@ and with the cartesian stage operators.
 - adjustable time step: the restart must also restore deltaT and take the
   same steps to the write times (the solver counts them on the grid of the
   first start and sets the time at a write to the value its name gives, the
-  value a restart reads): U, p and the time-step history equal to the last
-  bit.
+  value a restart reads): U and p equal to the last bit, and the same step
+  times (the driving-force series' time column).
 The first part runs one write interval beyond the write it restarts from
 (that write removed, as if the run had been killed), so its driving-force
 file already holds the rows of the redone steps: the series over both
@@ -19,7 +19,6 @@ start-time folders must still have each time once and equal the
 uninterrupted run's.
 """
 import os
-import re
 import shutil
 
 from testlib import foamcase as fc
@@ -42,20 +41,6 @@ def gradP(c):
         with open(os.path.join(c, "postProcessing/drivingForce", t, "drivingForce.dat")) as f:
             rows += [tuple(map(float, line.split()[:2])) for line in f if not line.startswith("#")]
     return rows
-
-
-def deltaTs(c, logs):
-    """deltaT by step, a later log's steps replacing an earlier's from
-    the time it restarted at"""
-    out = []
-    for log in logs:
-        with open(os.path.join(c, "log." + log)) as f:
-            steps = [(float(t), float(d)) for d, t in
-                     re.findall(r"^deltaT = (\S+)\nTime = (\S+)", f.read(), re.M)]
-        if steps:
-            start = steps[0][0] - steps[0][1]
-            out = [s for s in out if s[0] < start + 1e-9] + steps
-    return [d for t, d in out]
 
 
 def flat(f):
@@ -95,9 +80,8 @@ def main():
         check.that(len(gw) == len(gs) and rel(gw, gs) <= 1e-10,
                    "%s: driving gradient history the same (%d steps)" % (tag, len(gw)))
         if tag == "adjustable":
-            dw = deltaTs(whole, ["ibmDemFoam"])
-            ds = deltaTs(split, ["ibmDemFoam", "ibmDemFoam.restart"])
-            check.that(dw == ds, "adjustable: deltaT history restored to the last bit (%d steps)" % len(dw))
+            check.that(tw_ == ts_, "adjustable: the same steps, their times in the driving-force"
+                       " series equal to its 15 digits (%d steps)" % len(tw_))
     check.done()
 
 
