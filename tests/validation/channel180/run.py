@@ -25,10 +25,10 @@ defect the bounds must catch.
 import argparse
 import sys
 
-from testlib import channelcase as cc  # noqa: E402
-from testlib import foamcase as fc  # noqa: E402
-from ibmDem import channelstats as cs  # noqa: E402
-from testlib import validation as vd  # noqa: E402
+from testlib import channelcase as cc
+from testlib import foamcase as fc
+from ibmDem import channelstats as cs
+from testlib import validation as vd
 
 QUICK = dict(n=(32, 32, 32), end=200.0, averagingStart=50.0)
 # quick, three seeds of the initial field: Re_tau/178.12 1.103, 1.106, 1.096;
