@@ -3,7 +3,8 @@
 if (args.found("relocate"))
 {
     dem.writeState();
-    Info<< "relocate: " << returnReduce(dem.size(), sumOp<label>()) << " particles of time "
+    Info<< "relocate: " << returnReduce(dem.particles().size(), sumOp<label>())
+        << " particles of time "
         << runTime.timeName() << " written on this mesh" << nl << endl;
     return 0;
 }

@@ -28,9 +28,10 @@ if (coupling.particles())
 fringeRegion fringe(mesh);
 if (immersed && fringe.active())
 {
+    const demParticles& owned = particles->particles();
     fringe.checkParticles
     (
-        particles->x(), particles->d(), particles->id(),
+        owned.x(), owned.d(), owned.id(),
         ibm.kernel().halfWidth(), ibm.kernel().type()
     );
 }

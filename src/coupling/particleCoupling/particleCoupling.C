@@ -66,10 +66,11 @@ void Foam::particleCoupling::attach(const demCloud& cloud)
     }
     label nFree = 0;
     scalar dMin = GREAT;
-    forAll(cloud.fixed(), i)
+    const demParticles& p = cloud.particles();
+    forAll(p.fixed(), i)
     {
-        nFree += !cloud.fixed()[i];
-        dMin = cloud.fixed()[i] ? dMin : min(dMin, cloud.d()[i]);
+        nFree += !p.fixed()[i];
+        dMin = p.fixed()[i] ? dMin : min(dMin, p.d()[i]);
     }
     reduce(nFree, sumOp<label>());
     reduce(dMin, minOp<scalar>());
@@ -200,6 +201,7 @@ void Foam::particleCoupling::endStage
     const vectorField& torque = ibm_.torque();
     vectorField& fExt = cloud.externalForce();
     vectorField& tExt = cloud.externalTorque();
+    const demParticles& p = cloud.particles();
     forAll(bodies, bi)
     {
         const immersedBoundary::body& b = bodies[bi];
@@ -210,12 +212,12 @@ void Foam::particleCoupling::endStage
         }
         const vector J(rhoF*(dt*force[i] + P[bi]));
         const vector H(rhoF*(dt*torque[i] + L[bi]));
-        const scalar m = cloud.mass(i), I = cloud.inertia(i);
+        const scalar m = p.mass(i), I = p.inertia(i);
         const scalar C = massRatio*m, Cr = massRatio*I;
         const scalar mf = rigidInner_ ? rhoF/cloud.rhoP()*m : 0;
         const scalar If = rigidInner_ ? rhoF/cloud.rhoP()*I : 0;
-        const vector dU(cloud.U()[i] - cloud.Uold()[i]);
-        const vector dOmega(cloud.omega()[i] - cloud.omegaOld()[i]);
+        const vector dU(p.U()[i] - p.Uold()[i]);
+        const vector dOmega(p.omega()[i] - p.omegaOld()[i]);
         const vector impulse
         (
             (m*J + mf*m*dU + (C - mf)*dtkOld*fExt[i])/(m + C - mf)

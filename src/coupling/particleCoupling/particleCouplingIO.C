@@ -27,17 +27,16 @@ void Foam::particleCoupling::write(const demCloud& cloud) const
     // Free spheres: the mean over the step's stages
     const bool perStage = ibm_.perStage();
     const scalar rdt = 1/mesh_.time().deltaTValue();
+    const demParticles& p = cloud.particles();
     IOField<vector>
     (
         io("hydroForce"),
-        perStage ? vectorField(rdt*cloud.externalImpulse()) : cloud.externalForce()
+        perStage ? vectorField(rdt*p.impulseF()) : p.fExt()
     ).write();
     IOField<vector>
     (
         io("hydroTorque"),
-        perStage
-      ? vectorField(rdt*cloud.externalAngularImpulse())
-      : cloud.externalTorque()
+        perStage ? vectorField(rdt*p.impulseT()) : p.tExt()
     ).write();
 }
 

@@ -103,8 +103,9 @@ Usage
     In a solver:
     \verbatim
     demCloud dem(mesh);             // or demCloud dem(mesh, "beads")
+    const demParticles& p = dem.particles();  // the state, read only
     dem.externalForce() = ...;      // hydrodynamic force [N] per particle,
-    dem.externalTorque() = ...;     // torque [N m], in the order of id()
+    dem.externalTorque() = ...;     // torque [N m], in the order of p.id()
     dem.evolve(runTime.deltaTValue());
     runTime.write();
     dem.write();                    // at write times
@@ -259,47 +260,24 @@ public:
             //  (prescribedMotion)?
             inline bool prescribed() const;
 
-            //- Owned particles
-            inline label size() const;
-            inline const labelList& id() const;
-            inline const scalarField& d() const;
-            inline const vectorField& x() const;
-            inline const vectorField& U() const;
-            inline const vectorField& omega() const;
-            inline const boolList& fixed() const;
+            //- The owned particles (their state, read only)
+            inline const demParticles& particles() const;
 
-            //- External force [N] on each owned particle (the hydrodynamic
-            //  force of a coupled solver), one value per owned particle in
-            //  the order of id().  Held constant over all substeps of
-            //  evolve(), and kept from one evolve() to the next until set
-            //  again; zero after construction (not part of the state
-            //  written).  The order changes only inside evolve() (lists
-            //  rebuilt: migration, spatial sort), and the values move with
-            //  their particles; set the values after evolve() from id()
-            //  and x().
+            //- External force [N] and torque [N m] on each owned particle
+            //  (the hydrodynamic coupling's), in the order of
+            //  particles().id(): the cloud's input, the one part of the
+            //  particles a caller writes.  Held constant over all substeps
+            //  of evolve(), and kept from one evolve() to the next until set
+            //  again; zero after construction.  The order changes only
+            //  inside evolve() (lists rebuilt: migration, spatial sort),
+            //  and the values move with their particles; set the values
+            //  after evolve() from particles().id() and particles().x().
             inline vectorField& externalForce();
-            inline const vectorField& externalForce() const;
-
-            //- External torque [N m] on each owned particle, like
-            //  externalForce()
             inline vectorField& externalTorque();
-            inline const vectorField& externalTorque() const;
 
-            //- Velocity and spin of each owned particle at the start of the
-            //  last evolve() (part of the state: a coupling's virtual mass
-            //  uses the change over the last stage)
-            inline const vectorField& Uold() const;
-            inline const vectorField& omegaOld() const;
-
-            //- Time integral of externalForce() and externalTorque() over
-            //  the evolve() calls since clearExternalImpulse() (zero after
-            //  construction), per owned particle; and its reset
-            inline const vectorField& externalImpulse() const;
-            inline const vectorField& externalAngularImpulse() const;
+            //- Zero the time integral of the external force and torque
+            //  (demParticles::impulseF())
             void clearExternalImpulse();
-
-            inline scalar mass(const label i) const;
-            inline scalar inertia(const label i) const;
 
             //- The processors near this one and the exchange with them
             inline const neighbourExchange& exchange() const;

@@ -13,15 +13,9 @@ inline const Foam::dictionary& Foam::demCloud::dict() const
 }
 
 
-inline Foam::label Foam::demCloud::size() const
+inline const Foam::demParticles& Foam::demCloud::particles() const
 {
-    return particles_.size();
-}
-
-
-inline const Foam::labelList& Foam::demCloud::id() const
-{
-    return particles_.id();
+    return particles_;
 }
 
 
@@ -31,43 +25,7 @@ inline const Foam::neighbourExchange& Foam::demCloud::exchange() const
 }
 
 
-inline const Foam::scalarField& Foam::demCloud::d() const
-{
-    return particles_.d();
-}
-
-
-inline const Foam::vectorField& Foam::demCloud::x() const
-{
-    return particles_.x();
-}
-
-
-inline const Foam::vectorField& Foam::demCloud::U() const
-{
-    return particles_.U();
-}
-
-
-inline const Foam::vectorField& Foam::demCloud::omega() const
-{
-    return particles_.omega();
-}
-
-
-inline const Foam::boolList& Foam::demCloud::fixed() const
-{
-    return particles_.fixed();
-}
-
-
 inline Foam::vectorField& Foam::demCloud::externalForce()
-{
-    return particles_.fExt();
-}
-
-
-inline const Foam::vectorField& Foam::demCloud::externalForce() const
 {
     return particles_.fExt();
 }
@@ -76,37 +34,6 @@ inline const Foam::vectorField& Foam::demCloud::externalForce() const
 inline Foam::vectorField& Foam::demCloud::externalTorque()
 {
     return particles_.tExt();
-}
-
-
-inline const Foam::vectorField& Foam::demCloud::externalTorque() const
-{
-    return particles_.tExt();
-}
-
-
-inline const Foam::vectorField& Foam::demCloud::Uold() const
-{
-    return particles_.Uold();
-}
-
-
-inline const Foam::vectorField& Foam::demCloud::omegaOld() const
-{
-    return particles_.omegaOld();
-}
-
-
-inline const Foam::vectorField& Foam::demCloud::externalImpulse() const
-{
-    return particles_.impulseF();
-}
-
-
-inline const Foam::vectorField&
-Foam::demCloud::externalAngularImpulse() const
-{
-    return particles_.impulseT();
 }
 
 
@@ -137,18 +64,6 @@ inline bool Foam::demCloud::prescribed() const
 inline const Foam::demDiagnostics& Foam::demCloud::diagnostics() const
 {
     return diagnostics_;
-}
-
-
-inline Foam::scalar Foam::demCloud::mass(const label i) const
-{
-    return particles_.mass(i);
-}
-
-
-inline Foam::scalar Foam::demCloud::inertia(const label i) const
-{
-    return particles_.inertia(i);
 }
 
 

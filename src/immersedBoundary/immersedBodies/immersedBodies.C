@@ -109,17 +109,18 @@ bool Foam::immersedBodies::take(demCloud& cloud, const scalar dt)
     const bool holdAll = cloud.holdAll();
     DynamicList<body> last;
     last.transfer(bodies_);
-    forAll(cloud.x(), i)
+    const demParticles& p = cloud.particles();
+    forAll(p.x(), i)
     {
-        const bool moves = !holdAll && !cloud.fixed()[i];
+        const bool moves = !holdAll && !p.fixed()[i];
         body b;
-        b.id = cloud.id()[i];
+        b.id = p.id()[i];
         b.owner = Pstream::myProcNo();
         b.local = i;
-        b.d = cloud.d()[i];
-        b.x = cloud.x()[i];
-        b.U = moves ? cloud.U()[i] : Zero;
-        b.omega = moves ? cloud.omega()[i] : Zero;
+        b.d = p.d()[i];
+        b.x = p.x()[i];
+        b.U = moves ? p.U()[i] : Zero;
+        b.omega = moves ? p.omega()[i] : Zero;
         b.free = moves && !cloud.prescribed();
         b.shape = shapeOf(b.d);
         b.start = 0;

@@ -111,9 +111,10 @@ void Foam::immersedBoundary::attach(const demCloud& cloud)
     label nFree = 0;
     if (!cloud.holdAll() && !cloud.prescribed())
     {
-        forAll(cloud.fixed(), i)
+        const boolList& fixed = cloud.particles().fixed();
+        forAll(fixed, i)
         {
-            nFree += !cloud.fixed()[i];
+            nFree += !fixed[i];
         }
     }
     perStage_ = returnReduce(nFree, sumOp<label>()) > 0;
@@ -178,8 +179,8 @@ void Foam::immersedBoundary::takeBodies(demCloud& cloud)
     still_ = markersPlaced_ && unchanged;
     markersPlaced_ = markersPlaced_ && still_;
 
-    force_.setSize(cloud.size());
-    torque_.setSize(cloud.size());
+    force_.setSize(cloud.particles().size());
+    torque_.setSize(cloud.particles().size());
     force_ = Zero;
     torque_ = Zero;
 }
@@ -192,7 +193,7 @@ void Foam::immersedBoundary::beginStep(demCloud& cloud, const scalar dt)
 
     // A cloud held still keeps its spheres, their order and their owners:
     // the spheres of the last step serve again (no exchange)
-    if (cloud.holdAll() && markersPlaced_ && force_.size() == cloud.size())
+    if (cloud.holdAll() && markersPlaced_ && force_.size() == cloud.particles().size())
     {
         still_ = true;
         force_ = Zero;

@@ -58,7 +58,7 @@ int main(int argc, char *argv[])
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         // In the order of id(), which evolve() may change
-        const labelList& id = dem.id();
+        const labelList& id = dem.particles().id();
         vectorField& fExt = dem.externalForce();
         vectorField& tExt = dem.externalTorque();
         forAll(id, i)
