@@ -14,8 +14,8 @@ run leaves as copied are inputs, not results, and are not compared.  With --base
 kept in DIR and reused by later calls (a case that finished leaves a file
 'done' beside it), so several builds compare against one set of runs.  Written fields, particle files
 and postProcessing series must be equal to the last byte; log files are
-compared with their timing and host lines left out.  Exits 1 on any
-difference, printing the files that differ.
+compared with their timing and host lines left out and the case's folder
+named alike.  Exits 1 on any difference, printing the files that differ.
 
 Cases: LC1, LC2, TO1 (Allrun -test), LC1-np2 and TO1-np2 (-test
 -parallel 2), bedSettle (1000 particles), channel180 (32^3, endTime 3).
@@ -102,8 +102,11 @@ def run_case(project, work, name, reuse=False):
     return case
 
 
-def log_lines(path):
-    return [l for l in open(path, errors="replace") if not VOLATILE.search(l)]
+def log_lines(path, root):
+    """The lines of a log that two runs must share; the run's own folder
+    root (messages name files of the case) is written as <case>."""
+    return [l.replace(root, "<case>") for l in open(path, errors="replace")
+            if not VOLATILE.search(l)]
 
 
 def unchanged_input(case, source, rel):
@@ -128,7 +131,8 @@ def compare(a, b, sourceA=None, sourceB=None):
             if not os.path.exists(pb):
                 differ.append(r + " (only in base)")
             elif f.startswith("log.") or f == "report.json" or f.endswith(".png"):
-                if f.startswith("log.") and log_lines(pa) != log_lines(pb):
+                if f.startswith("log.") and (log_lines(pa, os.path.abspath(a))
+                                          != log_lines(pb, os.path.abspath(b))):
                     differ.append(r + " (log)")
             elif not filecmp.cmp(pa, pb, shallow=False):
                 differ.append(r)
