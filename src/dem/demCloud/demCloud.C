@@ -153,6 +153,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh, const word& cloudName)
     holdAll_(props_.holdAll()),
     domain_(grid_),
     particles_(),
+    files_(mesh, name_),
     ghosts_(grid_),
     keys_(domain_.lo(), domain_.hi()),
     lists_(domain_.lo(), domain_.hi(), domain_.periodic(), domain_.wallDirs()),

@@ -25,8 +25,8 @@ Description
     The cloud is a facade over parts with one job each:
     - demProperties: the keywords of the dictionary;
     - demDomain: the box, its periodic directions and its walls;
-    - demParticles: the owned particles (structure of arrays) and their
-      state in <time>/lagrangian/<cloudName>/;
+    - demParticles: the owned particles (structure of arrays);
+    - demStateFiles: their state in <time>/lagrangian/<cloudName>/;
     - demGhosts: migration to the processors owning the centres, and the
       ghost copies (other processors' particles, periodic images) over
       neighbourExchange, refreshed every substep;
@@ -48,7 +48,7 @@ Description
     demContacts): serial and parallel runs agree to the last bit.
 
     The state is read from and written to <time>/lagrangian/<cloudName>/
-    (demParticles), so that a restart continues exactly.  Without a state
+    (demStateFiles), so that a restart continues exactly.  Without a state
     at the start time the particles come from initialParticles (see
     initialParticles.H).
 
@@ -128,6 +128,7 @@ SourceFiles
 #include "contactModel.H"
 #include "demProperties.H"
 #include "demParticles.H"
+#include "demStateFiles.H"
 #include "demGhosts.H"
 #include "demDomain.H"
 #include "demKeyGrid.H"
@@ -170,6 +171,7 @@ private:
 
             const demDomain domain_;
             demParticles particles_;
+            const demStateFiles files_;
             demGhosts ghosts_;
             demKeyGrid keys_;
             demNeighbourLists lists_;

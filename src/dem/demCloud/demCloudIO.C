@@ -10,7 +10,7 @@
 
 bool Foam::demCloud::readState()
 {
-    if (!particles_.read(mesh_, name_, contactForcesRead_))
+    if (!files_.read(particles_, contactForcesRead_))
     {
         return false;
     }
@@ -54,7 +54,7 @@ void Foam::demCloud::writeState()
     {
         celli[i] = grid_.cellLabel(ghosts_.cellIjk(x[i]));
     }
-    particles_.write(mesh_, name_, celli);
+    files_.write(particles_, celli);
 }
 
 

@@ -47,6 +47,7 @@ SourceFiles
 #define demContacts_H
 
 #include "demParticles.H"
+#include "point.H"
 #include "DynamicList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -35,6 +35,7 @@ SourceFiles
 
 #include "demParticles.H"
 #include "labelVector.H"
+#include "point.H"
 #include "DynamicList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

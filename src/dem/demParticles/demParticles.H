@@ -14,29 +14,20 @@ Description
 
     Reordering (subset) moves every array through kept scratch buffers, so
     that rebuilds do not allocate.  pack() and unpack() carry particles to
-    another processor, read() and write() are the state in
-    <time>/lagrangian/<cloudName>/ (demParticlesIO.C), at full precision:
-    an OpenFOAM cloud (positions and coordinates for ParaView and
-    foamToVTK) with the fields centre (exact centres; a restart reads
-    these), d, U, omega, fixed (0/1), id, Uold and omegaOld (at the start
-    of the last evolve), and contactForce, contactTorque,
-    normalDampingRate and tangentialDampingRate (the substep's
-    carry-over).
+    another processor.  The state on disk is demStateFiles'.
 
 Usage
     \verbatim
     demParticles p(rhoP);
-    p.create(id, d, x, fixed);      // or p.read(mesh, "particles", rest)
+    p.create(id, d, x, fixed);      // or demStateFiles::read
     p.setDerived(contactModel);     // radius, mass, wall dashpots
     p.subset(order);                // keep and reorder
     p.x()[i] += dt*p.U()[i];
-    p.write(mesh, "particles", cells);
     \endverbatim
 
 SourceFiles
     demParticles.C
     demParticlesI.H
-    demParticlesIO.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -47,7 +38,6 @@ SourceFiles
 #include "vectorField.H"
 #include "scalarField.H"
 #include "boolList.H"
-#include "fvMesh.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -146,12 +136,6 @@ public:
                 const boolList& fixed
             );
 
-            //- Read the state of time directory of mesh for cloud name;
-            //  false if there is none.  restart: were the substep's
-            //  carry-over fields (contact force and torque, damping
-            //  rates) there?
-            bool read(const fvMesh& mesh, const word& name, bool& carryOver);
-
             //- Size the external forces, impulses and velocities of the
             //  last step where the state did not give them
             void completeState();
@@ -169,15 +153,6 @@ public:
 
             //- Append the particles of a stream written by pack()
             void unpack(Istream& is);
-
-            //- Write the state into the current time directory as cloud
-            //  name, the particle i in mesh cell celli[i]
-            void write
-            (
-                const fvMesh& mesh,
-                const word& name,
-                const labelUList& celli
-            ) const;
 
             //- Zero the external impulses
             void clearExternalImpulse();
