@@ -14,7 +14,7 @@ Description
 
     Reordering (subset) moves every array through kept scratch buffers, so
     that rebuilds do not allocate.  pack() and unpack() carry particles to
-    another processor.  The state on disk is demStateFiles'.
+    another processor.  demStateFiles reads and writes their state.
 
 Usage
     \verbatim
@@ -176,18 +176,27 @@ public:
             inline const vectorField& omega() const;
             inline vectorField& omega();
             inline const boolList& fixed() const;
+
+            //- External force and torque, the cloud's input
+            //  (demCloud::externalForce())
             inline const vectorField& fExt() const;
             inline vectorField& fExt();
             inline const vectorField& tExt() const;
             inline vectorField& tExt();
+
+            //- Velocity and spin at the start of the last evolve (a
+            //  coupling's virtual mass uses the change over the last stage)
             inline const vectorField& Uold() const;
             inline vectorField& Uold();
             inline const vectorField& omegaOld() const;
             inline vectorField& omegaOld();
+
+            //- Time integral of fExt and tExt since clearExternalImpulse()
             inline const vectorField& impulseF() const;
             inline vectorField& impulseF();
             inline const vectorField& impulseT() const;
             inline vectorField& impulseT();
+
             inline const vectorField& fc() const;
             inline vectorField& fc();
             inline const vectorField& tc() const;
