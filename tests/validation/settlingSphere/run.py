@@ -113,8 +113,7 @@ def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
         fc.write(case, "constant/immersedBoundaryProperties",
                  ic.ibm_dict(nPasses=passes, retraction=retraction)
                  + ("" if virtualMass is None else "virtualMass %g;\n" % virtualMass))
-        if convection != "linear":
-            ic.set_convection(case, convection)
+        ic.set_convection(case, convection)
         if fringe:
             start = 0.75 * L[1] if Uin > 0 else 0.0
             fc.write(case, "constant/fringeProperties",
