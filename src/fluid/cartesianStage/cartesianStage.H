@@ -174,6 +174,10 @@ class cartesianStage
             //  itself across a wall)
             FixedList<FixedList<scalarField, 3>, 3> D_;
 
+            //- cubic, fourthOrder: the differences of the cells next to
+            //  coupled patches, for their exchange (made at first use)
+            autoPtr<volTensorField> differences_;
+
 
     // Private Member Functions
 

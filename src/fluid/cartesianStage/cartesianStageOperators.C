@@ -65,18 +65,6 @@ void Foam::cartesianStage::faceFluxes()
 
 void Foam::cartesianStage::centralDifferences()
 {
-    // The coupled patches' ghosts through a field of OpenFOAM's patch types
-    // (processor patches exchange); across a wall the ghost is the cell
-    // itself: no correction on a wall face, as Gauss cubic has none there
-    wordList types(mesh_.boundary().size());
-    forAll(mesh_.boundary(), patchi)
-    {
-        const fvPatch& pp = mesh_.boundary()[patchi];
-        types[patchi] =
-            pp.coupled() || isA<emptyFvPatch>(pp)
-          ? word(pp.type())
-          : word(calculatedFvPatchField<vector>::typeName);
-    }
     for (direction d = 0; d < 3; ++d)
     {
         if (grid_.empty(d))
@@ -84,62 +72,108 @@ void Foam::cartesianStage::centralDifferences()
             continue;
         }
         const label s = stride_[d];
-        volVectorField Dd
-        (
-            IOobject
-            (
-                "cubicDifferences",
-                mesh_.time().timeName(),
-                mesh_,
-                IOobject::NO_READ,
-                IOobject::NO_WRITE,
-                false
-            ),
-            mesh_,
-            dimensionedVector(dimVelocity, Zero),
-            types
-        );
-        vectorField& di = Dd.primitiveFieldRef();
         for (direction m = 0; m < 3; ++m)
         {
-            const scalarField& u = U_[m];
-            scalarField& D = D_[d][m];
-            forRuns(runs_, [&](const label celli, const label h)
+            const scalar* u = U_[m].cdata();
+            scalar* D = D_[d][m].data();
+            forRuns(runs_, [&](const label, const label h)
             {
                 D[h] = u[h + s] - u[h - s];
-                di[celli][m] = D[h];
             });
         }
-        Dd.correctBoundaryConditions();
-        for (const patchMap& pm : patches_)
+    }
+
+    // Across a wall the ghost is the cell itself: no correction on a wall
+    // face, as Gauss cubic has none there
+    bool coupled = false;
+    for (const patchMap& pm : patches_)
+    {
+        if (grid_.empty(pm.dir))
         {
-            if (pm.dir != d)
+            continue;
+        }
+        coupled = coupled || pm.coupled;
+        if (!pm.coupled)
+        {
+            const label inward = pm.side ? -stride_[pm.dir] : stride_[pm.dir];
+            for (const label g : pm.ghost)
             {
-                continue;
-            }
-            const label inward = pm.side ? -s : s;
-            if (pm.coupled)
-            {
-                const vectorField g
-                (
-                    Dd.boundaryField()[pm.patchi].patchNeighbourField()
-                );
-                forAll(g, i)
+                for (direction m = 0; m < 3; ++m)
                 {
-                    for (direction m = 0; m < 3; ++m)
-                    {
-                        D_[d][m][pm.ghost[i]] = g[i][m];
-                    }
+                    D_[pm.dir][m][g] = D_[pm.dir][m][g + inward];
                 }
             }
-            else
+        }
+    }
+    if (!coupled)
+    {
+        return;
+    }
+
+    // The coupled patches' ghosts: the nine differences of the cells next
+    // to them, (d, m) in tensor component 3 d + m, exchanged in one pass by
+    // OpenFOAM's patch types (processor patches communicate)
+    if (!differences_.valid())
+    {
+        wordList types(mesh_.boundary().size());
+        forAll(mesh_.boundary(), patchi)
+        {
+            const fvPatch& pp = mesh_.boundary()[patchi];
+            types[patchi] =
+                pp.coupled() || isA<emptyFvPatch>(pp)
+              ? word(pp.type())
+              : word(calculatedFvPatchField<tensor>::typeName);
+        }
+        differences_.reset
+        (
+            new volTensorField
+            (
+                IOobject
+                (
+                    "centralDifferences",
+                    mesh_.time().timeName(),
+                    mesh_,
+                    IOobject::NO_READ,
+                    IOobject::NO_WRITE,
+                    false
+                ),
+                mesh_,
+                dimensionedTensor(dimVelocity, Zero),
+                types
+            )
+        );
+    }
+    volTensorField& Dt = differences_();
+    tensorField& t = Dt.primitiveFieldRef();
+    for (const patchMap& pm : patches_)
+    {
+        if (pm.coupled && !grid_.empty(pm.dir))
+        {
+            const labelUList& cells = mesh_.boundary()[pm.patchi].faceCells();
+            for (const label celli : cells)
             {
-                for (const label g : pm.ghost)
+                const label h = arrayIndex_[celli];
+                for (direction m = 0; m < 3; ++m)
                 {
-                    for (direction m = 0; m < 3; ++m)
-                    {
-                        D_[d][m][g] = D_[d][m][g + inward];
-                    }
+                    t[celli][3*pm.dir + m] = D_[pm.dir][m][h];
+                }
+            }
+        }
+    }
+    Dt.correctBoundaryConditions();
+    for (const patchMap& pm : patches_)
+    {
+        if (pm.coupled && !grid_.empty(pm.dir))
+        {
+            const tensorField g
+            (
+                Dt.boundaryField()[pm.patchi].patchNeighbourField()
+            );
+            forAll(g, i)
+            {
+                for (direction m = 0; m < 3; ++m)
+                {
+                    D_[pm.dir][m][pm.ghost[i]] = g[i][3*pm.dir + m];
                 }
             }
         }
@@ -294,26 +328,28 @@ void Foam::cartesianStage::explicitTerms
                 D[d][m] = D_[d][m].cdata();
             }
         }
-        forRuns(runs_, [&](const label celli, const label h)
+        // One component per pass: a pass over all three follows about
+        // thirty arrays at once, more streams than the prefetchers track
+        for (direction m = 0; m < 3; ++m)
         {
-            const scalar fxp = fx[h + sx], fxm = fx[h];
-            const scalar fyp = fy[h + sy], fym = fy[h];
-            const scalar fzp = fz[h + sz], fzm = fz[h];
-            for (direction m = 0; m < 3; ++m)
+            const scalar* um = u[m];
+            const scalar* Dx = D[0][m];
+            const scalar* Dy = D[1][m];
+            const scalar* Dz = D[2][m];
+            scalar* Roldm = Rold[m];
+            scalar* rhsm = rhs[m];
+            const scalar sourcem = source[m];
+            forRuns(runs_, [&](const label celli, const label h)
             {
-                const scalar* um = u[m];
                 const scalar uc = um[h];
-                const scalar* Dx = D[0][m];
-                const scalar* Dy = D[1][m];
-                const scalar* Dz = D[2][m];
                 const scalar conv =
                 (
-                    fxp*(uc + um[h + sx] + c*(Dx[h] - Dx[h + sx]))
-                  - fxm*(um[h - sx] + uc + c*(Dx[h - sx] - Dx[h]))
-                  + fyp*(uc + um[h + sy] + c*(Dy[h] - Dy[h + sy]))
-                  - fym*(um[h - sy] + uc + c*(Dy[h - sy] - Dy[h]))
-                  + fzp*(uc + um[h + sz] + c*(Dz[h] - Dz[h + sz]))
-                  - fzm*(um[h - sz] + uc + c*(Dz[h - sz] - Dz[h]))
+                    fx[h + sx]*(uc + um[h + sx] + c*(Dx[h] - Dx[h + sx]))
+                  - fx[h]*(um[h - sx] + uc + c*(Dx[h - sx] - Dx[h]))
+                  + fy[h + sy]*(uc + um[h + sy] + c*(Dy[h] - Dy[h + sy]))
+                  - fy[h]*(um[h - sy] + uc + c*(Dy[h - sy] - Dy[h]))
+                  + fz[h + sz]*(uc + um[h + sz] + c*(Dz[h] - Dz[h + sz]))
+                  - fz[h]*(um[h - sz] + uc + c*(Dz[h - sz] - Dz[h]))
                 )*rV;
                 const scalar lap =
                     (um[h + sx] - 2*uc + um[h - sx])*rx2
@@ -322,11 +358,11 @@ void Foam::cartesianStage::explicitTerms
 
                 const scalar R = nuR*lap - conv;
                 const scalar explicitPart =
-                    gamma*R + zeta*Rold[m][celli] + source[m];
-                Rold[m][celli] = R;
-                rhs[m][celli] = cU*uc + cL*lap + cE*explicitPart;
-            }
-        });
+                    gamma*R + zeta*Roldm[celli] + sourcem;
+                Roldm[celli] = R;
+                rhsm[celli] = cU*uc + cL*lap + cE*explicitPart;
+            });
+        }
         return;
     }
     forRuns(runs_, [&](const label celli, const label h)
