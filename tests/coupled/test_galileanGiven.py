@@ -12,11 +12,12 @@ same.  The cell Reynolds number of the motion, U dx/nu, is 14.2 (TO1's
 spheres cross its D/dx-5 grid at about 4 u_g: 23).  The drags are the
 driving gradient times the box volume over the last quarter of 30 D/u_g.
 
-The moving sphere's drag is within BOUND of the held one's.  Measured:
-+19.0% (+18.8% over 20 D/u_g); the validation's rows: +5.6% at 1 u_g and
-+32% at 4 u_g at D/dx 5, +12% at 4 u_g at D/dx 8: the central convection
-carries the pattern the forcing leaves around the sphere with a lag (its
-dispersion), which grows with the cell Reynolds number.
+The moving sphere's drag is within BOUND of the held one's.  Measured with
+the default RK3 convection fourthOrder: +3.1% (linear: +19.0%; the
+validation's linear rows: +5.6% at 1 u_g and +32% at 4 u_g at D/dx 5, +12%
+at 4 u_g at D/dx 8): the central convection carries the pattern the forcing
+leaves around the sphere with a lag (its dispersion), which grows with the
+cell Reynolds number and falls with the order of the face interpolation.
 
 The sphere of given motion takes the forcing's force alone: the free
 sphere's inner-fluid integral (its moving volume) and virtual mass are not
@@ -25,10 +26,9 @@ the same free sphere in fluid at rest.
 
 Deliberately wrong input (the test must fail):
   --wrong kernel      the moving sphere with the peskin4 kernel, the held
-                      one with roma3 (the validation: +6 to +13% on the
-                      held drag at D/dx 8 and 5);
+                      one with roma3: +15.7%;
   --wrong retraction  the moving sphere's markers on its surface
-                      (retraction 0; +13% on the held drag at D/dx 5).
+                      (retraction 0): +16.4%.
 """
 import argparse
 
@@ -36,7 +36,7 @@ from testlib import foamcase as fc  # noqa: E402
 from validation.galileanSettling import run as galilean  # noqa: E402
 
 U, RES, T = 2.5, 5, 30.0
-BOUND = 0.25        # measured +19.0%
+BOUND = 0.06        # measured +3.1% (fourthOrder)
 WRONG = {"kernel": {"kernel": "peskin4"}, "retraction": {"retraction": 0.0}}
 
 

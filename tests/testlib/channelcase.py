@@ -3,7 +3,8 @@
 
 Re_b = U_b 2h/nu = 5600 (closed, h = 1) or U_b h/nu = 2800 (open, depth 1),
 box 2 pi h x Ly x pi h, the cartesian operators with explicit viscous terms,
-started from setTurbulentChannelFlow.
+started from setTurbulentChannelFlow, with the convection of
+tutorials/ibmDemFoam/channel180 (linear).
 """
 import argparse
 import math
@@ -44,7 +45,7 @@ def make(name, n, top="wall", endTime=1.0, writeInterval=None, averagingStart=0.
     case = fc.channel_case(name, n, L, top=top, nu=nu, endTime=endTime, deltaT=0.01,
                            viscous="explicit", control=control, writeInterval=writeInterval,
                            p_tol=1e-10, p_solver="FFT", u_solver="FFT", operators="cartesian",
-                           decomposition=decomposition)
+                           decomposition=decomposition, convection="linear")
     fc.run(case, ["setTurbulentChannelFlow"] + list(trigger), "setTurbulentChannelFlow")
     return case
 

@@ -170,7 +170,8 @@ snGradSchemes { default orthogonal; }
 
 
 def fv_solution(viscous="crankNicolson", p_tol=1e-12, p_solver="PCG", u_solver="PCG",
-                operators="generic"):
+                operators="generic", convection=None):
+    """convection: the cartesian path's RK3 convection (None: the default)."""
     psolver = {
         "PCG": "solver PCG; preconditioner DIC;",
         "GAMG": "solver GAMG; smoother GaussSeidel;",
@@ -181,9 +182,9 @@ def fv_solution(viscous="crankNicolson", p_tol=1e-12, p_solver="PCG", u_solver="
     p { %s tolerance %r; relTol 0; maxIter 5000; }
     U { %s tolerance 1e-14; relTol 0; }
 }
-RK3 { viscousScheme %s; operators %s; pRefCell 0; pRefValue 0; }
+RK3 { viscousScheme %s; operators %s; pRefCell 0; pRefValue 0;%s }
 """ % (psolver, p_tol, {"PCG": "solver PCG; preconditioner DIC;", "FFT": "solver FFT;"}[u_solver],
-       viscous, operators)
+       viscous, operators, " convection %s;" % convection if convection else "")
 
 
 def field_file(dims, value, patches, kind="vector"):
@@ -271,14 +272,15 @@ def constant_dicts(case, nu, driving):
 def channel_case(name, n, L, top="wall", nu=1.0, Ubar=1.0, endTime=1.0, deltaT=0.01,
                  viscous="crankNicolson", U0=None, control="", writeInterval=None,
                  p_tol=1e-12, p_solver="PCG", decomposition=None, u_solver="PCG",
-                 operators="generic"):
+                 operators="generic", convection=None):
     """A periodic channel ibmDemFoam case, meshed; U0(x, y, z) -> initial velocity."""
     patches = channel_patches(top=top)
     case = new_case(name)
     write(case, "system/blockMeshDict", block_mesh_dict(n, L, patches))
     write(case, "system/controlDict", control_dict(endTime, deltaT, writeInterval, control))
     write(case, "system/fvSchemes", FV_SCHEMES)
-    write(case, "system/fvSolution", fv_solution(viscous, p_tol, p_solver, u_solver, operators))
+    write(case, "system/fvSolution", fv_solution(viscous, p_tol, p_solver, u_solver, operators,
+                                                  convection))
     constant_dicts(case, nu, ("flowRate", Ubar))
     U = "uniform (0 0 0)"
     if U0 is not None:

@@ -87,9 +87,8 @@ def drag_history(case, log="ibmDemFoam"):
 
 def set_convection(case, convection):
     """RK3 convection of the cartesian path (fvSolution RK3 { operators
-    cartesian; }): linear (the default), cubic or fourthOrder."""
-    if convection == "linear":
-        return
+    cartesian; }): fourthOrder (the default), linear or cubic; written even
+    for the default, so that the case names its scheme."""
     path = os.path.join(case, "system", "fvSolution")
     text, n = re.subn(r"operators cartesian;", "operators cartesian; convection %s;" % convection,
                       open(path).read(), count=1)
@@ -97,7 +96,7 @@ def set_convection(case, convection):
     open(path, "w").write(text)
 
 
-def stokes_case(phi, resolution, retraction, name=None, nPasses=2, convection="linear"):
+def stokes_case(phi, resolution, retraction, name=None, nPasses=2, convection="fourthOrder"):
     """One sphere of D = 1 in the periodic cube of solid fraction phi, about
     `resolution` cells per diameter; Re = U D/nu = 0.01; explicit viscous
     terms at diffusion number 0.45 for 0.6 viscous times L^2/nu (steady to

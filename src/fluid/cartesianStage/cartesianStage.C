@@ -227,12 +227,12 @@ Foam::cartesianStage::cartesianStage(const fvMesh& mesh)
     convection_(0)
 {
     const dictionary& rk3 = mesh.solutionDict().subDict("RK3");
-    const word conv(rk3.lookupOrDefault<word>("convection", "linear"));
+    const word conv(rk3.lookupOrDefault<word>("convection", "fourthOrder"));
     if (conv != "linear" && conv != "cubic" && conv != "fourthOrder")
     {
         FatalIOErrorInFunction(rk3)
-            << "RK3 convection " << conv << ": linear (default), cubic or"
-            << " fourthOrder" << exit(FatalIOError);
+            << "RK3 convection " << conv << ": linear, cubic or"
+            << " fourthOrder (default)" << exit(FatalIOError);
     }
     convection_ = conv == "cubic" ? 1 : conv == "fourthOrder" ? 2 : 0;
 
@@ -277,7 +277,11 @@ Foam::cartesianStage::cartesianStage(const fvMesh& mesh)
     Info<< "Stage operators: cartesian ((i,j,k) stencils, direct FFT"
         << " Helmholtz and Poisson solves; the fvSolution solvers p and U"
         << " are not used)" << endl;
-    if (convection_ == 1)
+    if (convection_ == 0)
+    {
+        Info<< "Convection: linear (face values (u_P + u_N)/2)" << endl;
+    }
+    else if (convection_ == 1)
     {
         Info<< "Convection: cubic (the face values of fvSchemes Gauss cubic)"
             << endl;

@@ -9,10 +9,13 @@ Description
     equations solved directly by poissonFFT: the fast path of the solver
     (fvSolution RK3 { operators cartesian; }).
 
-    It computes what OpenFOAM's generic operators compute on this grid
-    (Gauss linear convection, orthogonal laplacian, Gauss linear gradient,
-    linear face interpolation), identical to round-off, with one pass over
-    the cells per operation and no matrix assembly:
+    With convection linear it computes what OpenFOAM's generic operators
+    compute on this grid (Gauss linear convection, orthogonal laplacian,
+    Gauss linear gradient, linear face interpolation), identical to
+    round-off, with one pass over the cells per operation and no matrix
+    assembly; its default convection, fourthOrder, has no generic
+    counterpart (the drag of a sphere carried across the grid at D/dx 10:
+    +0.6% against linear's +6.5%, tests/validation/galileanSettling):
       - explicit terms: convection -div(phi, U), with explicit viscous
         terms also nu lap(U), the RK3 weights gamma and zeta, the driving
         pressure gradient and the forcing;
@@ -47,15 +50,15 @@ Usage
                                         // fvSolution solvers p and U)
         pRefCell        0;
         pRefValue       0;
-        convection      linear;         // optional: linear (default),
-                                        // cubic: the face value of the
-                                        // transported velocity of fvSchemes
-                                        // div(phi,U) Gauss cubic,
-                                        // (9 u_P + 9 u_N - u_PP - u_NN)/16,
-                                        // or fourthOrder:
+        convection      fourthOrder;    // optional: fourthOrder (default):
                                         // (7 u_P + 7 u_N - u_PP - u_NN)/12,
-                                        // inside and across coupled patches;
-                                        // linear at walls
+                                        // inside and across coupled patches,
+                                        // linear at walls; linear: the mean
+                                        // of the two cells, which conserves
+                                        // kinetic energy; or cubic: the face
+                                        // value of fvSchemes div(phi,U)
+                                        // Gauss cubic,
+                                        // (9 u_P + 9 u_N - u_PP - u_NN)/16
     }
     \endverbatim
     In the solver (see explicitTerms.H, forcing.H, momentum.H and

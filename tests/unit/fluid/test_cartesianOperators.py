@@ -61,7 +61,8 @@ def channel(name, top, viscous, operators, parts=None, u_solver="PCG", convectio
     if convection == "cubic" and operators == "generic":
         fc.write(case, "system/fvSchemes", fc.FV_SCHEMES.replace(
             "div(phi,U) Gauss linear;", "div(phi,U) Gauss cubic;"))
-    elif convection != "linear":
+    elif operators == "cartesian":
+        # written even for linear: the library's default is fourthOrder
         path = os.path.join(case, "system", "fvSolution")
         text = open(path).read()
         with open(path, "w") as f:

@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The forcing in both operator paths, and switched off.
 
-- `operators generic` (fvm/fvc, FFT solves) and `cartesian` give the same
+- `operators generic` (fvm/fvc, FFT solves) and `cartesian` (convection
+  linear, the generic path's Gauss linear) give the same
   velocity field and hydrodynamic forces to 1e-10 relative after 20 steps of a
   closed channel with five fixed spheres (one touching the wall, two a tenth
   of D apart), with Crank-Nicolson and with explicit viscous terms;
@@ -25,9 +26,11 @@ SPHERES = [(2.0, D / 2, 1.0, D), (0.6, 1.5, 0.5, D),
            (1.0 + 0.5 * D, 2.0, 1.0, D), (1.0 + 1.6 * D, 2.0, 1.0, D), (3.2, 1.0, 1.5, D)]
 
 
-def run(name, **kw):
+def run(name, convection=None, **kw):
     case = ic.sphere_case(name, n, L, SPHERES, 0.01, 1.0, 0.2, 0.01,
                           patches=fc.channel_patches(), control="", **kw)
+    if convection:
+        ic.set_convection(case, convection)
     fc.run(case, ["ibmDemFoam"], "ibmDemFoam")
     t = fc.latest_time(case)
     return case, t
@@ -38,7 +41,9 @@ def main():
     for viscous in ("crankNicolson", "explicit"):
         out = {}
         for ops in ("generic", "cartesian"):
-            case, t = run("ibmOperators-%s-%s" % (viscous, ops), viscous=viscous, operators=ops)
+            # linear: the generic path's fvSchemes Gauss linear
+            case, t = run("ibmOperators-%s-%s" % (viscous, ops), viscous=viscous, operators=ops,
+                          convection="linear" if ops == "cartesian" else None)
             out[ops] = (fc.read_internal(case, t, "U"),
                         ic.read_cloud_field(case, t, "hydroForce"))
         (Ug, Fg), (Uc, Fc) = out["generic"], out["cartesian"]

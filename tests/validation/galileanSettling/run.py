@@ -14,7 +14,7 @@ mass, time step).
     python3 tests/validation/galileanSettling/run.py [--ux 0,1,4] [--resolution 5]
         [--virtual-mass 3] [--dtfactor 1] [--time 30] [--given] [--inner-fluid rigid]
         [--kernel roma3] [--passes 2] [--retraction 0.3] [--operators cartesian]
-        [--convection "Gauss linear"] [--flux-interpolation linear]
+        [--convection fourthOrder] [--flux-interpolation linear]
 
 The time step is 0.35 dx / (U_x + 0.7 u_g) times --dtfactor.  --given
 separates the forcing and the fluid from the free sphere's equations: a
@@ -28,7 +28,7 @@ times volume, last quarter of 30 D/u_g) must agree.  --kernel, --passes,
 last fields (checkerboard parts of p and u, the cell velocities' divergence).
 
 The errors of the new rows with the default settings are checked against
-BOUNDS (README; by given motion, U_x and D/dx), the others only for a
+BOUNDS (README; by given motion, U_x, D/dx and convection), the others only for a
 finite figure: exit 1 outside a bound or when a run stopped.
 
 --quick: the free sphere at U_x 4, D/dx 5, virtual mass 1 (or
@@ -58,14 +58,19 @@ VOLUME = "moving"
 # error against Galilean invariance, default settings, by (given motion,
 # U_x, D/dx): free -6.6% (1, 5), -22.6% and -22.7% (4, 5; virtual mass 3
 # and 1), -11.6% (4, 8); given motion +5.6% (1, 5), +31.7% (4, 5), +11.9% (4, 8)
-BOUNDS = {(False, 1.0, 5): (-0.09, -0.045), (False, 4.0, 5): (-0.26, -0.19),
-          (False, 4.0, 8): (-0.14, -0.09), (True, 1.0, 5): (0.04, 0.075),
-          (True, 4.0, 5): (0.29, 0.35), (True, 4.0, 8): (0.10, 0.14)}
+BOUNDS = {(False, 1.0, 5, "Gauss linear"): (-0.09, -0.045),
+          (False, 4.0, 5, "Gauss linear"): (-0.26, -0.19),
+          (False, 4.0, 8, "Gauss linear"): (-0.14, -0.09),
+          (True, 1.0, 5, "Gauss linear"): (0.04, 0.075),
+          (True, 4.0, 5, "Gauss linear"): (0.29, 0.35),
+          (True, 4.0, 8, "Gauss linear"): (0.10, 0.14)}
 QUICK = dict(ux=4.0, resolution=5, virtualMass=1.0, time=12.0)
 # quick, 12 D/u_g: integral against rigid +0.72% (still settling: +0.1% at 20 D/u_g;
 # virtualMass 0: +0.15%; the fixed volume of the stage start gave -31% at 20), and
 # against U_x 0 -19.2% (-22.7% at 30 D/u_g: the forcing's error at U_x dx/nu 23)
-QUICK_BOUND = {"rigid": (0.005, 0.0095), "galilean": (-0.21, -0.175)}
+# With RK3 convection fourthOrder (the default; the figures above are linear's):
+# against rigid +0.83% (virtualMass 0: +0.30%), against U_x 0 -5.05% (vm 0: -5.15%)
+QUICK_BOUND = {"rigid": (0.005, 0.0095), "galilean": (-0.065, -0.035)}
 
 
 def settle(Ux, res, vm, dtFactor, T, inner="integral", name="galileanSettling", quick=False):
@@ -105,7 +110,7 @@ def settle(Ux, res, vm, dtFactor, T, inner="integral", name="galileanSettling", 
 # The settings of the spatial discretisation a row of --given records (and
 # the rows before them had)
 SETTINGS = {"kernel": "roma3", "nPasses": 2, "retraction": 0.3, "operators": "cartesian",
-            "convection": "Gauss linear", "flux interpolation": "linear"}
+            "convection": "fourthOrder", "flux interpolation": "linear"}
 PROJECT = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
 
 
@@ -167,7 +172,7 @@ def given(W, res, T, dtFactor=1.0, name="galileanGiven", moving=None, **settings
     st = dict(SETTINGS, **settings)
     # the cartesian path has Gauss linear, Gauss cubic and fourthOrder (RK3
     # convection cubic, fourthOrder); fourthOrder only the cartesian path
-    cartesian = {"Gauss linear": None, "Gauss cubic": "cubic", "fourthOrder": "fourthOrder"}
+    cartesian = {"Gauss linear": "linear", "Gauss cubic": "cubic", "fourthOrder": "fourthOrder"}
     if st["operators"] == "cartesian" and (st["convection"] not in cartesian
                                            or st["flux interpolation"] != "linear"):
         sys.exit("--convection other than Gauss linear, Gauss cubic or fourthOrder, and "
@@ -193,7 +198,7 @@ def given(W, res, T, dtFactor=1.0, name="galileanGiven", moving=None, **settings
                                               retraction=forcing["retraction"]),
                               motion=motion, operators=st["operators"],
                               writeInterval=steps * dt, U0="uniform (%r 0 %r)" % (Ub, w))
-        if st["operators"] == "cartesian" and cartesian[st["convection"]]:
+        if st["operators"] == "cartesian":
             fv = os.path.join(case, "system", "fvSolution")
             text = open(fv).read()
             open(fv, "w").write(text.replace(
@@ -243,7 +248,7 @@ def main():
     ap.add_argument("--retraction", type=float, default=0.3, help="--given: retraction")
     ap.add_argument("--operators", default="cartesian", choices=("cartesian", "generic"),
                     help="--given: fvSolution RK3 operators")
-    ap.add_argument("--convection", default="Gauss linear",
+    ap.add_argument("--convection", default="fourthOrder",
                     help="--given: fvSchemes div(phi,U) (generic operators); with the "
                          "cartesian ones Gauss linear, Gauss cubic or fourthOrder (RK3 "
                          "convection cubic, fourthOrder)")
@@ -314,9 +319,10 @@ def main():
             "given motion" if r["given motion"] else "free, virtual mass %g" % r["virtual mass"],
             r["U_x [u_g]"], r["D/dx"])
         figure = r.get("error", r.get("settling velocity [u_g] (mean of the last quarter)"))
-        k = (r["given motion"], r["U_x [u_g]"], r["D/dx"])
+        k = (r["given motion"], r["U_x [u_g]"], r["D/dx"], r["convection"])
         if k in BOUNDS and r["time-step factor"] == 1.0 and r["inner fluid"] == "integral" \
-                and all(r[s] == v for s, v in SETTINGS.items()) and "error" in r:
+                and all(r[s] == v for s, v in SETTINGS.items() if s != "convection") \
+                and "error" in r:
             check.within(label, figure, *BOUNDS[k])
         else:
             check.within(label + " (no bound for this setting: finite)", figure,

@@ -41,9 +41,10 @@ RESULT = os.path.join(HERE, "..", "..", "results", "coupled-hard-cases.json")
 # -4.21% to -4.45%); at rest: exactly 0
 BOUNDS = {"against the heavy sphere": (-0.005, 0.005), "against 185.08": (-0.055, -0.03),
           "at rest": 1e-10}
-# quick: -1.61% (virtualMass 0: -1.24%; ratio 0.3 at D/dx 6 diverges at 16 D/u_g)
+# quick (RK3 convection fourthOrder): +1.47% (virtualMass 0: +1.88%; convection
+# linear: -1.61%; ratio 0.3 at D/dx 6 diverges at 16 D/u_g)
 QUICK = dict(resolution=6, ratio=0.5, retraction=0.5, release=6.0, time=16.0, rest_steps=200)
-QUICK_BOUND = (-0.0175, -0.0147)
+QUICK_BOUND = (0.0133, 0.0161)
 
 
 def at_rest(resolution=8, steps=400, name="hardCases-atRest"):

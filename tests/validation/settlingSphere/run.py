@@ -57,15 +57,16 @@ RESULT = os.path.join(HERE, "..", "..", "results", "settling-sphere.json")
 BOUNDS = {("free", 0.5, "linear"): (-0.015, 0.02), ("free", 0.3, "linear"): (-0.05, -0.02),
           ("held", 0.5, "linear"): (-0.025, 0.03), ("held", 0.3, "linear"): (0.035, 0.08),
           ("free", 0.3, "fourthOrder"): (-0.02, 0.0)}
-# quick: -1.21% (virtualMass 0: -1.16%, innerFluid rigid: -1.11%)
+# quick (RK3 convection fourthOrder): +1.54% (virtualMass 0: +1.60%; convection
+# linear: -1.21%)
 QUICK = dict(resolution=6, retraction=0.5, release=6.0, time=16.0)
-QUICK_BOUND = (-0.0124, -0.0118)
+QUICK_BOUND = (0.0151, 0.0157)
 
 
 def settle(resolution, length, T, ratio=RATIO, Ga=GA, width=5.34, fringe=True,
            name="settlingSphere", writes=40, mode="coupled", reuse=False,
            retraction=0.3, passes=2, release=None, extend=False, dtFactor=1.0,
-           virtualMass=None, convection="linear"):
+           virtualMass=None, convection="fourthOrder"):
     """Units D = 1, u_g = 1, rho_f = 1.  With the fringe: the fluid flows up
     at U_IN, driven back to that uniform stream in the last quarter of the
     box (src/fluid/fringeRegion; Uhlmann & Dusek's inflow at the estimated
@@ -219,8 +220,8 @@ def main():
                     help="density ratio (the reference's 1.5)")
     ap.add_argument("--virtual-mass", type=float, default=None,
                     help="immersedBoundaryProperties virtualMass (the library's default 1)")
-    ap.add_argument("--convection", choices=("linear", "cubic", "fourthOrder"), default="linear",
-                    help="fvSolution RK3 convection (the default linear)")
+    ap.add_argument("--convection", choices=("linear", "cubic", "fourthOrder"),
+                    default="fourthOrder", help="fvSolution RK3 convection (the default fourthOrder)")
     ap.add_argument("--held", action="store_true",
                     help="mode fixedBed: the sphere held in the inflow at the reference velocity")
     ap.add_argument("--quick", action="store_true",

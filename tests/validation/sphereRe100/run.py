@@ -35,9 +35,10 @@ CD_REF = 1.087
 # Cd/Cd_JP - 1 in 16 D x 8 D x 8 D with the fringe at D/dx 10: +4.3% (the
 # confinement; 12 D: +6.3%, without the fringe -24% and -28%)
 BOUND = (0.02, 0.065)
-# quick: +14.61% (steady: the same to 4 digits at 40 D/U)
+# quick: +11.30% with RK3 convection fourthOrder (linear: +14.61%; steady: the
+# same to 4 digits at 40 D/U)
 QUICK = dict(resolution=8, box=(8, 4, 4), T=20.0)
-QUICK_BOUND = (0.125, 0.165)
+QUICK_BOUND = (0.093, 0.133)
 
 
 def drag_case(resolution, box, fringe, T=40.0, quick=False):

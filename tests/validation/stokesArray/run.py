@@ -12,8 +12,8 @@ one lies outside.
 
 --quick: solid fraction 0.216, retraction 0.3, D/dx 8 and 12 (seconds), its
 own bounds (QUICK_BOUNDS); cases in tests/work/quick-*, no results file.
---convection cubic | fourthOrder: the RK3 convection of the cartesian path
-(default linear); its results go to stokes-array-<C>.json.
+--convection linear | cubic: the RK3 convection of the cartesian path
+(default fourthOrder); their results go to stokes-array-<C>.json.
 """
 import argparse
 import json
@@ -43,11 +43,11 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true",
                     help="phi 0.216, retraction 0.3, D/dx 8 and 12; no results file")
-    ap.add_argument("--convection", choices=("linear", "cubic", "fourthOrder"), default="linear",
-                    help="fvSolution RK3 convection (the default linear)")
+    ap.add_argument("--convection", choices=("linear", "cubic", "fourthOrder"),
+                    default="fourthOrder", help="fvSolution RK3 convection (the default fourthOrder)")
     args = ap.parse_args()
     quick, conv = args.quick, args.convection
-    tag = "" if conv == "linear" else "-" + conv
+    tag = "" if conv == "fourthOrder" else "-" + conv
     runs = []
     for phi in ((0.216,) if quick else (0.064, 0.216)):
         for rd in ((0.3,) if quick else (0.0, 0.3)):
@@ -91,7 +91,7 @@ def main():
                     "driving pressure gradient times the cell volume: 'momentum balance error')",
             "reference": "Zick & Homsy (1982), J. Fluid Mech. 115, table 2",
             "command": "python3 tests/validation/stokesArray/run.py"
-                       + ("" if conv == "linear" else " --convection " + conv),
+                       + ("" if conv == "fourthOrder" else " --convection " + conv),
             "settings": "kernel roma3, nPasses 2, explicit viscous terms at diffusion number 0.45, "
                         "cartesian operators (RK3 convection %s), FFT solves, 0.6 L^2/nu "
                         "simulated" % conv,
