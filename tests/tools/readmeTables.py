@@ -46,6 +46,19 @@ def val(x):
     return x["value"] if isinstance(x, dict) else x
 
 
+def convection(r):
+    """A row's RK3 convection; rows without the key ran linear."""
+    c = r.get("convection", "linear")
+    return "linear" if c == "Gauss linear" else c
+
+
+def current(runs):
+    """The rows of the default convection (fourthOrder) and no mark; while
+    none has run, linear's, marked."""
+    new = [r for r in runs if convection(r) == "fourthOrder"]
+    return (new, "") if new else (runs, " (convection linear)")
+
+
 # ---------------------------------------------------------------- validation
 # each returns (case, reference, resolution, error, wall time on 1 core, file)
 
@@ -76,48 +89,56 @@ def couette_sphere():
 
 
 def sphere_re100():
-    r = max(load("sphere-re100.json")["runs"], key=lambda r: r["box / D"][0])
+    runs, mark = current(load("sphere-re100.json")["runs"])
+    r = max(runs, key=lambda r: r["box / D"][0])
     return ("fixed sphere, Re 100", "Johnson & Patel 1999, Cd = 1.087",
             "D/dx %d, box %d×%d×%d D" % ((r["D/dx"],) + tuple(r["box / D"])),
-            pct(r["relative error"]) + " in Cd", secs(r["wall time [s]"]), "sphere-re100.json")
+            pct(r["relative error"]) + " in Cd" + mark, secs(r["wall time [s]"]),
+            "sphere-re100.json")
 
 
 def settling_sphere():
-    runs = [r for r in load("settling-sphere.json")["runs"]
-            if r["mode"] == "coupled" and r["fringe"] and r["retraction [dx]"] == 0.3
-            and r["start"] == "rest" and r["box / D"][1] == 16.0]
+    runs, mark = current([r for r in load("settling-sphere.json")["runs"]
+                          if r["mode"] == "coupled" and r["fringe"]
+                          and r["retraction [dx]"] == 0.3 and r["start"] == "rest"
+                          and r["box / D"][1] == 16.0])
     r = max(runs, key=lambda r: r["D/dx"])
     return ("free sphere settling, Ga 144, ρ_p/ρ_f 1.5", "Uhlmann & Dušek 2014, Re = 185.08",
-            "D/dx %d" % r["D/dx"], pct(r["relative error"]) + " in Re",
+            "D/dx %d" % r["D/dx"], pct(r["relative error"]) + " in Re" + mark,
             secs(r["wall time [s]"]), "settling-sphere.json")
 
 
 def ten_cate():
-    r = min(load("ten-cate-e2.json")["runs"], key=lambda r: r["cells"])
+    runs, mark = current(load("ten-cate-e2.json")["runs"])
+    r = min(runs, key=lambda r: r["cells"])
     return ("sphere settling onto a wall, E2", "ten Cate et al. 2002, u_max/u_∞ = 0.953",
-            "D/dx %.2f" % r["D/dx"], pct(r["relative error of u_max/u_inf"]) + " in u_max",
+            "D/dx %.2f" % r["D/dx"],
+            pct(r["relative error of u_max/u_inf"]) + " in u_max" + mark,
             secs(r["wall time [s]"]), "ten-cate-e2.json")
 
 
 def galilean_settling():
-    runs = [r for r in load("galilean-settling.json")["runs"]
-            if r.get("inner-fluid volume") == "moving" and r["U_x [u_g]"] > 0]
+    runs, mark = current([r for r in load("galilean-settling.json")["runs"]
+                          if r.get("inner-fluid volume") == "moving" and r["U_x [u_g]"] > 0
+                          and not r["given motion"]])
     r = max(runs, key=lambda r: (r["D/dx"], r["U_x [u_g]"]))
     return ("free sphere settling across a stream, Ga 28", "the same sphere at U_x = 0",
             "D/dx %d, U_x %g u_g" % (r["D/dx"], r["U_x [u_g]"]),
-            pct(r["error"]) + " in the settling velocity", secs(r["wall time [s]"]),
+            pct(r["error"]) + " in the settling velocity" + mark, secs(r["wall time [s]"]),
             "galilean-settling.json")
 
 
 def laminar_bedload():
     """One row per resolution of the series of the current code (the error
-    budget's factor runs aside)."""
+    budget's factor runs aside); while a resolution has no point of the
+    default convection, its series of convection linear, marked."""
     points = load("laminar-bedload.json")["points"]
-    cur = [p for k, p in points.items() if "before" not in k and
-           "error at Theta_Pois" in p and "factors" not in p]
+    cur = [p for k, p in points.items() if "before" not in k and "error at Theta_Pois" in p
+           and (p.get("factors") or {"convection": "fourthOrder"}) in (
+               {"convection": "fourthOrder"}, {"convection": "linear"})]
     rows = []
     for res in sorted({p["cost"]["D/dx"] for p in cur}):
-        pts = [p for p in cur if p["cost"]["D/dx"] == res]
+        pts, mark = current([p for p in cur if p["cost"]["D/dx"] == res])
         errs = sorted(p["error at Theta_Pois"] for p in pts)
         thetas = sorted(p["Theta_Pois target"] for p in pts)
         t = max(p["cost"]["coupled wall time [s]"] for p in pts)
@@ -128,8 +149,8 @@ def laminar_bedload():
         rows.append(("laminar bedload, %s%s" % (span, ", running" if partial else ""),
                      "Kidanemariam & Uhlmann 2014 (IJMF), 1.66 Θ^3.08",
                      "D/dx %d, Ga 3" % res,
-                     "%s to %s in q_p" % (pct(errs[0]), pct(errs[-1])) if len(errs) > 1
-                     else "%s in q_p" % pct(errs[0]),
+                     ("%s to %s in q_p" % (pct(errs[0]), pct(errs[-1])) if len(errs) > 1
+                      else "%s in q_p" % pct(errs[0])) + mark,
                      secs(t) + (" for the first %.0f of 300 D/u_g" % ran if partial
                                 else " a point"), "laminar-bedload.json"))
     return rows

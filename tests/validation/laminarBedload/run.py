@@ -19,7 +19,7 @@ point, Re_b varies.
         [--ga 3] [--resolution 8] [--bed 5] [--fluid 7] [--spinup T] [--time T]
         [--viscous explicit|crankNicolson|auto] [--virtual-mass C]
         [--dt-scale F] [--substeps N] [--inner-fluid integral|rigid] [--span L]
-        [--passes N] [--retraction R]
+        [--passes N] [--retraction R] [--convection linear|cubic]
         [--average T0]
         [--reuse] [--extend T] [--until T [--chunk C] [--budget S]]
         [--trial] [--table]
@@ -37,7 +37,9 @@ step (0.5: half the step); --substeps N sets the DEM substeps per contact
 duration (particlesProperties substepsPerContact, default 10);
 --inner-fluid, --passes and --retraction set immersedBoundaryProperties
 innerFluid, nPasses and retraction; --span L sets
-the box's spanwise width L_z in D (default 4; the bed keeps its depth).
+the box's spanwise width L_z in D (default 4; the bed keeps its depth);
+--convection sets fvSolution RK3 convection (default fourthOrder; the points
+run before it was the default are those with convection linear).
 --states DIR gives saved particle states (DIR/<time>/centre, d) for the
 interface from the plane average of a case run without particleFlux's
 solidFraction.dat.
@@ -116,6 +118,7 @@ OPTIONS = (
     ("--passes", int, "immersedBoundaryProperties nPasses"),
     ("--retraction", float, "immersedBoundaryProperties retraction [dx]"),
     ("--span", float, "spanwise width L_z [D] (4)"),
+    ("--convection", str, "fvSolution RK3 convection: fourthOrder (default), linear or cubic"),
     ("--states", str, "saved particle states DIR/<time>/centre, d for the interface"),
     ("--extend", float, "continue the finished cases to this time after the release [D/u_g]"),
     ("--until", float, "continue a point in chunks up to this time [D/u_g]"),
@@ -249,6 +252,8 @@ def set_up(name, theta, Ga, N, bed=BED, fluid=FLUID, viscous="explicit", virtual
     if "inner-fluid" in factors:
         set_entry(case, "constant/immersedBoundaryProperties", "innerFluid",
                   factors["inner-fluid"])
+    info["convection"] = factors.get("convection", "fourthOrder")
+    ic.set_convection(case, info["convection"])
     info["factors"] = factors
     info.update({"nu": nu, "Ga": Ga, "u_b (target)": u_b, "Re_b (target)": u_b * hf / nu,
                  "Theta_Pois (target)": theta, "deltaT": dt, "grid": list(n),
@@ -285,10 +290,14 @@ def save_setup(case, info):
 
 
 def extend(case, T, writes):
-    """Continue a finished point to T D/u_g after the release."""
+    """Continue a finished point to T D/u_g after the release, with the
+    convection it ran with (a set-up that names none ran linear, the
+    default of then)."""
     path = os.path.join(case, "setup.json")
     info = json.load(open(path))
     control(case, info["spin-up end time"] + T, info["deltaT"], writes)
+    if "convection" not in open(os.path.join(case, "system", "fvSolution")).read():
+        ic.set_convection(case, info.get("convection", "linear"))
     parts = info.setdefault("extensions", [])
     parts.append(T)
     save_setup(case, info)
@@ -432,6 +441,7 @@ def analyse(case, t0_average, states=None):
     plane = interface_factor(case, t0_average, qv, q, states)
     if plane:
         point["interface from the x-z plane average of phi_p"] = plane
+    point["convection"] = info.get("convection", "linear")
     if info.get("factors"):
         point["factors"] = info["factors"]
     if "stopped" in info:
@@ -670,6 +680,13 @@ def main():
         factors["span"] = arg("--span", BOX[2])
         if not 2.0 <= factors["span"] <= 40.0:
             sys.exit("run.py: --span must lie in [2, 40] D")
+    if given("--convection"):
+        conv = arg("--convection", "fourthOrder", str)
+        if conv not in ("fourthOrder", "linear", "cubic"):
+            sys.exit("run.py: --convection must be fourthOrder, linear or cubic (fvSolution RK3 "
+                     "convection), not %s" % conv)
+        if conv != "fourthOrder":
+            factors["convection"] = conv
     check = vd.Bounds("laminar bedload" + (" (quick)" if quick else ""))
     tag = "".join(", %s %s" % (k, v) for k, v in sorted(factors.items()))
     ftag = "".join("-%s%s" % (k, v) for k, v in sorted(factors.items()))
