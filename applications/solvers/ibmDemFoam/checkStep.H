@@ -11,8 +11,8 @@
     const scalar Co = CoPerDt*dt;
     const bool badU = CoPerDt == VGREAT;
     // Twice maxCo, and no less than the stability limit of the scheme's
-    // central convection (sqrt(3)): a fixed step may run above maxCo
-    const scalar maxCoStop = max(2*maxCo, std::sqrt(3.0));
+    // convection: a fixed step may run above maxCo
+    const scalar maxCoStop = max(2*maxCo, courantLimit);
 
     // The cells to name (the first few where isBad(c))
     auto cellsWhere = [&](const std::function<bool(label)>& isBad)
@@ -61,7 +61,8 @@
             << "), above " << maxCoStop << ", twice maxCo " << maxCo
             << " (system/controlDict, "
             << (adjustTimeStep ? "adjustTimeStep yes" : "fixed deltaT")
-            << ") and at least sqrt(3), the scheme's limit; the cells above it:";
+            << ") and at least " << courantLimit << ", the stability limit of"
+            << " the convection (fvSolution RK3 convection); the cells above it:";
         runGuard::stop
         (
             true, head.str(),

@@ -55,6 +55,11 @@ else
     );
 }
 
+// The RK3 stability limit of the convection on the Courant number (maxCo
+// may not exceed it; a step above it diverges)
+const scalar courantLimit =
+    cartesianOps.valid() ? cartesianOps->courantLimit() : std::sqrt(3.0);
+
 const cartesianGrid& grid = cartesianGrid::New(mesh);
 grid.writeInfo(Info);
 processorBoxes::New(mesh).writeInfo(Info);

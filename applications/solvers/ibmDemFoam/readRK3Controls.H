@@ -5,8 +5,25 @@ const dictionary& controls = runTime.controlDict();
 
 const bool adjustTimeStep = controls.getOrDefault("adjustTimeStep", false);
 
-const scalar maxCo =
-    checkedInput::getOrDefault<scalar>(controls, "maxCo", 1, 0, 1.7, true);
+// Up to the convection's stability limit (fourthOrder 1.26), 1.7 at most
+if
+(
+    controls.found("maxCo", keyType::LITERAL)
+ && controls.get<scalar>("maxCo", keyType::LITERAL) > courantLimit
+)
+{
+    FatalIOErrorInFunction(controls)
+        << "Keyword 'maxCo' in dictionary " << controls.name() << " is "
+        << controls.get<scalar>("maxCo", keyType::LITERAL)
+        << ", above " << courantLimit << ", the RK3 stability limit of the"
+        << " convection of system/fvSolution RK3 (fourthOrder 1.26, cubic"
+        << " 1.36, linear 1.7): lower maxCo or choose another convection"
+        << exit(FatalIOError);
+}
+const scalar maxCo = checkedInput::getOrDefault<scalar>
+(
+    controls, "maxCo", min(1.0, courantLimit), 0, min(1.7, courantLimit), true
+);
 
 const scalar maxDi = checkedInput::getOrDefault<scalar>
 (

@@ -294,4 +294,15 @@ Foam::cartesianStage::cartesianStage(const fvMesh& mesh)
 }
 
 
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::cartesianStage::courantLimit() const
+{
+    // max over k dx of the face-value derivative's k' dx: sin for linear,
+    // 1.25 sin - 0.125 sin 2 for cubic, 4/3 sin - 1/6 sin 2 for fourthOrder
+    static const scalar kMax[3] = {1.0, 1.27394, 1.37222};
+    return std::sqrt(3.0)/kMax[convection_];
+}
+
+
 // ************************************************************************* //

@@ -246,6 +246,11 @@ public:
 
     // Member Functions
 
+        //- The RK3 stability limit of the convection, on the Courant number
+        //  dt sum_d |u_d|/h_d: sqrt(3) over the largest modified wavenumber
+        //  of its face values (linear 1.73, cubic 1.36, fourthOrder 1.26)
+        scalar courantLimit() const;
+
         //- Right-hand side of the momentum step; explicit viscous scheme:
         //  all of the stage's explicit update
         void explicitTerms

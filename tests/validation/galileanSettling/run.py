@@ -63,7 +63,10 @@ BOUNDS = {(False, 1.0, 5, "Gauss linear"): (-0.09, -0.045),
           (False, 4.0, 8, "Gauss linear"): (-0.14, -0.09),
           (True, 1.0, 5, "Gauss linear"): (0.04, 0.075),
           (True, 4.0, 5, "Gauss linear"): (0.29, 0.35),
-          (True, 4.0, 8, "Gauss linear"): (0.10, 0.14)}
+          (True, 4.0, 8, "Gauss linear"): (0.10, 0.14),
+          # fourthOrder, given motion at U_x 4: +5.3% (D/dx 5), +1.2% (8)
+          (True, 4.0, 5, "fourthOrder"): (0.04, 0.065),
+          (True, 4.0, 8, "fourthOrder"): (0.005, 0.02)}
 QUICK = dict(ux=4.0, resolution=5, virtualMass=1.0, time=12.0)
 # quick, 12 D/u_g: integral against rigid +0.72% (still settling: +0.1% at 20 D/u_g;
 # virtualMass 0: +0.15%; the fixed volume of the stage start gave -31% at 20), and
