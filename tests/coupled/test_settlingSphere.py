@@ -8,11 +8,13 @@ tests/results/settling-sphere.json), steady, the sphere kept.  The path is
 not quite straight: a slow spiral grows from the start (0.05 D of lateral
 drift here; README); the check catches a run-away (0.25 D).
 
-The band: Re between 6% and 3% below 185.08.  This run gives -4.4%; the
-full runs converge to the reference from below at the default retraction
-0.3 (-7.5%, -4.2%, -3.1% and -3.0% at D/dx 6, 8, 12 and 16), so a D/dx-8
-run at or above the finest run's -3% has a changed forcing, and one below
--6% (1.6 points under this run) a grid error like D/dx 6's.
+The band: Re between 2.5% and 0.7% below 185.08.  This run gives -1.26%
+with the default RK3 convection fourthOrder; its full runs converge to the
+reference from below at the default retraction 0.3 (-1.19% and -0.97% at
+D/dx 8 and 12; linear: -7.5%, -4.2%, -3.1% and -3.0% at D/dx 6, 8, 12 and
+16, and -4.4% here), so a D/dx-8 run above -0.7% has a changed forcing, and
+one below -2.5% (1.2 points under this run) the dispersion of a lower-order
+convection or a grid error like D/dx 6's.
 
 At D/dx 6 the
 spiral reaches 0.27 D in 20 D/u_g, with the inner-fluid integral over the
@@ -20,8 +22,7 @@ moving volume as with the rigid inner fluid: the sphere there is as big as
 one of Ga 155, the path's first bifurcation, with the forcing's width.
 
 Deliberately wrong input (the test must fail): --wrong retraction runs the
-sphere with the markers retracted by 0.5 dx (the full run at D/dx 8:
-+1.4%, which a band of +-6% around the reference would pass).
+sphere with the markers retracted by 0.5 dx (+4.1% here).
 """
 import argparse
 import os
@@ -32,7 +33,7 @@ from testlib import foamcase as fc  # noqa: E402
 
 # The error against 185.08 (tests/results/settling-sphere.json; the band
 # in the docstring)
-BAND = (-0.06, -0.03)
+BAND = (-0.025, -0.007)
 
 
 def main():

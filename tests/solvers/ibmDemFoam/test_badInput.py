@@ -50,6 +50,11 @@ CASES = [
     ("convection", "system/fvSolution", "operators generic;",
      "operators cartesian; convection quartic;",
      ["convection", "quartic", "linear", "cubic", "fourthOrder"]),
+    # maxCo 1.5 of controlDict (below): above fourthOrder's stability limit,
+    # sqrt(3)/max(4/3 sin k - 1/6 sin 2k) = 1.2622253
+    ("maxCo over the convection's limit", "system/fvSolution", "operators generic;",
+     "operators cartesian;", ["maxCo", "1.5", "above 1.2622253", "fourthOrder 1.26",
+                              "system/fvSolution RK3"]),
 ]
 
 
@@ -65,6 +70,9 @@ def main():
             edit(case, "system/controlDict", "runTimeModifiable false;",
                  "runTimeModifiable false; maxDi 0.9;")
             words = ["maxDi", "allowed range", "(0, 0.6]"]
+        if name.startswith("maxCo over"):
+            edit(case, "system/controlDict", "runTimeModifiable false;",
+                 "runTimeModifiable false; maxCo 1.5;")
         fc.run_refused(check, name, case, ["ibmDemFoam"], words)
     check.done()
 

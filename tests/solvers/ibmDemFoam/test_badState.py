@@ -83,20 +83,20 @@ def continued(source, name, time, t_end):
 
 def runaway():
     """A periodic box of a uniform stream with noise at a fixed deltaT: the
-    stream's Courant number 2 is above the scheme's limit (sqrt 3), the
-    noise grows by about a fifth a step until the Courant number passes
-    2 maxCo = 3.4."""
+    stream's Courant number 1.6 is above the limit of the default
+    convection fourthOrder (1.26), the noise grows until the Courant number
+    passes 2 maxCo = 2.5."""
     n, Lb = (8, 8, 8), (1.0, 1.0, 1.0)
     h = Lb[0] / n[0]
     patches = ic.periodic_patches()
     rnd = random.Random(3)
     cells = [(1.0 + 0.1 * rnd.uniform(-1, 1), 0.1 * rnd.uniform(-1, 1), 0.1 * rnd.uniform(-1, 1))
              for _ in range(n[0] * n[1] * n[2])]
-    dt = 2.0 * h / 1.0
+    dt = 1.6 * h / 1.0
     case = fc.new_case("test-badState-03")
     fc.write(case, "system/blockMeshDict", fc.block_mesh_dict(n, Lb, patches))
     fc.write(case, "system/controlDict", fc.control_dict(
-        400 * dt, dt, 200, "adjustTimeStep no; maxCo 1.7; progressInterval 100;",
+        400 * dt, dt, 200, "adjustTimeStep no; maxCo 1.25; progressInterval 100;",
         writeControl="timeStep"))
     fc.write(case, "system/fvSchemes", fc.FV_SCHEMES)
     fc.write(case, "system/fvSolution", fc.fv_solution("explicit", 1e-12, "FFT", "FFT", "cartesian"))
