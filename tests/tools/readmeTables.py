@@ -146,7 +146,9 @@ def laminar_bedload():
         ran = max(p["averaging window (t u_g/D)"][1] - p["released at (t u_g/D)"] for p in pts)
         span = "Θ %g–%g" % (thetas[0], thetas[-1]) if len(thetas) > 1 else "Θ %g" % thetas[0]
         partial = ran < 290
-        rows.append(("laminar bedload, %s%s" % (span, ", running" if partial else ""),
+        stopped = all(p.get("state", "").startswith("stopped") for p in pts)
+        rows.append(("laminar bedload, %s%s" % (span, "" if not partial else ", stopped"
+                                                if stopped else ", running"),
                      "Kidanemariam & Uhlmann 2014 (IJMF), 1.66 Θ^3.08",
                      "D/dx %d, Ga 3" % res,
                      ("%s to %s in q_p" % (pct(errs[0]), pct(errs[-1])) if len(errs) > 1
