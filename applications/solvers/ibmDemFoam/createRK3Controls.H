@@ -44,6 +44,13 @@ if (cartesianOperators)
 }
 else
 {
+    if (rk3Dict.found("convection", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(rk3Dict)
+            << "Keyword 'convection' in dictionary " << rk3Dict.name()
+            << " belongs to operators cartesian; with operators generic the"
+            << " convection is system/fvSchemes div(phi,U)" << exit(FatalIOError);
+    }
     explicitTermsPtr.reset
     (
         new volVectorField

@@ -50,6 +50,9 @@ CASES = [
     ("convection", "system/fvSolution", "operators generic;",
      "operators cartesian; convection quartic;",
      ["convection", "quartic", "linear", "cubic", "fourthOrder"]),
+    ("convection with generic operators", "system/fvSolution", "operators generic;",
+     "operators generic; convection fourthOrder;",
+     ["convection", "operators cartesian", "operators generic", "div(phi,U)"]),
     # maxCo 1.5 of controlDict (below): above fourthOrder's stability limit,
     # sqrt(3)/max(4/3 sin k - 1/6 sin 2k) = 1.2622253
     ("maxCo over the convection's limit", "system/fvSolution", "operators generic;",
