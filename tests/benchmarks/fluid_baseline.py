@@ -111,8 +111,10 @@ def ibm_fv_solution(scheme="crankNicolson", conv="linear"):
     p { %s }
     U { solver PCG; preconditioner DIC; tolerance %r; relTol 0; }
 }
-RK3 { viscousScheme %s; operators %s; convection %s; pRefCell 0; pRefValue 0; }
-""" % (IBM_P_SOLVERS[IBM_P_SOLVER], U_TOL, scheme, IBM_OPERATORS, conv)
+RK3 { viscousScheme %s; operators %s;%s pRefCell 0; pRefValue 0; }
+""" % (IBM_P_SOLVERS[IBM_P_SOLVER], U_TOL, scheme, IBM_OPERATORS,
+       # the cartesian path's convection (generic: fvSchemes div(phi,U))
+       " convection %s;" % conv if IBM_OPERATORS == "cartesian" else "")
 
 PIMPLE_FV_SOLUTION = """solvers
 {
