@@ -201,9 +201,19 @@ def dem_vs_liggghts():
 
 def fluid_step():
     r = load("fluid-step.json")["ratio pimpleFoam / ibmDemFoam, time per step"]
-    return ("fluid step, laminar channel, 1 rank", "%.1f× faster (%.1f× explicit)"
+    return ("fluid step, laminar channel, 1 rank, `convection linear`",
+            "%.1f× faster (%.1f× explicit)"
             % (val(r["1 ranks"]), val(r["1 ranks, ibmDemFoam explicit"])),
             "pimpleFoam (Debian v1912)", "fluid-step.json")
+
+
+def fluid_step_convection():
+    r = load("fluid-step-convection.json")["results"]
+    ns = lambda k: val(r[k]["1 ranks"]["time per cell-step (ns)"])
+    four, lin = ns("ibmDemFoam explicit fourthOrder"), ns("ibmDemFoam explicit")
+    return ("fluid step, explicit viscous, 1 rank: `convection fourthOrder` (the default)",
+            "%.0f ns per cell-step, %.2f× `linear`'s %.0f" % (four, four / lin, lin),
+            "the same step with `convection linear`", "fluid-step-convection.json")
 
 
 def pressure_solver():
@@ -242,7 +252,7 @@ def tutorial_cost(name):
             % d["coupled stage"]["CPU time per cell-step [ns]"], "–", name + "-reduced.json")
 
 
-PERFORMANCE = [dem_vs_liggghts, fluid_step, pressure_solver, fluid_scaling, ibm_cost,
+PERFORMANCE = [dem_vs_liggghts, fluid_step, fluid_step_convection, pressure_solver, fluid_scaling, ibm_cost,
                coupled_step, lambda: tutorial_cost("LC1"), lambda: tutorial_cost("TO1")]
 
 
