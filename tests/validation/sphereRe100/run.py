@@ -32,9 +32,11 @@ from testlib import benchutil  # noqa: E402
 from testlib import validation as vd  # noqa: E402
 
 CD_REF = 1.087
-# Cd/Cd_JP - 1 in 16 D x 8 D x 8 D with the fringe at D/dx 10: +4.3% (the
-# confinement; 12 D: +6.3%, without the fringe -24% and -28%)
-BOUND = (0.02, 0.065)
+# Cd/Cd_JP - 1 in 16 D x 8 D x 8 D with the fringe at D/dx 10, RK3 convection
+# fourthOrder (the default): +2.03% (the confinement; 12 D: +3.96%, 8 D:
+# +10.7%; without the fringe -25% and -29%); linear gave +4.3%, +6.3%, +13.2%
+BOUND = (0.005, 0.035)
+CONVECTION = "fourthOrder"
 # quick: +11.30% with RK3 convection fourthOrder (linear: +14.61%; steady: the
 # same to 4 digits at 40 D/U)
 QUICK = dict(resolution=8, box=(8, 4, 4), T=20.0)
@@ -57,6 +59,7 @@ def drag_case(resolution, box, fringe, T=40.0, quick=False):
                           [(L[0] / 4, L[1] / 2, L[2] / 2, D)], nu, Ubar, T, dt,
                           ibm=ic.ibm_dict(retraction=0.3), writeInterval=T,
                           U0="uniform (%r 0 0)" % Ubar)
+    ic.set_convection(case, CONVECTION)
     if fringe:
         # The last quarter of the box drives the wake back to the uniform
         # stream Ubar (the flow rate per cross-section): an inflow 2-3 D
@@ -72,6 +75,7 @@ def drag_case(resolution, box, fringe, T=40.0, quick=False):
     return {"box / D": list(box), "D/dx": resolution, "cells": n[0] * n[1] * n[2],
             "steps": int(round(T / dt)), "wall time [s]": wall, "cores": 1,
             "Cd": cd, "reference Cd": CD_REF, "relative error": cd / CD_REF - 1,
+            "convection": CONVECTION,
             "blockage (sphere / cross-section area)": math.pi / 4 / (L[1] * L[2])}
 
 
@@ -112,7 +116,7 @@ def main():
            "reference": "Johnson & Patel (1999): Cd = 1.087 (J. Fluid Mech. 378)",
            "command": "python3 tests/validation/sphereRe100/run.py --resolution %d" % res,
            "settings": "kernel roma3, nPasses 2, retraction 0.3, explicit viscous terms, "
-                       "CFL 0.4, 40 D/U",
+                       "RK3 convection %s, CFL 0.4, 40 D/U" % CONVECTION,
            "machine": benchutil.machine(),
            "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
            "bounds": check.rows, "runs": runs}
