@@ -36,11 +36,16 @@ from testlib import benchutil  # noqa: E402
 from testlib import validation as vd  # noqa: E402
 
 RESULT = os.path.join(HERE, "..", "..", "results", "coupled-hard-cases.json")
-# D/dx 8, retraction 0.3: the light spheres' Re against the heavy one's
-# (-0.06%, -0.07%) and against 185.08 (-4.51%, -4.52%; the heavy sphere
-# -4.21% to -4.45%); at rest: exactly 0
-BOUNDS = {"against the heavy sphere": (-0.005, 0.005), "against 185.08": (-0.055, -0.03),
+# D/dx 8, retraction 0.3, RK3 convection fourthOrder (the default): the light
+# spheres' Re (0.5, 0.3) against the heavy one's -0.34%, -0.70% and against
+# 185.08 -1.53%, -1.88% (the heavy sphere -1.19%); convection linear: -0.06%,
+# -0.07% and -4.51%, -4.52% (heavy -4.21% to -4.45%); at rest: exactly 0
+BOUNDS = {"fourthOrder": {"against the heavy sphere": (-0.0095, 0.0),
+                          "against 185.08": (-0.025, -0.01)},
+          "linear": {"against the heavy sphere": (-0.005, 0.005),
+                     "against 185.08": (-0.055, -0.03)},
           "at rest": 1e-10}
+CONVECTION = "fourthOrder"
 # quick (RK3 convection fourthOrder): +1.47% (virtualMass 0: +1.88%; convection
 # linear: -1.61%; ratio 0.3 at D/dx 6 diverges at 16 D/u_g)
 QUICK = dict(resolution=6, ratio=0.5, retraction=0.5, release=6.0, time=16.0, rest_steps=200)
@@ -87,6 +92,9 @@ def heavy_run(resolution, T):
     if os.path.exists(path):
         for r in json.load(open(path))["runs"]:
             if (r["D/dx"] == resolution and r["fringe"] and r["mode"] == "coupled"
+                    and r["retraction [dx]"] == 0.3 and r["start"] == "rest"
+                    and r.get("convection", "linear") == CONVECTION
+                    and r.get("box / D", [0, 16.0])[1] == 16.0
                     and 0 <= r["simulated time [D/u_g]"] - T < 40 * r["deltaT [D/u_g]"]):
                 return dict(r, source="tests/results/settling-sphere.json")
     rec, series = settling.settle(resolution, 16, T, name="hardCases-rising")
@@ -170,7 +178,7 @@ def main():
             key = ("relative difference from the heavy sphere's Re" if what.endswith("sphere")
                    else "relative error against 185.08")
             check.within("ratio %g: Re %s, D/dx %d" % (rec["density ratio"], what, a.resolution),
-                         rec.get(key), *BOUNDS[what])
+                         rec.get(key), *BOUNDS[CONVECTION][what])
     check_rest(check, rest)
     out = {"name": "coupled-hard-cases",
            "what": "light spheres rising from rest at Ga 144 (density ratios 0.5, 0.3; the "
@@ -182,7 +190,7 @@ def main():
            "command": "python3 tests/validation/hardCases/run.py --resolution %d --time %g"
                       % (a.resolution, a.time),
            "settings": "mode coupled, kernel roma3, nPasses 2, retraction 0.3, explicit viscous "
-                       "terms, cartesian operators, FFT solves",
+                       "terms, cartesian operators, RK3 convection %s, FFT solves" % CONVECTION,
            "machine": benchutil.machine(load),
            "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
            "bounds": check.rows, "rising": rising, "at rest": rest}
