@@ -64,7 +64,11 @@ BOUNDS = {(False, 1.0, 5, "Gauss linear"): (-0.09, -0.045),
           (True, 1.0, 5, "Gauss linear"): (0.04, 0.075),
           (True, 4.0, 5, "Gauss linear"): (0.29, 0.35),
           (True, 4.0, 8, "Gauss linear"): (0.10, 0.14),
-          # fourthOrder, given motion at U_x 4: +5.3% (D/dx 5), +1.2% (8)
+          # fourthOrder: free, virtual mass 3: -1.54% (U_x 1, D/dx 5), -6.58%
+          # (4, 5), -2.69% (4, 8); given motion at U_x 4: +5.3% (D/dx 5), +1.2% (8)
+          (False, 1.0, 5, "fourthOrder"): (-0.03, 0.0),
+          (False, 4.0, 5, "fourthOrder"): (-0.085, -0.045),
+          (False, 4.0, 8, "fourthOrder"): (-0.045, -0.01),
           (True, 4.0, 5, "fourthOrder"): (0.04, 0.065),
           (True, 4.0, 8, "fourthOrder"): (0.005, 0.02)}
 QUICK = dict(ux=4.0, resolution=5, virtualMass=1.0, time=12.0)
@@ -302,7 +306,9 @@ def main():
         ref = [q for q in runs if q["U_x [u_g]"] == 0 and q["D/dx"] == r["D/dx"]
                and not q["given motion"] and q["inner fluid"] == r["inner fluid"]
                and q["inner-fluid volume"] == r["inner-fluid volume"]
-               and q["virtual mass"] == r["virtual mass"]]
+               and q["virtual mass"] == r["virtual mass"]
+               and q["time-step factor"] == r["time-step factor"]
+               and all(q[k] == r[k] for k in SETTINGS)]
         if ref:
             r["reference (U_x = 0, same D/dx and virtual mass) [u_g]"] = \
                 ref[0]["settling velocity [u_g] (mean of the last quarter)"]
