@@ -12,10 +12,11 @@ here (50% slower than at rest in the fluid at virtual mass 3).
 
 Against the exact reference, the same sphere settling in fluid at rest
 (U_x = 0: Galilean invariance), the settling velocity with the integral is
-within GALILEAN: measured -21.5% (-22.6% over 30 D/u_g in
-tests/results/galilean-settling.json), the forcing's error at the cell
-Reynolds number 23 of the motion (tests/coupled/test_galileanGiven bounds
-it for a sphere of given motion); the fixed volume gave -50%.
+within GALILEAN: measured -5.6% with the default RK3 convection fourthOrder
+(-6.6% over 30 D/u_g in tests/results/galilean-settling.json), the
+convection's dispersion at the cell Reynolds number 23 of the motion
+(tests/coupled/test_galileanGiven bounds it for a sphere of given motion);
+convection linear gave -21.5%, the fixed volume -50%.
 """
 import os
 
@@ -24,7 +25,7 @@ from validation.galileanSettling import run as galilean  # noqa: E402
 
 UX, RES, VM, T = 4.0, 5, 1.0, 20.0
 TOL = 0.05          # the fixed volume was off by 31%
-GALILEAN = 0.30     # the fixed volume: -50%
+GALILEAN = 0.10     # linear: -21.5%, the fixed volume: -50%
 
 
 def main():
