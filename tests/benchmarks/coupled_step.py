@@ -84,7 +84,8 @@ def main():
            "grid": list(n), "markers": markers, "markers per cell": markers / (n[0] * n[1] * n[2]),
            "LC1 markers per cell": 79073 * 315 / (3072 * 768 * 128), "bed": info,
            "settings": "roma3, nPasses 2, retraction 0.3, virtualMass 1, volumeSamples 4, "
-                       "explicit viscous terms, cartesian operators, nSubSteps auto",
+                       "explicit viscous terms, cartesian operators, RK3 convection fourthOrder "
+                       "(the default), nSubSteps auto",
            "machine": benchutil.machine(load),
            "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), "results": results}
     benchutil.write_json(os.path.join(HERE, "..", "results", "coupled-step.json"), out)

@@ -242,8 +242,10 @@ def coupled_step():
           and r["ranks"] == 1]
     r = rs[-1]
     share = val(r["immersed boundary + particle equations + DEM, share of the step"])
-    return ("coupled step, mobile bed, 1 rank", "%.0f%% of the step in particles and forcing"
-            % share, "goal 50%", "coupled-step.json")
+    linear = "fourthOrder" not in load("coupled-step.json").get("settings", "")
+    return ("coupled step, mobile bed, 1 rank%s" % (", `convection linear`" if linear else ""),
+            "%.0f%% of the step in particles and forcing" % share, "goal 50%",
+            "coupled-step.json")
 
 
 def tutorial_cost(name):
