@@ -38,6 +38,10 @@ BOUND = (-0.01, 0.03)
 # quick: -5.54% at D/dx 4.5 (virtualMass 0 gives -5.05%)
 QUICK = dict(cells=30, time=2.0)
 QUICK_BOUND = (-0.058, -0.053)
+# After the contact the gap stays within 1% of D of its smallest (fourthOrder:
+# 1e-4 D, though a write inside the contact catches the sphere at +1.6% of
+# u_inf; linear: 0)
+REBOUND = 0.01
 
 
 def e2(nx, width=0.100, T=3.5, writes=100, quick=False):
@@ -59,7 +63,10 @@ def e2(nx, width=0.100, T=3.5, writes=100, quick=False):
     gaps = [(r[0], (r[1] - D / 2) / D, r[2]) for r in rows]
     gap_min = min(g[1] for g in gaps)
     t_contact = next((g[0] for g in gaps if g[1] <= 1.0 / (D / h) + 1e-12), None)
-    rebound = max([g[2] for g in gaps if t_contact is not None and g[0] >= t_contact] or [0.0])
+    after = [g for g in gaps if t_contact is not None and g[0] >= t_contact]
+    rebound = max([g[2] for g in after] or [0.0])
+    # the sphere leaves the wall: the gap grows after the contact
+    lift = max(g[1] for g in after) - min(g[1] for g in after) if after else None
     return {"cells across 100 mm": nx, "D/dx": D / h, "box [m]": list(L), "cells": cc.cells(n),
             "steps": steps, "deltaT [s]": dt, "wall time [s]": wall, "cores": 1,
             "u_max [m/s]": umax, "time of u_max [s]": tmax,
@@ -68,6 +75,7 @@ def e2(nx, width=0.100, T=3.5, writes=100, quick=False):
             "smallest gap / D": gap_min,
             "time the gap reached one grid spacing (Delta_c) [s]": t_contact,
             "largest upward velocity after that [m/s]": rebound,
+            "largest rise of the gap after that / D": lift,
             "final gap / D": gaps[-1][1], "final velocity [m/s]": gaps[-1][2],
             "gap / D and velocity [m/s] against time [s]": gaps, "case": os.path.relpath(case, fc.PROJECT)}
 
@@ -101,11 +109,16 @@ def main():
                              *(QUICK_BOUND if a.quick else BOUND))
             if not a.quick:
                 # it reaches the wall (the contact range, one cell) and
-                # stays: no rebound at St 0.5
-                check.that(r["time the gap reached one grid spacing (Delta_c) [s]"] is not None
-                           and r["largest upward velocity after that [m/s]"] < 1e-3 * U_INF,
-                           "D/dx %.2f, %g mm: the sphere reaches the wall and does not rebound"
-                           % (r["D/dx"], 1000 * r["box [m]"][0]))
+                # stays: no rebound at St 0.5.  A write can fall inside the
+                # contact, where the spring gives the sphere back a little of
+                # its speed at the smallest gap: a rebound is the gap growing
+                lift = r["largest rise of the gap after that / D"]
+                check.that(lift is not None and lift < REBOUND
+                           and abs(r["final velocity [m/s]"]) < 1e-3 * U_INF,
+                           "D/dx %.2f, %g mm: the sphere reaches the wall and stays (the gap "
+                           "rises by %s D after the contact, below %g; final speed below "
+                           "1e-3 u_inf)" % (r["D/dx"], 1000 * r["box [m]"][0],
+                                            "%.2g" % lift if lift is not None else "-", REBOUND))
     if a.quick:
         check.done()
     runs = cc.merged_runs(RESULT, runs, ("cells across 100 mm", "box [m]"))
