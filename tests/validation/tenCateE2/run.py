@@ -24,6 +24,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 from testlib import coupledcase as cc  # noqa: E402
+from testlib import ibmcase as ic  # noqa: E402
 from testlib import foamcase as fc  # noqa: E402
 from testlib import benchutil  # noqa: E402
 from testlib import validation as vd  # noqa: E402
@@ -38,10 +39,13 @@ BOUND = (-0.01, 0.03)
 # quick: -5.54% at D/dx 4.5 (virtualMass 0 gives -5.05%)
 QUICK = dict(cells=30, time=2.0)
 QUICK_BOUND = (-0.058, -0.053)
-# After the contact the gap stays within 1% of D of its smallest (fourthOrder:
-# 1e-4 D, though a write inside the contact catches the sphere at +1.6% of
-# u_inf; linear: 0)
-REBOUND = 0.01
+# After the contact the gap stays within 1% of D of its smallest and no write
+# sees the sphere rise faster than 5% of u_inf: fourthOrder 6e-5 D and +1.6%
+# (a write inside the contact, with the spring giving back a little of the
+# speed), linear 0 and 0; a nearly elastic contact (epsD 0.99) +10.6%, its
+# gap held by the fluid to 3e-4 D
+REBOUND, REBOUND_SPEED = 0.01, 0.05
+CONVECTION = "fourthOrder"
 
 
 def e2(nx, width=0.100, T=3.5, writes=100, quick=False):
@@ -55,6 +59,7 @@ def e2(nx, width=0.100, T=3.5, writes=100, quick=False):
     case = cc.sphere_box(vd.quick_name("tenCateE2-%d-%g" % (nx, width * 1000), quick), n, L,
                          [(L[0] / 2, RELEASE, L[2] / 2, D)], nu, RHO_P, RHO_F, (0, -G, 0),
                          steps, dt, steps // writes, patches=fc.channel_patches())
+    ic.set_convection(case, CONVECTION)
     wall = cc.run(case)
     cc.prune_fields(case)
     rows = [(t, x[0][1], U[0][1]) for t, x, U, _ in cc.history(case)]
@@ -69,6 +74,7 @@ def e2(nx, width=0.100, T=3.5, writes=100, quick=False):
     lift = max(g[1] for g in after) - min(g[1] for g in after) if after else None
     return {"cells across 100 mm": nx, "D/dx": D / h, "box [m]": list(L), "cells": cc.cells(n),
             "steps": steps, "deltaT [s]": dt, "wall time [s]": wall, "cores": 1,
+            "convection": CONVECTION,
             "u_max [m/s]": umax, "time of u_max [s]": tmax,
             "u_max/u_inf": umax / U_INF, "relative error of u_max/u_inf": umax / U_INF / UMAX_RATIO - 1,
             "Re at u_max": RHO_F * umax * D / MU,
@@ -113,12 +119,15 @@ def main():
                 # contact, where the spring gives the sphere back a little of
                 # its speed at the smallest gap: a rebound is the gap growing
                 lift = r["largest rise of the gap after that / D"]
-                check.that(lift is not None and lift < REBOUND
+                up = r["largest upward velocity after that [m/s]"] / U_INF
+                check.that(lift is not None and lift < REBOUND and up < REBOUND_SPEED
                            and abs(r["final velocity [m/s]"]) < 1e-3 * U_INF,
-                           "D/dx %.2f, %g mm: the sphere reaches the wall and stays (the gap "
-                           "rises by %s D after the contact, below %g; final speed below "
-                           "1e-3 u_inf)" % (r["D/dx"], 1000 * r["box [m]"][0],
-                                            "%.2g" % lift if lift is not None else "-", REBOUND))
+                           "D/dx %.2f, %g mm: the sphere reaches the wall and stays (after the "
+                           "contact the gap rises by %s D, below %g, the sphere at most at %.3g "
+                           "u_inf, below %g; final speed below 1e-3 u_inf)"
+                           % (r["D/dx"], 1000 * r["box [m]"][0],
+                              "%.2g" % lift if lift is not None else "-", REBOUND, up,
+                              REBOUND_SPEED))
     if a.quick:
         check.done()
     runs = cc.merged_runs(RESULT, runs, ("cells across 100 mm", "box [m]"))
