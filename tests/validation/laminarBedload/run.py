@@ -150,8 +150,9 @@ def parse(argv=None):
 
 
 def given(name):
-    """The option is on the command line."""
-    return getattr(ARGS, name[2:].replace("-", "_")) not in (None, False)
+    """The option is on the command line (a value of 0 too: 0 == False)."""
+    value = getattr(ARGS, name[2:].replace("-", "_"))
+    return value is not None and value is not False
 
 
 def arg(name, default, kind=float):
