@@ -310,11 +310,36 @@ void Foam::cartesianStage::explicitTerms
     const scalar* fz = flux_[2].cdata();
     const scalar rx2 = rh2_[0], ry2 = rh2_[1], rz2 = rh2_[2];
 
-    // The three components in one pass: the fluxes are read once
     const vector source(2*alpha*gradP);
     const scalar* u[3] = {U_[0].cdata(), U_[1].cdata(), U_[2].cdata()};
     scalar* Rold[3] = {Rold_[0].data(), Rold_[1].data(), Rold_[2].data()};
     scalar* rhs[3] = {rhs_[0].data(), rhs_[1].data(), rhs_[2].data()};
+
+    // Either scheme's closing of a cell: the Laplacian, R, its history and
+    // the right-hand side (inlined into both loops)
+    const auto close = [=]
+    (
+        const scalar* um,
+        const label h,
+        const scalar conv,
+        scalar* Roldm,
+        scalar* rhsm,
+        const label celli,
+        const scalar sourcem
+    )
+    {
+        const scalar uc = um[h];
+        const scalar lap =
+            (um[h + sx] - 2*uc + um[h - sx])*rx2
+          + (um[h + sy] - 2*uc + um[h - sy])*ry2
+          + (um[h + sz] - 2*uc + um[h - sz])*rz2;
+
+        const scalar R = nuR*lap - conv;
+        const scalar explicitPart = gamma*R + zeta*Roldm[celli] + sourcem;
+        Roldm[celli] = R;
+        rhsm[celli] = cU*uc + cL*lap + cE*explicitPart;
+    };
+
     if (convection_)
     {
         centralDifferences();
@@ -351,25 +376,19 @@ void Foam::cartesianStage::explicitTerms
                   + fz[h + sz]*(uc + um[h + sz] + c*(Dz[h] - Dz[h + sz]))
                   - fz[h]*(um[h - sz] + uc + c*(Dz[h - sz] - Dz[h]))
                 )*rV;
-                const scalar lap =
-                    (um[h + sx] - 2*uc + um[h - sx])*rx2
-                  + (um[h + sy] - 2*uc + um[h - sy])*ry2
-                  + (um[h + sz] - 2*uc + um[h - sz])*rz2;
-
-                const scalar R = nuR*lap - conv;
-                const scalar explicitPart =
-                    gamma*R + zeta*Roldm[celli] + sourcem;
-                Roldm[celli] = R;
-                rhsm[celli] = cU*uc + cL*lap + cE*explicitPart;
+                close(um, h, conv, Roldm, rhsm, celli, sourcem);
             });
         }
         return;
     }
+    // The three components in one pass: the fluxes are read once
     forRuns(runs_, [&](const label celli, const label h)
     {
         const scalar fxp = fx[h + sx], fxm = fx[h];
         const scalar fyp = fy[h + sy], fym = fy[h];
         const scalar fzp = fz[h + sz], fzm = fz[h];
+        // Unrolled, so that GCC still vectorises the cell loop around it
+        #pragma GCC unroll 3
         for (direction m = 0; m < 3; ++m)
         {
             const scalar* um = u[m];
@@ -380,16 +399,7 @@ void Foam::cartesianStage::explicitTerms
               + fyp*(uc + um[h + sy]) - fym*(um[h - sy] + uc)
               + fzp*(uc + um[h + sz]) - fzm*(um[h - sz] + uc)
             )*rV;
-            const scalar lap =
-                (um[h + sx] - 2*uc + um[h - sx])*rx2
-              + (um[h + sy] - 2*uc + um[h - sy])*ry2
-              + (um[h + sz] - 2*uc + um[h - sz])*rz2;
-
-            const scalar R = nuR*lap - conv;
-            const scalar explicitPart =
-                gamma*R + zeta*Rold[m][celli] + source[m];
-            Rold[m][celli] = R;
-            rhs[m][celli] = cU*uc + cL*lap + cE*explicitPart;
+            close(um, h, conv, Rold[m], rhs[m], celli, source[m]);
         }
     });
 }
