@@ -61,6 +61,7 @@ def functions(write_fields):
 
 
 def main():
+    bu.options(__doc__)
     load = os.getloadavg()
     c = fc.new_case("bed-cost")
     fc.copy_tutorial(TUTORIAL, c)

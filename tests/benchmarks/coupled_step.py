@@ -19,7 +19,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 from testlib import ibmcase as ic  # noqa: E402
 from testlib import foamcase as fc  # noqa: E402
 from testlib import benchutil  # noqa: E402
-from ibm import arg, clean  # noqa: E402
+from ibm import options, clean  # noqa: E402
 
 n = (64, 174, 64)
 FLUID = ic.STEP_PARTS[:5] + ic.STEP_PARTS[8:]     # the time-step control counts as fluid
@@ -46,7 +46,8 @@ def run(case, mode, ranks):
 
 
 def main():
-    steps, repeat = arg("--steps", 30), arg("--repeat", 3)
+    opt = options(__doc__)
+    steps, repeat = opt.steps, opt.repeat
     load = os.getloadavg()
     case, info, L = ic.fixed_bed_case("benchmark-coupled", n, 1.0, 188, steps=steps,
                                       decomposition=(2, 1, 1))

@@ -13,7 +13,6 @@ import json
 import os
 import shutil
 import statistics
-import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -24,8 +23,9 @@ from testlib import benchutil  # noqa: E402
 n = (64, 174, 64)
 
 
-def arg(name, default):
-    return int(sys.argv[sys.argv.index(name) + 1]) if name in sys.argv else default
+def options(doc=__doc__):
+    return benchutil.options(doc, ("--steps", int, 30, "steps per run"),
+                             ("--repeat", int, 3, "runs per configuration (medians)"))
 
 
 def clean(case):
@@ -40,7 +40,8 @@ def clean(case):
 
 
 def main():
-    steps, repeat = arg("--steps", 30), arg("--repeat", 3)
+    opt = options()
+    steps, repeat = opt.steps, opt.repeat
     load = os.getloadavg()
     case, info, L = ic.fixed_bed_case("benchmark-ibm", n, 1.0, 188, steps=steps,
                                       decomposition=(2, 1, 1))

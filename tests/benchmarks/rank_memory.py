@@ -128,9 +128,11 @@ def solve3(rows):
 
 
 def main():
-    steps = int(sys.argv[sys.argv.index("--steps") + 1]) if "--steps" in sys.argv else 10
+    opt = benchutil.options(__doc__, ("--steps", int, 10, "steps per run"),
+                            ("--reuse", bool, False, "keep the runs done in tests/work/rankMemory"))
+    steps = opt.steps
     load0 = os.getloadavg()
-    if "--reuse" not in sys.argv:
+    if not opt.reuse:
         shutil.rmtree(WORK, ignore_errors=True)
     fc.copy_tutorial(os.path.join(TUTORIAL, "paperCases"), os.path.join(WORK, "paperCases"))
     runs = {}

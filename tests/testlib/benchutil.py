@@ -1,11 +1,25 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Helpers shared by the benchmarks: figures with units, and what was run on."""
+"""Helpers shared by the benchmarks: the command line, figures with units, and what was run on."""
+import argparse
 import json
 import os
 import platform
 import subprocess
 
 PROJECT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def options(doc, *flags):
+    """The benchmark's command line from (name, type, default, help) tuples: --help prints
+    doc, and an unknown or malformed option stops before anything runs (a misspelled one
+    would otherwise run the whole benchmark and rewrite its results file)."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    for name, kind, default, text in flags:
+        if kind is bool:
+            ap.add_argument(name, action="store_true", help=text)
+        else:
+            ap.add_argument(name, type=kind, default=default, help="%s (%s)" % (text, default))
+    return ap.parse_args()
 
 
 def fig(value, unit):
