@@ -217,6 +217,14 @@ def vector_list(values):
         len(values), "\n".join("(%.17g %.17g %.17g)" % tuple(v) for v in values))
 
 
+def nearest_image(a, b, L, periodic=(0, 2)):
+    """b - a, its periodic components (x and z of the channels) taken to the nearest image."""
+    d = [q - p for p, q in zip(a, b)]
+    for k in periodic:
+        d[k] -= L[k] * round(d[k] / L[k])
+    return d
+
+
 def cell_centres(n, L):
     """Cell centres of a single-block mesh in blockMesh order (x fastest)."""
     h = [L[d] / n[d] for d in range(3)]

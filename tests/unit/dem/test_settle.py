@@ -59,10 +59,7 @@ def max_overlap(parts):
             dy = q["x"][1] - xi[1]
             if abs(dy) >= DC + ri + 0.5 * q["d"]:
                 continue
-            dx = q["x"][0] - xi[0]
-            dz = q["x"][2] - xi[2]
-            dx -= L[0] * round(dx / L[0])
-            dz -= L[2] * round(dz / L[2])
+            dx, _, dz = dc.fc.nearest_image(xi, q["x"], L)
             pair = max(pair, DC - (math.sqrt(dx * dx + dy * dy + dz * dz) - ri - 0.5 * q["d"]))
     wall = max(DC - (p["x"][1] - 0.5 * p["d"]) for p in parts)
     return pair, wall

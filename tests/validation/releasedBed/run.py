@@ -87,9 +87,7 @@ def main():
     x0 = dict(zip(ic.read_cloud_field(case, "0", "id"), ic.read_cloud_field(case, "0", "centre")))
     speeds = [max(abs(c) for c in s[1]) for s in S.values()]
     # x and z are periodic: a sphere that left through one side is back at the other
-    moved = max(max(abs(d - L[k] * round(d / L[k])) if k != 1 else abs(d)
-                    for k, d in enumerate(a - b for a, b in zip(S[i][0], x0[i])))
-                for i in S)
+    moved = max(max(abs(d) for d in fc.nearest_image(x0[i], S[i][0], L)) for i in S)
     overlap = max(fc.log_values(case, "ibmDemFoam", r"max overlap/Delta_c (\S+)"))
     limited = fc.log_values(case, "ibmDemFoam", r"DEM dashpots: limited in (\d+) of")
     contacts = fc.log_values(case, "ibmDemFoam", r"limited in \d+ of (\d+) contacts")
